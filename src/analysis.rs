@@ -1,0 +1,135 @@
+//! The whole chain at one wind speed: trim → element damping at the trim → state matrix
+//! → long/lat split → eigen-analysis and classification of each block → references.
+
+use nalgebra::Complex;
+
+use crate::linearize::{self, split::split, BlockKind, Coupling, LinearizeError, StateMatrix};
+use crate::model::{ElementDamping, Model, StateLayout};
+use crate::modes::{self, eigen, geometry::TrimGeometry, reference, Mode, ModesError};
+use crate::settings::Settings;
+use crate::trim::{self, Trim, TrimError, TrimSummary};
+
+/// One block's results.
+#[derive(Debug, Clone)]
+pub struct BlockAnalysis {
+    pub kind: BlockKind,
+    /// Names of the block's states, in block order.
+    pub states: Vec<String>,
+    /// Full-state indices of the block's states.
+    pub indices: Vec<usize>,
+    /// Every eigenvalue of the block (both members of each conjugate pair).
+    pub eigenvalues: Vec<Complex<f64>>,
+    /// One mode per eigenvalue with Im λ ≥ 0, by increasing ω_n.
+    pub modes: Vec<Mode>,
+}
+
+impl BlockAnalysis {
+    /// The mode with the smallest damping ratio, neutral modes excluded.
+    pub fn least_damped(&self) -> Option<&Mode> {
+        self.modes
+            .iter()
+            .filter(|m| m.metrics.stability != modes::Stability::Neutral)
+            .filter(|m| m.metrics.zeta.is_some())
+            .min_by(|a, b| a.metrics.zeta.unwrap().total_cmp(&b.metrics.zeta.unwrap()))
+    }
+
+    /// Modes with a given name.
+    pub fn named<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a Mode> + 'a {
+        self.modes.iter().filter(move |m| m.name == name)
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    pub wind_speed: f64,
+    pub trim: Trim,
+    pub summary: TrimSummary,
+    pub damping: ElementDamping,
+    pub state_matrix: StateMatrix,
+    pub coupling: Coupling,
+    /// Longitudinal, then lateral.
+    pub blocks: [BlockAnalysis; 2],
+    pub references: Vec<reference::Reference>,
+}
+
+impl Analysis {
+    pub fn block(&self, kind: BlockKind) -> &BlockAnalysis {
+        &self.blocks[match kind {
+            BlockKind::Longitudinal => 0,
+            BlockKind::Lateral => 1,
+        }]
+    }
+
+    /// Every mode of both blocks.
+    pub fn modes(&self) -> impl Iterator<Item = &Mode> {
+        self.blocks.iter().flat_map(|b| b.modes.iter())
+    }
+
+    /// True when no mode is unstable.
+    pub fn stable(&self) -> bool {
+        self.modes().all(|m| m.metrics.stability != modes::Stability::Unstable)
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum AnalysisError {
+    #[error(transparent)]
+    Trim(#[from] TrimError),
+    #[error("no trim at U = {} m/s: {:?}: {}", trim.wind_speed, trim.status, trim.message.as_deref().unwrap_or("no message"))]
+    NoTrim { trim: Box<Trim> },
+    #[error(transparent)]
+    Linearize(#[from] LinearizeError),
+    #[error("at U = {wind_speed} m/s: {source}")]
+    Modes {
+        wind_speed: f64,
+        #[source]
+        source: ModesError,
+    },
+}
+
+/// Trim from scratch and analyse.
+pub fn analyze(model: &Model, wind_speed: f64, settings: &Settings) -> Result<Analysis, AnalysisError> {
+    let t = trim::trim(model, wind_speed, &settings.trim)?;
+    analyze_trim(model, t, settings)
+}
+
+/// Analyse at a given trim.
+pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<Analysis, AnalysisError> {
+    if !trim.converged() {
+        return Err(AnalysisError::NoTrim { trim: Box::new(trim) });
+    }
+    let u = trim.wind_speed;
+    let layout = StateLayout::new(model.tether.elements);
+    let summary = TrimSummary::of(model, &trim);
+    let damping = ElementDamping::at_trim(&model.tether, model.gravity, &summary.element_tensions);
+    let sm = linearize::state_matrix(model, &damping, &trim, &settings.linearize)?;
+    let frozen = model.aerostat.freeze_rotation;
+    let (blocks, coupling) = split(&layout, &sm.a, frozen);
+    let (half_blocks, _) = split(&layout, &sm.a_half_step, frozen);
+    let geometry = TrimGeometry::of(model, &trim);
+    let references = reference::references(model, summary.top_tension);
+    let modes_error = |source| AnalysisError::Modes { wind_speed: u, source };
+    let analyse = |block: &linearize::Block, half: &linearize::Block| -> Result<BlockAnalysis, AnalysisError> {
+        let modes = modes::analyze_block(model, &geometry, block, &half.matrix, &references, &settings.modes)
+            .map_err(modes_error)?;
+        Ok(BlockAnalysis {
+            kind: block.kind,
+            states: block.states.iter().map(|&i| sm.names[i].clone()).collect(),
+            indices: block.states.clone(),
+            eigenvalues: eigen::eigenvalues(&block.matrix).map_err(modes_error)?,
+            modes,
+        })
+    };
+    let long = analyse(&blocks[0], &half_blocks[0])?;
+    let lat = analyse(&blocks[1], &half_blocks[1])?;
+    Ok(Analysis {
+        wind_speed: u,
+        trim,
+        summary,
+        damping,
+        state_matrix: sm,
+        coupling,
+        blocks: [long, lat],
+        references,
+    })
+}

@@ -1,0 +1,46 @@
+//! `aerostab analyze CASE --wind U [--json FILE] [--export-matrix FILE.npy] [--set k=v]…`
+
+use super::args::AnalyzeArgs;
+use super::error::CliError;
+use crate::analysis::{analyze, AnalysisError};
+use crate::model::{load_case, Model};
+use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
+
+pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
+    let case = load_case(&args.case.case, &args.case.overrides)?;
+    if !(args.wind.is_finite() && args.wind >= 0.0) {
+        return Err(CliError::BadArgument(format!(
+            "--wind: must be a finite wind speed >= 0 m/s, got {}",
+            args.wind
+        )));
+    }
+    let model = Model::from_case(&case);
+    let a = match analyze(&model, args.wind, &case.settings) {
+        Ok(a) => a,
+        Err(AnalysisError::NoTrim { trim }) => {
+            eprint!("{}", text::render_failed_trim(&case.name, &trim));
+            return Err(AnalysisError::NoTrim { trim }.into());
+        }
+        Err(e) => return Err(e.into()),
+    };
+    out(&text::render_analysis(&case.name, &a));
+    if let Some(path) = &args.json {
+        write_atomic(path, AnalyzeReport::new(&case, &a).to_json().as_bytes())?;
+        out(&format!("\nJSON report: {}\n", path.display()));
+    }
+    if let Some(path) = &args.export_matrix {
+        npy::export_matrix(path, &a)?;
+        out(&format!(
+            "state matrix: {} (names in {})\n",
+            path.display(),
+            npy::sidecar_path(path).display()
+        ));
+    }
+    Ok(())
+}
+
+/// Print to stdout; a closed pipe (`aerostab … | head`) is not an error worth a panic.
+fn out(text: &str) {
+    use std::io::Write;
+    let _ = std::io::stdout().lock().write_all(text.as_bytes());
+}

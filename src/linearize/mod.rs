@@ -1,0 +1,80 @@
+//! Linearization at a trim: the state matrix by central differences ([`fd`]), its error
+//! estimate, and the longitudinal/lateral split ([`split`]). MODEL.md sections 8–9.
+
+pub mod error;
+pub mod fd;
+pub mod split;
+
+pub use error::LinearizeError;
+pub use split::{Block, BlockKind, Coupling};
+
+use nalgebra::DMatrix;
+use serde::Serialize;
+
+use crate::model::{ElementDamping, Model, StateLayout};
+use crate::settings::LinearizeSettings;
+use crate::trim::Trim;
+
+/// How much the matrix changes when every step is halved.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct StepErrorEstimate {
+    /// max |A(h) − A(h/2)|.
+    pub max_change: f64,
+    /// max_change / max |A|.
+    pub relative: f64,
+}
+
+/// The state matrix at a trim with its companions.
+#[derive(Debug, Clone)]
+pub struct StateMatrix {
+    pub wind_speed: f64,
+    /// A at the configured steps h.
+    pub a: DMatrix<f64>,
+    /// A at steps h/2 (for the error estimate and per-mode uncertainties).
+    pub a_half_step: DMatrix<f64>,
+    pub names: Vec<String>,
+    pub step_error: StepErrorEstimate,
+}
+
+/// Linearize `f` at the trim. Refuses a trim that is not an equilibrium.
+pub fn state_matrix(
+    model: &Model,
+    damping: &ElementDamping,
+    trim: &Trim,
+    settings: &LinearizeSettings,
+) -> Result<StateMatrix, LinearizeError> {
+    let u = trim.wind_speed;
+    if !trim.converged() || trim.residual > settings.max_trim_residual {
+        return Err(LinearizeError::NotAnEquilibrium {
+            wind_speed: u,
+            status: format!("{:?}", trim.status).to_lowercase(),
+            residual: trim.residual,
+            limit: settings.max_trim_residual,
+        });
+    }
+    let layout = StateLayout::new(model.tether.elements);
+    let names = layout.names();
+    let a = fd::jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 1.0));
+    if let Some(k) = a.iter().position(|v| !v.is_finite()) {
+        let (i, j) = (k % a.nrows(), k / a.nrows());
+        return Err(LinearizeError::NonFinite {
+            wind_speed: u,
+            row: names[i].clone(),
+            column: names[j].clone(),
+            value: a[(i, j)],
+        });
+    }
+    let a_half_step = fd::jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 0.5));
+    let max_change = (&a - &a_half_step).iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let a_max = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    Ok(StateMatrix {
+        wind_speed: u,
+        step_error: StepErrorEstimate {
+            max_change,
+            relative: max_change / a_max.max(f64::MIN_POSITIVE),
+        },
+        a,
+        a_half_step,
+        names,
+    })
+}

@@ -1,0 +1,88 @@
+//! Longitudinal / lateral decoupling (MODEL.md section 9).
+//!
+//! Permute A into `[[A_long, A_lc], [A_cl, A_lat]]`: longitudinal = every x and z
+//! position and velocity, θ and q (4n + 2 states); lateral = every y position and
+//! velocity, φ, ψ, p and r (2n + 4). At a symmetric trim the coupling blocks vanish up to
+//! finite-difference noise; their largest entries are reported against A's largest.
+
+use nalgebra::DMatrix;
+use serde::Serialize;
+
+use crate::model::state::StateKind;
+use crate::model::StateLayout;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BlockKind {
+    Longitudinal,
+    Lateral,
+}
+
+impl BlockKind {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Longitudinal => "longitudinal",
+            Self::Lateral => "lateral",
+        }
+    }
+}
+
+/// One diagonal block and the full-state indices of its states.
+#[derive(Debug, Clone)]
+pub struct Block {
+    pub kind: BlockKind,
+    pub matrix: DMatrix<f64>,
+    pub states: Vec<usize>,
+}
+
+/// The coupling figure.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Coupling {
+    /// max |∂f_long/∂X_lat| (the block A_lc).
+    pub longitudinal_from_lateral: f64,
+    /// max |∂f_lat/∂X_long| (the block A_cl).
+    pub lateral_from_longitudinal: f64,
+    /// max |A|.
+    pub matrix_max: f64,
+    /// The larger coupling entry divided by max |A|.
+    pub relative: f64,
+}
+
+fn sub(a: &DMatrix<f64>, rows: &[usize], cols: &[usize]) -> DMatrix<f64> {
+    DMatrix::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
+}
+
+fn max_abs(a: &DMatrix<f64>) -> f64 {
+    a.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+/// Split A. With `frozen_rotation` (the point-mass limit) the Euler angles and body rates
+/// are constrained to their trim values, so they are left out of both blocks: their rows
+/// are zero and would only add λ = 0 constraint modes.
+pub fn split(layout: &StateLayout, a: &DMatrix<f64>, frozen_rotation: bool) -> ([Block; 2], Coupling) {
+    let keep = |i: &usize| !(frozen_rotation && matches!(layout.kind(*i), StateKind::Angle | StateKind::Rate));
+    let lon: Vec<usize> = layout.longitudinal_indices().into_iter().filter(keep).collect();
+    let lat: Vec<usize> = layout.lateral_indices().into_iter().filter(keep).collect();
+    let lc = max_abs(&sub(a, &lon, &lat));
+    let cl = max_abs(&sub(a, &lat, &lon));
+    let matrix_max = max_abs(a);
+    let coupling = Coupling {
+        longitudinal_from_lateral: lc,
+        lateral_from_longitudinal: cl,
+        matrix_max,
+        relative: lc.max(cl) / matrix_max.max(f64::MIN_POSITIVE),
+    };
+    let blocks = [
+        Block {
+            kind: BlockKind::Longitudinal,
+            matrix: sub(a, &lon, &lon),
+            states: lon,
+        },
+        Block {
+            kind: BlockKind::Lateral,
+            matrix: sub(a, &lat, &lat),
+            states: lat,
+        },
+    ];
+    (blocks, coupling)
+}

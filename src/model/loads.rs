@@ -1,0 +1,160 @@
+//! Assembly of every force and moment from a state (MODEL.md sections 4–5), as vectors.
+//!
+//! Tether node forces are inertial; the aerostat's force and moment (about its c.m.) are
+//! in body components. The top element (node n−1 → attachment point) acts on the
+//! aerostat at `r₁` with `−T t̂_n` plus half its drag; its moment is `r₁ × F` (body).
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::fins::{fin_load, FinLoad};
+use super::frames::body_to_inertial;
+use super::hull::hull_load;
+use super::params::Model;
+use super::state::{StateLayout, EULER, POSITION, RATES, VELOCITY};
+use super::statics::gravity_buoyancy;
+use super::tether::{element_load, ElementDamping, ElementLoad};
+
+/// The aerostat's kinematic state, unpacked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// c.m. position, inertial [m].
+    pub position: Vector3<f64>,
+    /// c.m. velocity, inertial [m/s].
+    pub velocity: Vector3<f64>,
+    /// (φ, θ, ψ) [rad].
+    pub euler: Vector3<f64>,
+    /// Body rates ω = (p, q, r) [rad/s].
+    pub omega: Vector3<f64>,
+    /// R, body → inertial.
+    pub rotation: Matrix3<f64>,
+}
+
+impl Pose {
+    pub fn from_state(layout: &StateLayout, x: &[f64]) -> Self {
+        let a = layout.aerostat();
+        let v3 = |k: usize| Vector3::new(x[a + k], x[a + k + 1], x[a + k + 2]);
+        let euler = v3(EULER);
+        Self {
+            position: v3(POSITION),
+            velocity: v3(VELOCITY),
+            euler,
+            omega: v3(RATES),
+            rotation: body_to_inertial(euler.x, euler.y, euler.z),
+        }
+    }
+
+    /// Inertial position and velocity of a body-fixed point `r` (body components).
+    pub fn point(&self, r: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        (
+            self.position + self.rotation * r,
+            self.velocity + self.rotation * self.omega.cross(r),
+        )
+    }
+}
+
+/// Hull, fin, gravity and buoyancy loads on the aerostat: everything but the tether.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AerostatLoads {
+    /// Body-frame force [N].
+    pub force: Vector3<f64>,
+    /// Body-frame moment about the c.m. [N·m].
+    pub moment: Vector3<f64>,
+    /// Air-relative velocity of the c.m., body components [m/s].
+    pub v_air: Vector3<f64>,
+    pub fins: Vec<FinLoad>,
+}
+
+pub fn aerostat_loads(model: &Model, wind_speed: f64, pose: &Pose) -> AerostatLoads {
+    let a = &model.aerostat;
+    let wind = model.wind.velocity(wind_speed, pose.position.z);
+    let v_air = pose.rotation.transpose() * (pose.velocity - wind);
+    let (mut force, mut moment) = gravity_buoyancy(a, model.gravity, &pose.rotation);
+    let (f_h, m_h) = hull_load(&a.hull, model.rho, &a.nose, &v_air);
+    force += f_h;
+    moment += m_h;
+    let fins: Vec<FinLoad> = a
+        .fins
+        .iter()
+        .map(|fin| fin_load(fin, model.rho, &v_air, &pose.omega))
+        .collect();
+    for f in &fins {
+        force += f.force;
+        moment += f.moment;
+    }
+    AerostatLoads {
+        force,
+        moment,
+        v_air,
+        fins,
+    }
+}
+
+/// Every load of the system at one state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Loads {
+    /// Net force on free nodes 1 … n−1 (entry i−1 for node i), inertial [N].
+    pub node_forces: Vec<Vector3<f64>>,
+    /// Element loads, element e (1 … n) at entry e−1.
+    pub elements: Vec<ElementLoad>,
+    /// Aerostat without the tether.
+    pub aerostat: AerostatLoads,
+    /// Net body-frame force on the aerostat, tether included [N].
+    pub aerostat_force: Vector3<f64>,
+    /// Net body-frame moment about the c.m., tether included [N·m].
+    pub aerostat_moment: Vector3<f64>,
+    pub pose: Pose,
+}
+
+pub fn loads(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64]) -> Loads {
+    let n = model.tether.elements;
+    let layout = StateLayout::new(n);
+    let pose = Pose::from_state(&layout, x);
+    let (r_attach, v_attach) = pose.point(&model.aerostat.attachment);
+    // Node 0 (anchor) .. node n (attachment point).
+    let mut r = Vec::with_capacity(n + 1);
+    let mut v = Vec::with_capacity(n + 1);
+    r.push(Vector3::zeros());
+    v.push(Vector3::zeros());
+    for i in 1..n {
+        let k = layout.node(i);
+        r.push(Vector3::new(x[k], x[k + 1], x[k + 2]));
+        v.push(Vector3::new(x[k + 3], x[k + 4], x[k + 5]));
+    }
+    r.push(r_attach);
+    v.push(v_attach);
+
+    let g = model.gravity;
+    let mut node_forces = vec![Vector3::new(0.0, 0.0, -model.tether.node_mass * g); n.saturating_sub(1)];
+    let mut elements = Vec::with_capacity(n);
+    for e in 1..=n {
+        let z_mid = (r[e - 1].z + r[e].z) / 2.0;
+        let wind_mid = model.wind.velocity(wind_speed, z_mid);
+        let load = element_load(
+            &model.tether,
+            damping.0[e - 1],
+            model.rho,
+            (&r[e - 1], &r[e]),
+            (&v[e - 1], &v[e]),
+            &wind_mid,
+        );
+        if e >= 2 {
+            node_forces[e - 2] += load.force_on_bottom;
+        }
+        if e < n {
+            node_forces[e - 1] += load.force_on_top;
+        }
+        elements.push(load);
+    }
+    let aerostat = aerostat_loads(model, wind_speed, &pose);
+    let tether_on_aerostat = pose.rotation.transpose() * elements[n - 1].force_on_top;
+    let aerostat_force = aerostat.force + tether_on_aerostat;
+    let aerostat_moment = aerostat.moment + model.aerostat.attachment.cross(&tether_on_aerostat);
+    Loads {
+        node_forces,
+        elements,
+        aerostat,
+        aerostat_force,
+        aerostat_moment,
+        pose,
+    }
+}

@@ -1,0 +1,32 @@
+//! The physical model: case files, parameters and the nonlinear equations of motion of
+//! the tethered aerostat (MODEL.md sections 1–6).
+//!
+//! Reading order: [`case`] (what a user writes) → [`validate`] → [`params`] (the derived
+//! model) → the force laws [`tether`], [`hull`], [`fins`], [`statics`] → [`loads`]
+//! (assembly, `r × F`) → [`rhs`] (`Ẋ = f(X)`), with the state named by [`state`].
+
+pub mod added_inertia;
+pub mod attachment;
+pub mod case;
+pub mod error;
+pub mod fins;
+pub mod frames;
+pub mod hull;
+pub mod load;
+pub mod loads;
+pub mod overrides;
+pub mod params;
+pub mod rhs;
+pub mod state;
+pub mod statics;
+pub mod tether;
+pub mod validate;
+pub mod wind;
+
+pub use case::Case;
+pub use error::{CaseError, Problem};
+pub use load::{load_case, parse_case};
+pub use params::Model;
+pub use rhs::{state_derivative, state_derivative_into};
+pub use state::StateLayout;
+pub use tether::ElementDamping;

@@ -1,0 +1,234 @@
+//! The physical model derived from a valid case: everything the equations of motion need,
+//! in SI units and radians, with the derived quantities of MODEL.md sections 2, 4 and 5.1
+//! computed once (tether area and stiffness, lumped masses, effective masses, the inertia
+//! tensor, the attachment point from eq. 2.9).
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::added_inertia::lamb_added_inertia;
+use super::attachment::attachment_x_for_pitch;
+use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule};
+use super::wind::WindProfile;
+
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// Air density ρ [kg/m³].
+    pub rho: f64,
+    /// g [m/s²].
+    pub gravity: f64,
+    pub wind: WindProfile,
+    pub aerostat: Aerostat,
+    pub tether: Tether,
+}
+
+#[derive(Debug, Clone)]
+pub struct Aerostat {
+    /// m: the aerostat alone [kg].
+    pub mass: f64,
+    /// m_a = m + μℓ₀/2: with the top half of the last tether element lumped at the c.m.
+    pub lumped_mass: f64,
+    /// Displaced volume V [m³].
+    pub volume: f64,
+    /// F_b [N].
+    pub buoyancy: f64,
+    /// Centre of buoyancy, body [m].
+    pub centre_of_buoyancy: Vector3<f64>,
+    /// Hull reference point (nose), body [m].
+    pub nose: Vector3<f64>,
+    /// Fluid added mass M_A = diag(k₁, k₃, k₃) ρV, body axes [kg].
+    pub added_mass: Vector3<f64>,
+    /// M_e = m_a + M_A, body axes [kg].
+    pub effective_mass: Vector3<f64>,
+    pub added_mass_form: AddedMassForm,
+    /// Inertia tensor about the c.m., added inertia included [kg·m²].
+    pub inertia: Matrix3<f64>,
+    pub inertia_inverse: Matrix3<f64>,
+    pub hull: Hull,
+    pub fins: Vec<Fin>,
+    /// Attachment (confluence) point r₁ = (x_l, 0, z_l), body [m].
+    pub attachment: Vector3<f64>,
+    pub freeze_rotation: bool,
+}
+
+/// Jones & DeLaurier hull coefficients (MODEL.md 5.3).
+#[derive(Debug, Clone)]
+pub struct Hull {
+    /// Δk = k₃ − k₁.
+    pub delta_k: f64,
+    pub efficiency: f64,
+    pub cross_flow_drag: f64,
+    pub axial_drag: f64,
+    pub reference_area: f64,
+    pub i1: f64,
+    pub i3: f64,
+    pub j1: f64,
+    pub j2: f64,
+}
+
+/// One fin (MODEL.md 5.4).
+#[derive(Debug, Clone)]
+pub struct Fin {
+    pub name: String,
+    /// Centre of pressure, body [m].
+    pub position: Vector3<f64>,
+    /// γ [rad].
+    pub roll: f64,
+    pub area: f64,
+    pub aspect_ratio: f64,
+    pub lift_slope: f64,
+    pub parasitic_drag: f64,
+    /// α_stall [rad].
+    pub stall_angle: f64,
+    pub oswald_efficiency: f64,
+}
+
+/// Lumped-mass tether (MODEL.md section 4).
+#[derive(Debug, Clone)]
+pub struct Tether {
+    /// L [m].
+    pub length: f64,
+    /// n.
+    pub elements: usize,
+    /// ℓ₀ = L/n [m].
+    pub element_length: f64,
+    pub diameter: f64,
+    /// A_t = π d²/4 [m²].
+    pub area: f64,
+    /// μ = ρ_t A_t [kg/m].
+    pub linear_density: f64,
+    /// E A_t [N].
+    pub axial_stiffness: f64,
+    /// k = E A_t / ℓ₀ [N/m].
+    pub element_stiffness: f64,
+    /// Free node mass μ ℓ₀ [kg].
+    pub node_mass: f64,
+    pub damping_ratio: f64,
+    pub damping_rule: DampingRule,
+    pub normal_drag: f64,
+    pub tangential_drag: f64,
+    pub break_strength: f64,
+}
+
+impl Model {
+    /// Derive the model from a case that passed [`super::validate`].
+    pub fn from_case(case: &Case) -> Self {
+        let env = &case.environment;
+        let rho = env.air_density;
+        let g = env.gravity;
+        let t = &case.tether;
+        let area = std::f64::consts::PI * t.diameter * t.diameter / 4.0;
+        let element_length = t.length / t.elements as f64;
+        let linear_density = t.density * area;
+        let tether = Tether {
+            length: t.length,
+            elements: t.elements,
+            element_length,
+            diameter: t.diameter,
+            area,
+            linear_density,
+            axial_stiffness: t.elastic_modulus * area,
+            element_stiffness: t.elastic_modulus * area / element_length,
+            node_mass: linear_density * element_length,
+            damping_ratio: t.damping_ratio,
+            damping_rule: t.damping_rule,
+            normal_drag: t.normal_drag,
+            tangential_drag: t.tangential_drag,
+            break_strength: t.break_strength,
+        };
+
+        let a = &case.aerostat;
+        let buoyancy = a.buoyancy.unwrap_or(rho * g * a.volume);
+        let lumped_mass = a.mass + tether.node_mass / 2.0;
+        let added_mass = Vector3::new(a.added_mass.k1, a.added_mass.k3, a.added_mass.k3) * rho * a.volume;
+        let added_inertia = match &a.added_mass.inertia {
+            None => [0.0; 3],
+            Some(AddedInertiaSpec::Explicit(d)) => *d,
+            Some(AddedInertiaSpec::Lamb { fineness_ratio }) => lamb_added_inertia(a.volume, rho, *fineness_ratio),
+        };
+        let i = &a.inertia;
+        let inertia = Matrix3::new(
+            i.ixx + added_inertia[0],
+            0.0,
+            -i.ixz,
+            0.0,
+            i.iyy + added_inertia[1],
+            0.0,
+            -i.ixz,
+            0.0,
+            i.izz + added_inertia[2],
+        );
+        let inertia_inverse = inertia
+            .try_inverse()
+            .expect("validated inertia tensor is positive definite");
+        let centre_of_buoyancy = Vector3::from(a.centre_of_buoyancy);
+        let pull = buoyancy - lumped_mass * g;
+        let x_l = match (a.attachment.x, a.attachment.pitch_deg) {
+            (Some(x), _) => x,
+            (None, Some(p)) => attachment_x_for_pitch(
+                p.to_radians(),
+                a.attachment.z,
+                buoyancy,
+                centre_of_buoyancy.x,
+                centre_of_buoyancy.z,
+                pull,
+            ),
+            (None, None) => unreachable!("validation requires x or pitch_deg"),
+        };
+        let h = &a.hull;
+        let f = &a.fins;
+        let fins = f
+            .list
+            .iter()
+            .map(|fin| Fin {
+                name: fin.name.clone(),
+                position: Vector3::from(fin.position),
+                roll: fin.roll_deg.to_radians(),
+                area: fin.area.unwrap_or(f.area),
+                aspect_ratio: f.aspect_ratio,
+                lift_slope: fin.lift_slope.unwrap_or(f.lift_slope),
+                parasitic_drag: f.parasitic_drag,
+                stall_angle: f.stall_angle_deg.to_radians(),
+                oswald_efficiency: f.oswald_efficiency,
+            })
+            .collect();
+        let aerostat = Aerostat {
+            mass: a.mass,
+            lumped_mass,
+            volume: a.volume,
+            buoyancy,
+            centre_of_buoyancy,
+            nose: Vector3::from(a.nose),
+            added_mass,
+            effective_mass: added_mass.add_scalar(lumped_mass),
+            added_mass_form: a.added_mass.form,
+            inertia,
+            inertia_inverse,
+            hull: Hull {
+                delta_k: a.added_mass.k3 - a.added_mass.k1,
+                efficiency: h.efficiency,
+                cross_flow_drag: h.cross_flow_drag,
+                axial_drag: h.axial_drag,
+                reference_area: h.reference_area,
+                i1: h.i1,
+                i3: h.i3,
+                j1: h.j1,
+                j2: h.j2,
+            },
+            fins,
+            attachment: Vector3::new(x_l, 0.0, a.attachment.z),
+            freeze_rotation: a.freeze_rotation,
+        };
+        Model {
+            rho,
+            gravity: g,
+            wind: WindProfile::from(&env.wind),
+            aerostat,
+            tether,
+        }
+    }
+
+    /// Net static pull of the aerostat at zero wind, F_b − m_a g [N].
+    pub fn net_lift(&self) -> f64 {
+        self.aerostat.buoyancy - self.aerostat.lumped_mass * self.gravity
+    }
+}

@@ -1,0 +1,232 @@
+//! Value checks on a parsed case: every problem is collected (not just the first), each
+//! with its dotted field path and the rule it breaks.
+
+use super::case::{AddedInertiaSpec, Case, WindSpec};
+use super::error::Problem;
+
+/// More elements than this make the state matrix (6n+6)² dense and the lumped chain finer
+/// than the physics needs (the harmonics of interest converge by n ≈ 40).
+pub const MAX_ELEMENTS: usize = 2000;
+
+struct Checker {
+    problems: Vec<Problem>,
+}
+
+impl Checker {
+    fn fail(&mut self, field: &str, rule: impl Into<String>) {
+        self.problems.push(Problem {
+            field: field.to_string(),
+            rule: rule.into(),
+        });
+    }
+    fn finite(&mut self, field: &str, value: f64) -> bool {
+        if !value.is_finite() {
+            self.fail(field, format!("must be a finite number, got {value}"));
+            return false;
+        }
+        true
+    }
+    fn positive(&mut self, field: &str, value: f64) {
+        if self.finite(field, value) && value <= 0.0 {
+            self.fail(field, format!("must be > 0, got {value}"));
+        }
+    }
+    fn non_negative(&mut self, field: &str, value: f64) {
+        if self.finite(field, value) && value < 0.0 {
+            self.fail(field, format!("must be >= 0, got {value}"));
+        }
+    }
+    fn vector(&mut self, field: &str, value: &[f64; 3]) {
+        for (i, v) in value.iter().enumerate() {
+            self.finite(&format!("{field}[{i}]"), *v);
+        }
+    }
+}
+
+/// All problems of a case; empty when it is valid.
+pub fn problems(case: &Case) -> Vec<Problem> {
+    let mut c = Checker { problems: vec![] };
+    if case.name.trim().is_empty() {
+        c.fail("name", "must not be empty");
+    }
+    let env = &case.environment;
+    c.positive("environment.air_density", env.air_density);
+    c.positive("environment.gravity", env.gravity);
+    if let WindSpec::PowerLaw {
+        reference_height,
+        exponent,
+    } = env.wind
+    {
+        c.positive("environment.wind.reference_height", reference_height);
+        if c.finite("environment.wind.exponent", exponent) && !(0.0..1.0).contains(&exponent) {
+            c.fail(
+                "environment.wind.exponent",
+                format!("must be in [0, 1), got {exponent}"),
+            );
+        }
+    }
+
+    let a = &case.aerostat;
+    c.positive("aerostat.mass", a.mass);
+    c.positive("aerostat.volume", a.volume);
+    if let Some(b) = a.buoyancy {
+        c.positive("aerostat.buoyancy", b);
+    }
+    c.vector("aerostat.centre_of_buoyancy", &a.centre_of_buoyancy);
+    c.vector("aerostat.nose", &a.nose);
+    c.positive("aerostat.inertia.ixx", a.inertia.ixx);
+    c.positive("aerostat.inertia.iyy", a.inertia.iyy);
+    c.positive("aerostat.inertia.izz", a.inertia.izz);
+    if c.finite("aerostat.inertia.ixz", a.inertia.ixz) && a.inertia.ixx * a.inertia.izz <= a.inertia.ixz * a.inertia.ixz
+    {
+        c.fail(
+            "aerostat.inertia.ixz",
+            "ixz² must be below ixx·izz (the inertia tensor must be positive definite)",
+        );
+    }
+    c.non_negative("aerostat.added_mass.k1", a.added_mass.k1);
+    c.non_negative("aerostat.added_mass.k3", a.added_mass.k3);
+    match &a.added_mass.inertia {
+        Some(AddedInertiaSpec::Explicit(d)) => {
+            for (i, v) in d.iter().enumerate() {
+                c.non_negative(&format!("aerostat.added_mass.inertia.explicit[{i}]"), *v);
+            }
+        }
+        Some(AddedInertiaSpec::Lamb { fineness_ratio }) => {
+            let f = "aerostat.added_mass.inertia.lamb.fineness_ratio";
+            if c.finite(f, *fineness_ratio) && *fineness_ratio <= 1.0 {
+                c.fail(f, format!("must be > 1 (a prolate spheroid), got {fineness_ratio}"));
+            }
+        }
+        None => {}
+    }
+    let h = &a.hull;
+    c.non_negative("aerostat.hull.efficiency", h.efficiency);
+    c.non_negative("aerostat.hull.cross_flow_drag", h.cross_flow_drag);
+    c.non_negative("aerostat.hull.axial_drag", h.axial_drag);
+    c.positive("aerostat.hull.reference_area", h.reference_area);
+    c.non_negative("aerostat.hull.i1", h.i1);
+    c.finite("aerostat.hull.i3", h.i3);
+    c.non_negative("aerostat.hull.j1", h.j1);
+    c.finite("aerostat.hull.j2", h.j2);
+
+    let f = &a.fins;
+    c.positive("aerostat.fins.area", f.area);
+    c.positive("aerostat.fins.aspect_ratio", f.aspect_ratio);
+    c.non_negative("aerostat.fins.lift_slope", f.lift_slope);
+    c.non_negative("aerostat.fins.parasitic_drag", f.parasitic_drag);
+    c.positive("aerostat.fins.oswald_efficiency", f.oswald_efficiency);
+    let stall = f.stall_angle_deg;
+    if c.finite("aerostat.fins.stall_angle_deg", stall) && !(stall > 0.0 && stall < 90.0) {
+        c.fail(
+            "aerostat.fins.stall_angle_deg",
+            format!("must be in (0, 90) degrees, got {stall}"),
+        );
+    }
+    if f.list.is_empty() {
+        c.fail("aerostat.fins.list", "must hold at least one fin");
+    }
+    for (i, fin) in f.list.iter().enumerate() {
+        let at = |k: &str| format!("aerostat.fins.list[{i}].{k}");
+        if fin.name.trim().is_empty() {
+            c.fail(&at("name"), "must not be empty");
+        } else if f.list[..i].iter().any(|other| other.name == fin.name) {
+            c.fail(&at("name"), format!("`{}` is used by an earlier fin", fin.name));
+        }
+        c.vector(&at("position"), &fin.position);
+        c.finite(&at("roll_deg"), fin.roll_deg);
+        if let Some(area) = fin.area {
+            c.positive(&at("area"), area);
+        }
+        if let Some(slope) = fin.lift_slope {
+            c.non_negative(&at("lift_slope"), slope);
+        }
+    }
+    let att = &a.attachment;
+    c.finite("aerostat.attachment.z", att.z);
+    match (att.x, att.pitch_deg) {
+        (Some(x), None) => {
+            c.finite("aerostat.attachment.x", x);
+        }
+        (None, Some(p)) => {
+            if c.finite("aerostat.attachment.pitch_deg", p) && !(p > -90.0 && p < 90.0) {
+                c.fail(
+                    "aerostat.attachment.pitch_deg",
+                    format!("must be in (-90, 90) degrees, got {p}"),
+                );
+            }
+        }
+        _ => c.fail(
+            "aerostat.attachment",
+            "give exactly one of `x` (metres) and `pitch_deg` (zero-wind trim pitch)",
+        ),
+    }
+
+    let t = &case.tether;
+    c.positive("tether.length", t.length);
+    if t.elements == 0 || t.elements > MAX_ELEMENTS {
+        c.fail(
+            "tether.elements",
+            format!(
+                "must be in 1..={MAX_ELEMENTS} (the state matrix is dense, (6n+6)² entries), got {}",
+                t.elements
+            ),
+        );
+    }
+    c.positive("tether.diameter", t.diameter);
+    c.positive("tether.density", t.density);
+    c.positive("tether.elastic_modulus", t.elastic_modulus);
+    c.non_negative("tether.damping_ratio", t.damping_ratio);
+    c.non_negative("tether.normal_drag", t.normal_drag);
+    c.non_negative("tether.tangential_drag", t.tangential_drag);
+    c.positive("tether.break_strength", t.break_strength);
+
+    let s = &case.settings;
+    c.positive("settings.trim.residual_tolerance", s.trim.residual_tolerance);
+    c.positive("settings.trim.alternation_tolerance", s.trim.alternation_tolerance);
+    c.positive("settings.linearize.step_position", s.linearize.step_position);
+    c.positive("settings.linearize.step_velocity", s.linearize.step_velocity);
+    c.positive("settings.linearize.step_angle", s.linearize.step_angle);
+    c.positive("settings.linearize.step_rate", s.linearize.step_rate);
+    c.positive("settings.linearize.max_trim_residual", s.linearize.max_trim_residual);
+    let d = s.modes.dominance;
+    if c.finite("settings.modes.dominance", d) && !(d > 0.0 && d <= 1.0) {
+        c.fail("settings.modes.dominance", format!("must be in (0, 1], got {d}"));
+    }
+    c.non_negative("settings.modes.neutral_rate", s.modes.neutral_rate);
+
+    if c.problems.is_empty() {
+        lift_rules(case, &mut c);
+    }
+    c.problems
+}
+
+/// Cross-field rules that need the derived quantities: the aerostat must be lighter than
+/// air and its net lift must carry the tether.
+fn lift_rules(case: &Case, c: &mut Checker) {
+    let a = &case.aerostat;
+    let env = &case.environment;
+    let g = env.gravity;
+    let buoyancy = a.buoyancy.unwrap_or(env.air_density * g * a.volume);
+    let net_lift = buoyancy - a.mass * g;
+    if net_lift <= 0.0 {
+        c.fail(
+            "aerostat.mass",
+            format!(
+                "the aerostat is not lighter than air: buoyancy {buoyancy:.1} N, weight {:.1} N, net lift {net_lift:.1} N",
+                a.mass * g
+            ),
+        );
+        return;
+    }
+    let t = &case.tether;
+    let tether_weight = t.density * std::f64::consts::PI * t.diameter * t.diameter / 4.0 * t.length * g;
+    if net_lift <= tether_weight {
+        c.fail(
+            "tether.length",
+            format!(
+                "net lift {net_lift:.1} N cannot hold up the tether's weight {tether_weight:.1} N: no equilibrium exists"
+            ),
+        );
+    }
+}

@@ -1,0 +1,158 @@
+//! Mode names from the eigenvectors, never from the frequency order (MODEL.md section 11).
+//!
+//! The energy shares are summed into motion families: in-plane swing (tether and
+//! attachment normal to the tether in the x-z plane), lateral swing (y), axial (along the
+//! tether), roll, pitch, yaw. The family holding at least the dominance share names the
+//! mode; a swing is a `pendulum` when the straight line (aerostat included) carries most
+//! of its shape energy, else `tether_harmonic_<k>` with k from the sine projection; an
+//! axial motion is `axial_spring` or `axial_harmonic_<k>` the same way. Without a
+//! dominant family the mode is `mixed:<a>+<b>`, the names of the two largest families.
+//!
+//! Confidence: the family's share × the shape's clarity (line fraction, or the dominant
+//! sine's share of the sine power); for a mixed mode, the two families' combined share.
+
+use nalgebra::Complex;
+
+use super::energy::{EnergyShares, ModalDisplacement};
+use super::shape::analyze_shape;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Family {
+    InPlaneSwing,
+    LateralSwing,
+    Axial,
+    Roll,
+    Pitch,
+    Yaw,
+}
+
+/// A mode's name and how sure the classifier is of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Classification {
+    pub name: String,
+    pub confidence: f64,
+    /// Harmonic number for `tether_harmonic_<k>` / `axial_harmonic_<k>`.
+    pub harmonic: Option<usize>,
+    /// The name the second-largest family would give (for resolving duplicate names).
+    pub runner_up: String,
+    /// Heading participation `|ψ_rot| L / |δy₁|`: the aerostat's yaw per radian of the
+    /// tether's lateral swing angle (large in the weathervane mode).
+    pub heading_participation: f64,
+}
+
+/// `|yaw| · L / |lateral displacement of the attachment point|` (∞ without lateral motion).
+pub fn heading_participation(d: &ModalDisplacement, tether_length: f64) -> f64 {
+    let lateral = d.nodes.last().map(|n| n[2].norm()).unwrap_or(0.0);
+    let yaw = d.rotation[2].norm() * tether_length;
+    if lateral > 0.0 {
+        yaw / lateral
+    } else if yaw > 0.0 {
+        f64::INFINITY
+    } else {
+        0.0
+    }
+}
+
+fn families(s: &EnergyShares) -> [(Family, f64); 6] {
+    [
+        (Family::InPlaneSwing, s.tether_normal + s.aerostat_normal),
+        (Family::LateralSwing, s.tether_lateral + s.aerostat_lateral),
+        (Family::Axial, s.tether_axial + s.aerostat_axial),
+        (Family::Roll, s.roll),
+        (Family::Pitch, s.pitch),
+        (Family::Yaw, s.yaw),
+    ]
+}
+
+/// Name a family's motion: (name, shape clarity, harmonic number).
+fn family_name(
+    family: Family,
+    shares: &EnergyShares,
+    total: f64,
+    d: &ModalDisplacement,
+    node_mass: f64,
+) -> (String, f64, Option<usize>) {
+    let (component, aerostat_share, line_name, harmonic_prefix) = match family {
+        Family::Roll => return ("roll".into(), 1.0, None),
+        Family::Pitch => return ("pitch".into(), 1.0, None),
+        Family::Yaw => return ("yaw".into(), 1.0, None),
+        Family::InPlaneSwing => (1, shares.aerostat_normal, "pendulum", "tether_harmonic"),
+        Family::LateralSwing => (2, shares.aerostat_lateral, "pendulum", "tether_harmonic"),
+        Family::Axial => (0, shares.aerostat_axial, "axial_spring", "axial_harmonic"),
+    };
+    let u: Vec<Complex<f64>> = d.nodes.iter().map(|node| node[component]).collect();
+    let shape = analyze_shape(&u, node_mass, aerostat_share * total);
+    let line = shape.line_fraction();
+    match shape.dominant_harmonic() {
+        Some((k, clarity)) if line < 0.5 => (format!("{harmonic_prefix}_{k}"), (1.0 - line) * clarity, Some(k)),
+        _ => (line_name.to_string(), line, None),
+    }
+}
+
+/// Inputs of the classifier for one mode.
+pub struct ModeEvidence<'a> {
+    pub shares: &'a EnergyShares,
+    /// The total the shares are fractions of.
+    pub total: f64,
+    pub displacement: &'a ModalDisplacement,
+    pub node_mass: f64,
+    pub tether_length: f64,
+}
+
+pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
+    let mut ranked = families(e.shares);
+    ranked.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let (first, first_share) = ranked[0];
+    let (second, second_share) = ranked[1];
+    let name_of = |f| family_name(f, e.shares, e.total, e.displacement, e.node_mass);
+    let (name, clarity, harmonic) = name_of(first);
+    let (runner_up, _, _) = name_of(second);
+    let heading = heading_participation(e.displacement, e.tether_length);
+    if first_share >= dominance {
+        return Classification {
+            name,
+            confidence: (first_share * clarity).clamp(0.0, 1.0),
+            harmonic,
+            runner_up,
+            heading_participation: heading,
+        };
+    }
+    Classification {
+        name: format!("mixed:{name}+{runner_up}"),
+        confidence: (first_share + second_share).clamp(0.0, 1.0),
+        harmonic: None,
+        runner_up,
+        heading_participation: heading,
+    }
+}
+
+/// A swing mode whose heading participation is at least this multiple of the pendulum's
+/// is the weathervane (yaw) branch of the same sway–heading pair.
+pub const WEATHERVANE_HEADING_RATIO: f64 = 2.0;
+
+/// Make names unique within a block. The most confident claimant keeps a name; among
+/// lateral `pendulum` claimants, one whose heading participation is at least
+/// [`WEATHERVANE_HEADING_RATIO`] times the keeper's is the weathervane mode and is named
+/// `yaw` (its energy is mostly sway, because yawing about the c.m. moves little mass, but
+/// the heading swings far more per metre of sway than in the pendulum); any other
+/// claimant becomes `mixed:<name>+<runner-up>`.
+pub fn resolve_duplicates(classes: &mut [Classification], lateral: bool) {
+    let mut order: Vec<usize> = (0..classes.len()).collect();
+    order.sort_by(|&a, &b| classes[b].confidence.total_cmp(&classes[a].confidence));
+    let mut kept: Vec<(String, f64)> = vec![];
+    for i in order {
+        let c = &classes[i];
+        let Some((_, keeper_heading)) = kept.iter().find(|(n, _)| *n == c.name).cloned() else {
+            kept.push((c.name.clone(), c.heading_participation));
+            continue;
+        };
+        let c = &mut classes[i];
+        if lateral && c.name == "pendulum" && c.heading_participation >= WEATHERVANE_HEADING_RATIO * keeper_heading {
+            c.name = "yaw".into();
+            c.harmonic = None;
+        } else if !c.name.starts_with("mixed:") {
+            c.name = format!("mixed:{}+{}", c.name, c.runner_up);
+            c.harmonic = None;
+        }
+    }
+}

@@ -1,0 +1,112 @@
+//! Modal analysis of the state-matrix blocks (MODEL.md sections 10–12): eigenpairs with
+//! faer ([`eigen`]), metrics ([`metrics`]), kinetic-energy shares ([`energy`]), tether
+//! shapes ([`shape`]), names ([`classify`]) and analytic references ([`reference`]).
+
+pub mod classify;
+pub mod eigen;
+pub mod energy;
+pub mod error;
+pub mod geometry;
+pub mod metrics;
+pub mod reference;
+pub mod shape;
+
+pub use error::ModesError;
+pub use metrics::{ModeMetrics, Stability};
+
+use nalgebra::{Complex, DMatrix, DVector};
+use serde::Serialize;
+
+use crate::linearize::{Block, BlockKind};
+use crate::model::Model;
+use crate::settings::ModeSettings;
+use energy::EnergyShares;
+use geometry::TrimGeometry;
+use reference::Reference;
+
+/// One mode of one block: an eigenvalue with Im λ ≥ 0 (a conjugate pair counts once).
+#[derive(Debug, Clone, Serialize)]
+pub struct Mode {
+    pub block: BlockKind,
+    pub name: String,
+    /// [Re λ, Im λ] [1/s].
+    pub eigenvalue: [f64; 2],
+    #[serde(flatten)]
+    pub metrics: ModeMetrics,
+    pub energy_shares: EnergyShares,
+    pub confidence: f64,
+    pub harmonic: Option<usize>,
+    /// |λ(h) − λ(h/2)|: how much the eigenvalue moves when the FD steps are halved.
+    pub fd_uncertainty: f64,
+    /// The matching analytic reference, when there is one.
+    pub reference: Option<Reference>,
+    /// Eigenvector over the block's states (unit norm, largest entry real positive).
+    #[serde(skip)]
+    pub vector: DVector<Complex<f64>>,
+}
+
+/// Eigen-analysis and classification of one block.
+pub fn analyze_block(
+    model: &Model,
+    geometry: &TrimGeometry,
+    block: &Block,
+    half_step_matrix: &DMatrix<f64>,
+    references: &[Reference],
+    settings: &ModeSettings,
+) -> Result<Vec<Mode>, ModesError> {
+    let pairs = eigen::eigen_decomposition(&block.matrix)?;
+    let half: Vec<Complex<f64>> = eigen::eigenvalues(half_step_matrix)?;
+    let full_len = crate::model::StateLayout::new(model.tether.elements).len();
+    let evidence: Vec<_> = pairs
+        .into_iter()
+        .filter(|p| p.value.im >= 0.0)
+        .map(|p| {
+            let mut full = DVector::from_element(full_len, Complex::new(0.0, 0.0));
+            for (k, &i) in block.states.iter().enumerate() {
+                full[i] = p.vector[k];
+            }
+            let d = energy::modal_displacement(model, geometry, &full);
+            let (shares, total) = energy::energy_shares(model, geometry, &d);
+            let c = classify::classify(
+                &classify::ModeEvidence {
+                    shares: &shares,
+                    total,
+                    displacement: &d,
+                    node_mass: model.tether.node_mass,
+                    tether_length: model.tether.length,
+                },
+                settings.dominance,
+            );
+            (p, shares, c)
+        })
+        .collect();
+    let mut classes: Vec<classify::Classification> = evidence.iter().map(|e| e.2.clone()).collect();
+    classify::resolve_duplicates(&mut classes, block.kind == BlockKind::Lateral);
+    let mut modes: Vec<Mode> = evidence
+        .into_iter()
+        .zip(classes)
+        .map(|((p, shares, _), c)| {
+            let fd_uncertainty = half.iter().map(|h| (h - p.value).norm()).fold(f64::INFINITY, f64::min);
+            let band = settings.neutral_rate.max(10.0 * fd_uncertainty);
+            let metrics = ModeMetrics::of(p.value, band);
+            let reference = references
+                .iter()
+                .find(|r| r.block == block.kind && r.mode == c.name)
+                .cloned();
+            Mode {
+                block: block.kind,
+                name: c.name,
+                eigenvalue: [p.value.re, p.value.im],
+                metrics,
+                energy_shares: shares,
+                confidence: c.confidence,
+                harmonic: c.harmonic,
+                fd_uncertainty,
+                reference,
+                vector: p.vector,
+            }
+        })
+        .collect();
+    modes.sort_by(|a, b| a.metrics.omega_n.total_cmp(&b.metrics.omega_n));
+    Ok(modes)
+}

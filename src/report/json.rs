@@ -1,0 +1,165 @@
+//! The `analyze` JSON report. Format (all SI; angles in degrees only where named `_deg`;
+//! eigenvalues as `[re, im]` in 1/s; `null` where a quantity is undefined, never NaN):
+//!
+//! ```text
+//! {
+//!   "tool": { "name": "aerostab", "version": "…" },
+//!   "case": { …the case as run, after --set… },
+//!   "settings": { …numerical settings used… },
+//!   "wind_speed": U,                                   m/s
+//!   "trim": {
+//!     "status": "converged" | "no_equilibrium" | …, "message": null | "…",
+//!     "residual": scaled static residual, "state_residual": ‖f(X*)‖∞,
+//!     "lateral_residual": ‖f_lat(X*)‖∞, "newton_iterations": k,
+//!     "convex_stage": { "alternations", "qp_iterations", "qp_status", "last_change" } | null,
+//!     "pitch_deg", "aerostat_position": [x, y, z], "attachment_position": [x, y, z],
+//!     "top_tension", "max_tension", "element_tensions": [anchor … top], "safety_factor",
+//!     "blow_down_deg", "top_elevation_deg", "anchor_elevation_deg", "airspeed",
+//!     "fins": [{ "name", "alpha_deg", "stalled" }], "validity_warnings": ["…"]
+//!   },
+//!   "element_damping": [b_e …],                        N·s/m, fixed at the trim
+//!   "state_matrix": { "size": 6n+6, "states": [names], "step_error": { "max_change", "relative" } },
+//!   "coupling": { "longitudinal_from_lateral", "lateral_from_longitudinal", "matrix_max", "relative" },
+//!   "blocks": { "longitudinal" | "lateral": { "states": [names], "eigenvalues": [[re, im] …],
+//!               "least_damped": mode name | null, "stable": bool } },
+//!   "modes": [{ "block", "name", "eigenvalue": [re, im], "sigma", "omega_d", "omega_n",
+//!               "zeta", "period_n", "period_d", "time_to_half", "time_to_double",
+//!               "stability": "stable" | "neutral" | "unstable", "energy_shares": {…},
+//!               "confidence", "harmonic", "fd_uncertainty", "reference": {…} | null }],
+//!   "stable": bool,
+//!   "references": [{ "block", "mode", "point_mass", "lumped_chain", "heavy_spring",
+//!                    "continuum", "formula" }]                           periods in s
+//! }
+//! ```
+
+use serde::Serialize;
+
+use crate::analysis::Analysis;
+use crate::linearize::{Coupling, StepErrorEstimate};
+use crate::model::Case;
+use crate::modes::{reference::Reference, Mode};
+use crate::settings::Settings;
+use crate::trim::{outcome::ConvexStageRecord, Trim, TrimStatus, TrimSummary};
+
+#[derive(Debug, Serialize)]
+pub struct ToolInfo {
+    pub name: &'static str,
+    pub version: &'static str,
+}
+
+impl ToolInfo {
+    pub fn current() -> Self {
+        Self {
+            name: env!("CARGO_PKG_NAME"),
+            version: env!("CARGO_PKG_VERSION"),
+        }
+    }
+}
+
+/// A trim's record and summary, flattened into one JSON object.
+#[derive(Debug, Serialize)]
+pub struct TrimReport<'a> {
+    pub status: TrimStatus,
+    pub message: Option<&'a str>,
+    pub residual: f64,
+    pub state_residual: f64,
+    pub lateral_residual: f64,
+    pub newton_iterations: usize,
+    pub convex_stage: Option<&'a ConvexStageRecord>,
+    #[serde(flatten)]
+    pub summary: Option<&'a TrimSummary>,
+}
+
+impl<'a> TrimReport<'a> {
+    pub fn new(trim: &'a Trim, summary: Option<&'a TrimSummary>) -> Self {
+        Self {
+            status: trim.status,
+            message: trim.message.as_deref(),
+            residual: trim.residual,
+            state_residual: trim.state_residual,
+            lateral_residual: trim.lateral_residual,
+            newton_iterations: trim.newton_iterations,
+            convex_stage: trim.convex_stage.as_ref(),
+            summary,
+        }
+    }
+}
+
+#[derive(Debug, Serialize)]
+pub struct MatrixReport<'a> {
+    pub size: usize,
+    pub states: &'a [String],
+    pub step_error: StepErrorEstimate,
+}
+
+#[derive(Debug, Serialize)]
+pub struct BlockReport<'a> {
+    pub states: &'a [String],
+    pub eigenvalues: Vec<[f64; 2]>,
+    pub least_damped: Option<&'a str>,
+    pub stable: bool,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Blocks<'a> {
+    pub longitudinal: BlockReport<'a>,
+    pub lateral: BlockReport<'a>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct AnalyzeReport<'a> {
+    pub tool: ToolInfo,
+    pub case: &'a Case,
+    pub settings: &'a Settings,
+    pub wind_speed: f64,
+    pub trim: TrimReport<'a>,
+    pub element_damping: &'a [f64],
+    pub state_matrix: MatrixReport<'a>,
+    pub coupling: Coupling,
+    pub blocks: Blocks<'a>,
+    pub modes: Vec<&'a Mode>,
+    pub stable: bool,
+    pub references: &'a [Reference],
+}
+
+fn block_report(b: &crate::analysis::BlockAnalysis) -> BlockReport<'_> {
+    BlockReport {
+        states: &b.states,
+        eigenvalues: b.eigenvalues.iter().map(|c| [c.re, c.im]).collect(),
+        least_damped: b.least_damped().map(|m| m.name.as_str()),
+        stable: b
+            .modes
+            .iter()
+            .all(|m| m.metrics.stability != crate::modes::Stability::Unstable),
+    }
+}
+
+impl<'a> AnalyzeReport<'a> {
+    pub fn new(case: &'a Case, a: &'a Analysis) -> Self {
+        Self {
+            tool: ToolInfo::current(),
+            case,
+            settings: &case.settings,
+            wind_speed: a.wind_speed,
+            trim: TrimReport::new(&a.trim, Some(&a.summary)),
+            element_damping: &a.damping.0,
+            state_matrix: MatrixReport {
+                size: a.state_matrix.names.len(),
+                states: &a.state_matrix.names,
+                step_error: a.state_matrix.step_error,
+            },
+            coupling: a.coupling,
+            blocks: Blocks {
+                longitudinal: block_report(&a.blocks[0]),
+                lateral: block_report(&a.blocks[1]),
+            },
+            modes: a.modes().collect(),
+            stable: a.stable(),
+            references: &a.references,
+        }
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("report types serialize")
+    }
+}

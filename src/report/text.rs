@@ -1,0 +1,201 @@
+//! The `analyze` terminal output: the trim, the coupling figure and one mode table per
+//! block, with the analytic reference periods beside the modes they describe.
+
+use std::fmt::Write;
+
+use crate::analysis::{Analysis, BlockAnalysis};
+use crate::modes::Mode;
+use crate::trim::Trim;
+
+fn opt(v: Option<f64>, width: usize, precision: usize) -> String {
+    match v {
+        Some(x) => format!("{x:>width$.precision$}"),
+        None => format!("{:>width$}", "–"),
+    }
+}
+
+/// A trim that failed: what happened and why.
+pub fn render_failed_trim(case_name: &str, trim: &Trim) -> String {
+    format!(
+        "case {case_name}, U = {} m/s: no trim ({:?})\n  {}\n",
+        trim.wind_speed,
+        trim.status,
+        trim.message.as_deref().unwrap_or("no further information")
+    )
+}
+
+pub fn render_analysis(case_name: &str, a: &Analysis) -> String {
+    let mut s = String::new();
+    let t = &a.trim;
+    let m = &a.summary;
+    let _ = writeln!(
+        s,
+        "aerostab {} — case {case_name}, U = {} m/s",
+        env!("CARGO_PKG_VERSION"),
+        a.wind_speed
+    );
+    let _ = writeln!(s);
+    let stage = t
+        .convex_stage
+        .as_ref()
+        .map(|c| {
+            format!(
+                ", convex stage {} alternations / {} QP iterations",
+                c.alternations, c.qp_iterations
+            )
+        })
+        .unwrap_or_default();
+    let _ = writeln!(
+        s,
+        "Trim: {:?} (Newton {} iterations{stage})",
+        t.status, t.newton_iterations
+    );
+    let p = m.aerostat_position;
+    let _ = writeln!(
+        s,
+        "  aerostat c.m.     x = {:.3} m, z = {:.3} m, pitch θ = {:.3}° ({})",
+        p[0],
+        p[2],
+        m.pitch_deg,
+        if m.pitch_deg < 0.0 { "nose up" } else { "nose down" }
+    );
+    let _ = writeln!(
+        s,
+        "  tether            top tension {:.1} N, max {:.1} N, safety factor {:.2}",
+        m.top_tension, m.max_tension, m.safety_factor
+    );
+    let _ = writeln!(
+        s,
+        "  blow-down         {:.2}° (elevation at top {:.2}°, at anchor {:.2}°), airspeed {:.2} m/s",
+        m.blow_down_deg, m.top_elevation_deg, m.anchor_elevation_deg, m.airspeed
+    );
+    let fins: Vec<String> = m
+        .fins
+        .iter()
+        .map(|f| {
+            format!(
+                "{} {:.2}°{}",
+                f.name,
+                f.alpha_deg,
+                if f.stalled { " STALLED" } else { "" }
+            )
+        })
+        .collect();
+    let _ = writeln!(s, "  fin angles        {}", fins.join(", "));
+    let _ = writeln!(
+        s,
+        "  residual          static {:.2e} (scaled), ‖f(X*)‖∞ {:.2e}, lateral {:.2e}",
+        t.residual, t.state_residual, t.lateral_residual
+    );
+    for w in &m.validity_warnings {
+        let _ = writeln!(s, "  WARNING           outside the model's validity: {w}");
+    }
+    let c = &a.coupling;
+    let _ = writeln!(
+        s,
+        "Coupling: max|A_long,lat| = {:.2e}, max|A_lat,long| = {:.2e}, max|A| = {:.3e} (relative {:.1e})",
+        c.longitudinal_from_lateral, c.lateral_from_longitudinal, c.matrix_max, c.relative
+    );
+    let e = &a.state_matrix.step_error;
+    let _ = writeln!(
+        s,
+        "FD step check: max|A(h) − A(h/2)| = {:.2e} ({:.1e} of max|A|)",
+        e.max_change, e.relative
+    );
+    for b in &a.blocks {
+        let _ = writeln!(s);
+        render_block(&mut s, b);
+    }
+    s
+}
+
+fn render_block(s: &mut String, b: &BlockAnalysis) {
+    let unstable: Vec<&str> = b
+        .modes
+        .iter()
+        .filter(|m| m.metrics.stability == crate::modes::Stability::Unstable)
+        .map(|m| m.name.as_str())
+        .collect();
+    let verdict = if unstable.is_empty() {
+        "stable".to_string()
+    } else {
+        format!("UNSTABLE: {}", unstable.join(", "))
+    };
+    let least = b
+        .least_damped()
+        .map(|m| {
+            format!(
+                "; least damped: {} (ζ = {:.4})",
+                m.name,
+                m.metrics.zeta.unwrap_or(f64::NAN)
+            )
+        })
+        .unwrap_or_default();
+    let _ = writeln!(
+        s,
+        "{} block ({} states): {verdict}{least}",
+        title(b.kind.as_str()),
+        b.states.len()
+    );
+    let _ = writeln!(
+        s,
+        "  {:<22} {:>11} {:>9} {:>10} {:>10} {:>9} {:>5}  reference τ_n [s]: point mass / lumped / continuum",
+        "mode", "ω_n [rad/s]", "ζ", "τ_n [s]", "τ_d [s]", "stability", "conf"
+    );
+    for m in &b.modes {
+        let _ = writeln!(s, "{}", mode_row(m));
+    }
+    for name in duplicate_names(b) {
+        let _ = writeln!(
+            s,
+            "  note: several modes are named `{name}`: their energy and shape look alike; tell them apart by ω_n and ζ"
+        );
+    }
+}
+
+fn title(name: &str) -> String {
+    let mut c = name.chars();
+    c.next()
+        .map(|f| f.to_uppercase().collect::<String>() + c.as_str())
+        .unwrap_or_default()
+}
+
+fn mode_row(m: &Mode) -> String {
+    let x = &m.metrics;
+    let reference = m
+        .reference
+        .as_ref()
+        .map(|r| {
+            format!(
+                "{:.3} / {} / {:.3}",
+                r.point_mass,
+                r.lumped_chain
+                    .or(r.heavy_spring)
+                    .map(|v| format!("{v:.3}"))
+                    .unwrap_or("–".into()),
+                r.continuum
+            )
+        })
+        .unwrap_or_default();
+    format!(
+        "  {:<22} {:>11.5} {} {} {} {:>9} {:>5.2}  {reference}",
+        m.name,
+        x.omega_n,
+        opt(x.zeta, 9, 4),
+        opt(x.period_n, 10, 3),
+        opt(x.period_d, 10, 3),
+        format!("{:?}", x.stability).to_lowercase(),
+        m.confidence
+    )
+}
+
+/// Names used by more than one mode of the block.
+pub fn duplicate_names(b: &BlockAnalysis) -> Vec<&str> {
+    let mut names: Vec<&str> = vec![];
+    for (i, m) in b.modes.iter().enumerate() {
+        if b.modes[..i].iter().any(|o| o.name == m.name) && !names.contains(&m.name.as_str()) {
+            names.push(&m.name);
+        }
+    }
+    names
+}

@@ -1,0 +1,96 @@
+//! Numerical settings, validated, with their defaults beside each field.
+//!
+//! They live in a case file's optional `settings` section, can be changed with
+//! `--set settings.trim.residual_tolerance=1e-11`, and are written into every report so
+//! that a run can be reproduced exactly.
+
+use serde::{Deserialize, Serialize};
+
+/// All numerical settings of one run.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Settings {
+    #[serde(default)]
+    pub trim: TrimSettings,
+    #[serde(default)]
+    pub linearize: LinearizeSettings,
+    #[serde(default)]
+    pub modes: ModeSettings,
+}
+
+/// Trim solver (MODEL.md section 7).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrimSettings {
+    /// Converged when every static residual, forces divided by the net lift and moments by
+    /// net lift × attachment arm, is below this. Round-off is ~1e-12. Default 1e-10.
+    pub residual_tolerance: f64,
+    /// Newton iterations at most. Default 50.
+    pub max_newton_iterations: usize,
+    /// Convex-stage alternations (tether QP ↔ aerostat loads) at most. Default 30.
+    pub max_alternations: usize,
+    /// The alternation stops when no node moves more than this [m]. Default 1e-6.
+    pub alternation_tolerance: f64,
+}
+
+impl Default for TrimSettings {
+    fn default() -> Self {
+        Self {
+            residual_tolerance: 1e-10,
+            max_newton_iterations: 50,
+            max_alternations: 30,
+            alternation_tolerance: 1e-6,
+        }
+    }
+}
+
+/// Finite-difference state matrix (MODEL.md section 8).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct LinearizeSettings {
+    /// Central-difference step for positions [m]. Default 1e-5.
+    pub step_position: f64,
+    /// Step for velocities [m/s]. Default 1e-5.
+    pub step_velocity: f64,
+    /// Step for Euler angles [rad]. Default 1e-6.
+    pub step_angle: f64,
+    /// Step for body rates [rad/s]. Default 1e-6.
+    pub step_rate: f64,
+    /// Refuse to linearize at a trim whose scaled residual exceeds this. Default 1e-7.
+    pub max_trim_residual: f64,
+}
+
+impl Default for LinearizeSettings {
+    fn default() -> Self {
+        Self {
+            step_position: 1e-5,
+            step_velocity: 1e-5,
+            step_angle: 1e-6,
+            step_rate: 1e-6,
+            max_trim_residual: 1e-7,
+        }
+    }
+}
+
+/// Mode metrics and classification (MODEL.md sections 10–11).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct ModeSettings {
+    /// A mode is named after a motion family (transverse swing, axial, roll, pitch, yaw)
+    /// when that family holds at least this share of its kinetic energy; otherwise it is
+    /// `mixed:<a>+<b>`. Default 0.5 (a majority).
+    pub dominance: f64,
+    /// A real part with |σ| below this [1/s] is neutral, not stable or unstable: doubling
+    /// in more than ln2/1e-6 s ≈ 8 days. Raised per mode to 10× its finite-difference
+    /// uncertainty. Default 1e-6.
+    pub neutral_rate: f64,
+}
+
+impl Default for ModeSettings {
+    fn default() -> Self {
+        Self {
+            dominance: 0.5,
+            neutral_rate: 1e-6,
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! The globally convergent first stage of the trim (MODEL.md section 7).
+//!
+//! 1. Pitch: solve the aerostat's pitch balance G(θ) = 0 ([`super::pitch`]), which gives
+//!    its non-tether load F (inertial) — the pull on the tether's top.
+//! 2. Tether: with nodal loads fixed (weight, the drag of the current shape; the top node
+//!    carries F plus half the top element's drag), solve the chain QP
+//!    ([`super::static_tether`]).
+//! 3. Re-evaluate the drag (and, for a height-dependent wind, the pitch at the new
+//!    aerostat height); repeat until no node moves more than the tolerance.
+//!
+//! A chain that would need compressed or slack elements, or that passes below the anchor,
+//! means no equilibrium: the stage says so with the numbers.
+
+use nalgebra::{Vector2, Vector3};
+
+use super::attachment_pitch_seed;
+use super::conic::{ConicBackend, ConicStatus};
+use super::outcome::{ConvexStageRecord, TrimStatus};
+use super::pitch::trim_pitch;
+use super::static_tether::solve_chain;
+use crate::model::frames::body_to_inertial;
+use crate::model::loads::{aerostat_loads, Pose};
+use crate::model::tether::element_load;
+use crate::model::Model;
+use crate::settings::TrimSettings;
+
+/// Result of the stage: symmetric-plane unknowns `[x₁, z₁, …, X_cm, Z_cm, θ]`.
+pub struct ConvexStage {
+    pub unknowns: Vec<f64>,
+    pub record: ConvexStageRecord,
+}
+
+/// A stage that could not produce a shape: the status and why.
+pub struct StageFailure {
+    pub status: TrimStatus,
+    pub message: String,
+}
+
+fn to3(v: &Vector2<f64>) -> Vector3<f64> {
+    Vector3::new(v.x, 0.0, v.y)
+}
+
+fn pose_at(position: Vector3<f64>, theta: f64) -> Pose {
+    Pose {
+        position,
+        velocity: Vector3::zeros(),
+        euler: Vector3::new(0.0, theta, 0.0),
+        omega: Vector3::zeros(),
+        rotation: body_to_inertial(0.0, theta, 0.0),
+    }
+}
+
+/// Pitch and inertial non-tether load at a c.m. position.
+fn aerostat_pull(
+    model: &Model,
+    wind_speed: f64,
+    position: &Vector3<f64>,
+    seed: f64,
+) -> Result<(f64, Vector3<f64>), StageFailure> {
+    let theta = trim_pitch(model, wind_speed, position, seed).ok_or_else(|| StageFailure {
+        status: TrimStatus::NoEquilibrium,
+        message: format!(
+            "no pitch balance within ±80° at U = {wind_speed} m/s: the aerodynamic pitch moment overwhelms the tether's restoring moment for every attitude"
+        ),
+    })?;
+    let pose = pose_at(*position, theta);
+    let force = pose.rotation * aerostat_loads(model, wind_speed, &pose).force;
+    Ok((theta, force))
+}
+
+pub fn convex_stage(
+    model: &Model,
+    wind_speed: f64,
+    settings: &TrimSettings,
+    backend: &dyn ConicBackend,
+) -> Result<ConvexStage, StageFailure> {
+    let t = &model.tether;
+    let n = t.elements;
+    let g = model.gravity;
+    let r1 = model.aerostat.attachment;
+    let mut position = Vector3::new(0.0, 0.0, t.length);
+    let (mut theta, mut pull) = aerostat_pull(model, wind_speed, &position, attachment_pitch_seed(model))?;
+    if pull.z <= 0.0 {
+        return Err(StageFailure {
+            status: TrimStatus::NoEquilibrium,
+            message: format!(
+                "at U = {wind_speed} m/s the aerostat's net vertical force is {:.1} N (buoyancy − weight + aerodynamic lift): it cannot fly",
+                pull.z
+            ),
+        });
+    }
+    // Start: a straight chain along the pull, stretched by it.
+    let direction = Vector2::new(pull.x, pull.z).normalize();
+    let stretched = t.element_length * (1.0 + pull.norm() / t.axial_stiffness);
+    let mut nodes: Vec<Vector2<f64>> = (1..=n).map(|j| direction * stretched * j as f64).collect();
+    let mut record = ConvexStageRecord {
+        alternations: 0,
+        qp_iterations: 0,
+        qp_status: ConicStatus::Solved,
+        last_change: f64::INFINITY,
+    };
+    let mut stretch = vec![0.0; n];
+    for alternation in 1..=settings.max_alternations.max(1) {
+        let mut loads = vec![Vector2::new(0.0, -t.node_mass * g); n];
+        loads[n - 1] = Vector2::new(pull.x, pull.z);
+        let zero = Vector3::zeros();
+        for e in 1..=n {
+            let bottom = if e == 1 { zero } else { to3(&nodes[e - 2]) };
+            let top = to3(&nodes[e - 1]);
+            let wind = model.wind.velocity(wind_speed, (bottom.z + top.z) / 2.0);
+            let drag = element_load(t, 0.0, model.rho, (&bottom, &top), (&zero, &zero), &wind).drag;
+            let half = Vector2::new(drag.x, drag.z) / 2.0;
+            loads[e - 1] += half;
+            if e >= 2 {
+                loads[e - 2] += half;
+            }
+        }
+        let chain = solve_chain(backend, &loads, t.element_stiffness, t.element_length).map_err(|e| StageFailure {
+            status: TrimStatus::ConvexStageFailed,
+            message: e,
+        })?;
+        record.alternations = alternation;
+        record.qp_iterations += chain.iterations;
+        record.qp_status = chain.status;
+        if !matches!(chain.status, ConicStatus::Solved | ConicStatus::AlmostSolved) {
+            return Err(StageFailure {
+                status: TrimStatus::ConvexStageFailed,
+                message: format!("static tether QP ended {:?} at alternation {alternation}", chain.status),
+            });
+        }
+        record.last_change = nodes
+            .iter()
+            .zip(&chain.nodes)
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max);
+        nodes = chain.nodes;
+        stretch = chain.stretch;
+        let rotation = body_to_inertial(0.0, theta, 0.0);
+        position = to3(&nodes[n - 1]) - rotation * r1;
+        if model.wind.varies_with_height() {
+            (theta, pull) = aerostat_pull(model, wind_speed, &position, theta)?;
+        }
+        if record.last_change < settings.alternation_tolerance {
+            break;
+        }
+    }
+    check_shape(model, wind_speed, &nodes, &stretch)?;
+    let mut unknowns = Vec::with_capacity(2 * n + 1);
+    for node in &nodes[..n - 1] {
+        unknowns.extend([node.x, node.y]);
+    }
+    unknowns.extend([position.x, position.z, theta]);
+    Ok(ConvexStage { unknowns, record })
+}
+
+/// An equilibrium needs every element taut and the chain above the ground.
+fn check_shape(model: &Model, wind_speed: f64, nodes: &[Vector2<f64>], stretch: &[f64]) -> Result<(), StageFailure> {
+    let k = model.tether.element_stiffness;
+    if let Some((e, s)) = stretch
+        .iter()
+        .enumerate()
+        .find(|(_, s)| **s * k <= 1e-9 * model.net_lift())
+    {
+        let weight = model.tether.linear_density * model.tether.length * model.gravity;
+        return Err(StageFailure {
+            status: TrimStatus::NoEquilibrium,
+            message: format!(
+                "at U = {wind_speed} m/s element {} would be slack (tension {:.3e} N): the aerostat's net lift {:.1} N against the tether's weight {weight:.1} N cannot keep the chain taut",
+                e + 1,
+                s * k,
+                model.net_lift()
+            ),
+        });
+    }
+    if let Some((j, node)) = nodes.iter().enumerate().find(|(_, r)| r.y < 0.0) {
+        return Err(StageFailure {
+            status: TrimStatus::NoEquilibrium,
+            message: format!(
+                "at U = {wind_speed} m/s node {} would be {:.2} m below the anchor: the tether would lie on the ground",
+                j + 1,
+                -node.y
+            ),
+        });
+    }
+    Ok(())
+}

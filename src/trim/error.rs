@@ -1,0 +1,10 @@
+//! Errors of the trim layer: only "could not start". A trim that runs and fails is a
+//! [`super::TrimStatus`], not an error.
+
+#[derive(Debug, thiserror::Error)]
+pub enum TrimError {
+    #[error("wind speed must be a finite number >= 0 m/s, got {0}")]
+    InvalidWindSpeed(f64),
+    #[error("the conic solver could not be set up: {0}")]
+    ConicSetup(String),
+}

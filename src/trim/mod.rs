@@ -1,0 +1,146 @@
+//! Trim: the static equilibrium `f(X*) = 0` in steady wind (MODEL.md section 7).
+//!
+//! By symmetry the trim lies in the x-z plane. The path:
+//! 1. [`convex_stage`]: pitch balance, then the tension-only chain as a second-order-cone
+//!    QP (Clarabel, behind [`conic::ConicBackend`]), alternated with the drag loads —
+//!    globally convergent, and the place where "no equilibrium" is detected;
+//! 2. [`newton`]: damped Newton with line search on the 2n + 1 symmetric-plane residuals
+//!    ([`residual`]) to round-off;
+//! 3. the full 3-D residual `‖f(X*)‖∞` over all 6n + 6 states is evaluated and reported,
+//!    with the lateral part separately (zero by symmetry).
+//!
+//! A continuation trim ([`trim_from`]) starts Newton from a neighbouring trim and falls
+//! back to the full path if that fails.
+
+pub mod conic;
+pub mod convex_stage;
+pub mod error;
+pub mod newton;
+pub mod outcome;
+pub mod pitch;
+pub mod residual;
+pub mod static_tether;
+pub mod summary;
+
+pub use error::TrimError;
+pub use outcome::{Trim, TrimStatus};
+pub use summary::TrimSummary;
+
+use crate::model::attachment::zero_wind_pitch;
+use crate::model::{state_derivative, ElementDamping, Model, StateLayout};
+use crate::settings::TrimSettings;
+use conic::ClarabelBackend;
+use newton::NewtonStatus;
+use residual::{state_from_unknowns, static_residual, unknowns_from_state, ResidualScale};
+
+/// The eq. 2.9 pitch with the model's own pull: the zero-wind trim pitch, and the seed of
+/// every pitch search.
+pub fn attachment_pitch_seed(model: &Model) -> f64 {
+    let a = &model.aerostat;
+    zero_wind_pitch(
+        a.attachment.x,
+        a.attachment.z,
+        a.buoyancy,
+        a.centre_of_buoyancy.x,
+        a.centre_of_buoyancy.z,
+        model.net_lift(),
+    )
+}
+
+fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
+    if wind_speed.is_finite() && wind_speed >= 0.0 {
+        Ok(())
+    } else {
+        Err(TrimError::InvalidWindSpeed(wind_speed))
+    }
+}
+
+/// Trim from scratch: convex stage, then Newton.
+pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<Trim, TrimError> {
+    check_wind(wind_speed)?;
+    let layout = StateLayout::new(model.tether.elements);
+    match convex_stage::convex_stage(model, wind_speed, settings, &ClarabelBackend) {
+        Ok(stage) => Ok(polish(model, wind_speed, settings, stage.unknowns, Some(stage.record))),
+        Err(failure) => {
+            let u = vec![0.0; residual::unknowns(layout.elements)];
+            let mut t = finish(model, wind_speed, u, failure.status, 0, None);
+            t.message = Some(failure.message);
+            Ok(t)
+        }
+    }
+}
+
+/// Continuation: Newton from a neighbouring trim `seed`; the full path if that fails.
+pub fn trim_from(model: &Model, wind_speed: f64, settings: &TrimSettings, seed: &Trim) -> Result<Trim, TrimError> {
+    check_wind(wind_speed)?;
+    if seed.converged() {
+        let layout = StateLayout::new(model.tether.elements);
+        let t = polish(
+            model,
+            wind_speed,
+            settings,
+            unknowns_from_state(&layout, &seed.state),
+            None,
+        );
+        if t.converged() {
+            return Ok(t);
+        }
+    }
+    trim(model, wind_speed, settings)
+}
+
+fn polish(
+    model: &Model,
+    wind_speed: f64,
+    settings: &TrimSettings,
+    u0: Vec<f64>,
+    record: Option<outcome::ConvexStageRecord>,
+) -> Trim {
+    let scale = ResidualScale::of(model);
+    let r = |u: &[f64]| static_residual(model, wind_speed, &scale, u);
+    let out = newton::solve(&r, u0, settings.residual_tolerance, settings.max_newton_iterations);
+    let status = match out.status {
+        NewtonStatus::Converged => TrimStatus::Converged,
+        NewtonStatus::LineSearchFailed => TrimStatus::LineSearchFailed,
+        _ => TrimStatus::NewtonStalled,
+    };
+    let mut t = finish(model, wind_speed, out.u, status, out.iterations, record);
+    if status != TrimStatus::Converged {
+        t.message = Some(format!(
+            "Newton ended {:?} after {} iterations with scaled residual {:.3e} (tolerance {:.1e})",
+            out.status, out.iterations, out.residual, settings.residual_tolerance
+        ));
+    }
+    t
+}
+
+fn finish(
+    model: &Model,
+    wind_speed: f64,
+    u: Vec<f64>,
+    status: TrimStatus,
+    newton_iterations: usize,
+    convex_stage: Option<outcome::ConvexStageRecord>,
+) -> Trim {
+    let layout = StateLayout::new(model.tether.elements);
+    let scale = ResidualScale::of(model);
+    let residual = static_residual(model, wind_speed, &scale, &u)
+        .iter()
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let state = state_from_unknowns(&layout, &u);
+    let xdot = state_derivative(model, &ElementDamping::none(layout.elements), wind_speed, &state);
+    let max_over = |idx: &mut dyn Iterator<Item = usize>| idx.fold(0.0_f64, |m, i| m.max(xdot[i].abs()));
+    let state_residual = max_over(&mut (0..layout.len()));
+    let lateral_residual = max_over(&mut layout.lateral_indices().into_iter());
+    Trim {
+        wind_speed,
+        status,
+        message: None,
+        state,
+        residual,
+        state_residual,
+        lateral_residual,
+        newton_iterations,
+        convex_stage,
+    }
+}

@@ -1,0 +1,79 @@
+//! The symmetric-plane static residual (MODEL.md section 7) that Newton drives to zero.
+//!
+//! Unknowns (2n + 1): `[x₁, z₁, …, x_(n−1), z_(n−1), X_cm, Z_cm, θ]`; every y, φ, ψ and
+//! velocity is zero. Residual: the x and z net forces on every free node, the inertial
+//! x and z net force on the aerostat, and its pitch moment, scaled to be dimensionless:
+//! forces by the net lift F_b − m_a g, the moment by net lift × |r₁| (at least 1 m).
+
+use crate::model::state::{StateLayout, EULER, POSITION};
+use crate::model::{loads::loads, ElementDamping, Model};
+
+/// Scales of the residual.
+#[derive(Debug, Clone, Copy)]
+pub struct ResidualScale {
+    /// [N].
+    pub force: f64,
+    /// [N·m].
+    pub moment: f64,
+}
+
+impl ResidualScale {
+    pub fn of(model: &Model) -> Self {
+        let force = model.net_lift().abs().max(1.0);
+        Self {
+            force,
+            moment: force * model.aerostat.attachment.norm().max(1.0),
+        }
+    }
+}
+
+/// Number of symmetric-plane unknowns for n elements.
+pub fn unknowns(elements: usize) -> usize {
+    2 * elements + 1
+}
+
+/// Full state (velocities zero) from the symmetric-plane unknowns.
+pub fn state_from_unknowns(layout: &StateLayout, u: &[f64]) -> Vec<f64> {
+    let mut x = vec![0.0; layout.len()];
+    for i in 1..layout.elements {
+        let k = layout.node(i);
+        x[k] = u[2 * (i - 1)];
+        x[k + 2] = u[2 * (i - 1) + 1];
+    }
+    let a = layout.aerostat();
+    let m = 2 * layout.free_nodes();
+    x[a + POSITION] = u[m];
+    x[a + POSITION + 2] = u[m + 1];
+    x[a + EULER + 1] = u[m + 2];
+    x
+}
+
+/// Symmetric-plane unknowns from a full state.
+pub fn unknowns_from_state(layout: &StateLayout, x: &[f64]) -> Vec<f64> {
+    let mut u = Vec::with_capacity(unknowns(layout.elements));
+    for i in 1..layout.elements {
+        let k = layout.node(i);
+        u.push(x[k]);
+        u.push(x[k + 2]);
+    }
+    let a = layout.aerostat();
+    u.extend([x[a + POSITION], x[a + POSITION + 2], x[a + EULER + 1]]);
+    u
+}
+
+/// Scaled static residual at the unknowns `u`.
+pub fn static_residual(model: &Model, wind_speed: f64, scale: &ResidualScale, u: &[f64]) -> Vec<f64> {
+    let layout = StateLayout::new(model.tether.elements);
+    let x = state_from_unknowns(&layout, u);
+    let l = loads(model, &ElementDamping::none(layout.elements), wind_speed, &x);
+    let mut r = Vec::with_capacity(u.len());
+    for f in &l.node_forces {
+        r.push(f.x / scale.force);
+        r.push(f.z / scale.force);
+    }
+    let f = l.pose.rotation * l.aerostat_force;
+    r.push(f.x / scale.force);
+    r.push(f.z / scale.force);
+    r.push(l.aerostat_moment.y / scale.moment);
+    r
+}
