@@ -16,7 +16,7 @@ use crate::settings::Settings;
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Case {
-    /// Short identifier, used for report folders.
+    /// Short identifier, shown in every report header.
     pub name: String,
     /// What this case is and where its numbers come from.
     #[serde(default)]
@@ -43,8 +43,8 @@ pub struct Environment {
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(tag = "profile", rename_all = "snake_case", deny_unknown_fields)]
 pub enum WindSpec {
-    /// U(z) = U for every height.
-    Uniform,
+    /// U(z) = U for every height. (A struct variant, so that stray keys are rejected.)
+    Uniform {},
     /// U(z) = U_ref (z / z_ref)^p for z > 0, 0 at and below the ground. The wind speed a
     /// command is given is U_ref.
     PowerLaw {

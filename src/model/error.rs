@@ -26,11 +26,14 @@ pub enum CaseError {
         #[source]
         source: std::io::Error,
     },
-    #[error("{path}:{line}:{column}: {message}")]
+    /// Not JSON, or JSON of the wrong shape (unknown or missing field, wrong type).
+    #[error("{path}{}: {}{message}", location.map(|(l, c)| format!(":{l}:{c}")).unwrap_or_default(), field.as_ref().map(|f| format!("{f}: ")).unwrap_or_default())]
     Parse {
         path: String,
-        line: usize,
-        column: usize,
+        /// Line and column in the file, when the text itself is at fault.
+        location: Option<(usize, usize)>,
+        /// Dotted path of the offending field, when known.
+        field: Option<String>,
         message: String,
     },
     #[error("--set {argument}: {reason}")]

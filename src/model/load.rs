@@ -18,26 +18,34 @@ pub fn load_case(path: &Path, overrides: &[String]) -> Result<Case, CaseError> {
 
 /// Parse case text (named `origin` in messages), apply overrides and validate.
 pub fn parse_case(text: &str, origin: &str, overrides: &[String]) -> Result<Case, CaseError> {
-    let parse_error = |e: serde_json::Error| CaseError::Parse {
+    let mut tree: serde_json::Value = serde_json::from_str(text).map_err(|e| CaseError::Parse {
         path: origin.to_string(),
-        line: e.line(),
-        column: e.column(),
+        location: Some((e.line(), e.column())),
+        field: None,
         message: e.to_string(),
-    };
-    let mut tree: serde_json::Value = serde_json::from_str(text).map_err(parse_error)?;
+    })?;
     for argument in overrides {
         overrides::apply(&mut tree, argument)?;
     }
+    let shape_error = |e: serde_path_to_error::Error<serde_json::Error>| {
+        let field = e.path().to_string();
+        let inner = e.into_inner();
+        CaseError::Parse {
+            // Line numbers refer to the file; after overrides only the field is meaningful.
+            path: if overrides.is_empty() {
+                origin.to_string()
+            } else {
+                format!("{origin} (after --set)")
+            },
+            location: (overrides.is_empty() && inner.line() > 0).then(|| (inner.line(), inner.column())),
+            field: (field != ".").then_some(field),
+            message: inner.to_string(),
+        }
+    };
     let case: Case = if overrides.is_empty() {
-        serde_json::from_str(text).map_err(parse_error)?
+        serde_path_to_error::deserialize(&mut serde_json::Deserializer::from_str(text)).map_err(shape_error)?
     } else {
-        // Line numbers refer to the file; after overrides only the message is meaningful.
-        serde_json::from_value(tree).map_err(|e| CaseError::Parse {
-            path: format!("{origin} (after --set)"),
-            line: 0,
-            column: 0,
-            message: e.to_string(),
-        })?
+        serde_path_to_error::deserialize(tree).map_err(shape_error)?
     };
     let problems = validate::problems(&case);
     if problems.is_empty() {

@@ -38,7 +38,7 @@ impl Checker {
     }
     fn vector(&mut self, field: &str, value: &[f64; 3]) {
         for (i, v) in value.iter().enumerate() {
-            self.finite(&format!("{field}[{i}]"), *v);
+            self.finite(&format!("{field}.{i}"), *v);
         }
     }
 }
@@ -89,7 +89,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     match &a.added_mass.inertia {
         Some(AddedInertiaSpec::Explicit(d)) => {
             for (i, v) in d.iter().enumerate() {
-                c.non_negative(&format!("aerostat.added_mass.inertia.explicit[{i}]"), *v);
+                c.non_negative(&format!("aerostat.added_mass.inertia.explicit.{i}"), *v);
             }
         }
         Some(AddedInertiaSpec::Lamb { fineness_ratio }) => {
@@ -127,7 +127,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         c.fail("aerostat.fins.list", "must hold at least one fin");
     }
     for (i, fin) in f.list.iter().enumerate() {
-        let at = |k: &str| format!("aerostat.fins.list[{i}].{k}");
+        let at = |k: &str| format!("aerostat.fins.list.{i}.{k}");
         if fin.name.trim().is_empty() {
             c.fail(&at("name"), "must not be empty");
         } else if f.list[..i].iter().any(|other| other.name == fin.name) {
@@ -183,6 +183,14 @@ pub fn problems(case: &Case) -> Vec<Problem> {
 
     let s = &case.settings;
     c.positive("settings.trim.residual_tolerance", s.trim.residual_tolerance);
+    for (field, value) in [
+        ("settings.trim.max_newton_iterations", s.trim.max_newton_iterations),
+        ("settings.trim.max_alternations", s.trim.max_alternations),
+    ] {
+        if value == 0 {
+            c.fail(field, "must be at least 1");
+        }
+    }
     c.positive("settings.trim.alternation_tolerance", s.trim.alternation_tolerance);
     c.positive("settings.linearize.step_position", s.linearize.step_position);
     c.positive("settings.linearize.step_velocity", s.linearize.step_velocity);

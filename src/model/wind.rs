@@ -16,7 +16,7 @@ pub enum WindProfile {
 impl From<&WindSpec> for WindProfile {
     fn from(spec: &WindSpec) -> Self {
         match *spec {
-            WindSpec::Uniform => Self::Uniform,
+            WindSpec::Uniform {} => Self::Uniform,
             WindSpec::PowerLaw {
                 reference_height,
                 exponent,

@@ -130,15 +130,25 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
 /// is the weathervane (yaw) branch of the same sway–heading pair.
 pub const WEATHERVANE_HEADING_RATIO: f64 = 2.0;
 
-/// Make names unique within a block. The most confident claimant keeps a name; among
-/// lateral `pendulum` claimants, one whose heading participation is at least
-/// [`WEATHERVANE_HEADING_RATIO`] times the keeper's is the weathervane mode and is named
-/// `yaw` (its energy is mostly sway, because yawing about the c.m. moves little mass, but
-/// the heading swings far more per metre of sway than in the pendulum); any other
-/// claimant becomes `mixed:<name>+<runner-up>`.
+/// Make names unique within a block.
+///
+/// Lateral `pendulum` claimants: the one with the smallest heading participation keeps the
+/// name (in the pendulum the aerostat's heading moves least per metre of sway); one whose
+/// heading participation is at least [`WEATHERVANE_HEADING_RATIO`] times the keeper's is
+/// the weathervane branch of the same sway–heading pair and is named `yaw` (its energy is
+/// mostly sway, since yawing about the c.m. moves little mass, but its heading swings far
+/// more per metre of sway). Every other name: the most confident claimant keeps it. A
+/// claimant that does not keep a name becomes `mixed:<name>+<runner-up>`.
 pub fn resolve_duplicates(classes: &mut [Classification], lateral: bool) {
+    let is_swing = |c: &Classification| lateral && c.name == "pendulum";
     let mut order: Vec<usize> = (0..classes.len()).collect();
-    order.sort_by(|&a, &b| classes[b].confidence.total_cmp(&classes[a].confidence));
+    order.sort_by(|&a, &b| {
+        let (ca, cb) = (&classes[a], &classes[b]);
+        match (is_swing(ca), is_swing(cb)) {
+            (true, true) => ca.heading_participation.total_cmp(&cb.heading_participation),
+            _ => cb.confidence.total_cmp(&ca.confidence),
+        }
+    });
     let mut kept: Vec<(String, f64)> = vec![];
     for i in order {
         let c = &classes[i];
@@ -146,8 +156,9 @@ pub fn resolve_duplicates(classes: &mut [Classification], lateral: bool) {
             kept.push((c.name.clone(), c.heading_participation));
             continue;
         };
+        let swing = is_swing(c);
         let c = &mut classes[i];
-        if lateral && c.name == "pendulum" && c.heading_participation >= WEATHERVANE_HEADING_RATIO * keeper_heading {
+        if swing && c.heading_participation >= WEATHERVANE_HEADING_RATIO * keeper_heading {
             c.name = "yaw".into();
             c.harmonic = None;
         } else if !c.name.starts_with("mixed:") {

@@ -100,7 +100,7 @@ pub fn convex_stage(
         last_change: f64::INFINITY,
     };
     let mut stretch = vec![0.0; n];
-    for alternation in 1..=settings.max_alternations.max(1) {
+    for alternation in 1..=settings.max_alternations {
         let mut loads = vec![Vector2::new(0.0, -t.node_mass * g); n];
         loads[n - 1] = Vector2::new(pull.x, pull.z);
         let zero = Vector3::zeros();

@@ -1,0 +1,170 @@
+//! The `aerostab` binary as a user runs it: output, files, exit codes.
+
+use std::process::Command;
+
+fn aerostab(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_aerostab"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("aerostab-test-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn analyze_prints_the_named_modes_of_both_blocks() {
+    let (code, out, err) = aerostab(&["analyze", "cases/baseline.json", "--wind", "1"]);
+    assert_eq!(code, 0, "{err}");
+    for needle in [
+        "Trim: Converged",
+        "Longitudinal block",
+        "Lateral block",
+        "pendulum",
+        "pitch",
+        "roll",
+        "axial_spring",
+        "tether_harmonic_1",
+        "tether_harmonic_2",
+        "safety factor",
+    ] {
+        assert!(out.contains(needle), "missing `{needle}` in:\n{out}");
+    }
+    assert!(!out.contains("NaN") && !out.contains("inf"), "{out}");
+}
+
+#[test]
+fn json_report_has_the_documented_fields() {
+    let dir = temp_dir("json");
+    let path = dir.join("report.json");
+    let (code, _, err) = aerostab(&[
+        "analyze",
+        "cases/baseline.json",
+        "--wind",
+        "5",
+        "--json",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(!text.contains("NaN"));
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["wind_speed"], 5.0);
+    for key in ["status", "residual", "pitch_deg", "aerostat_position", "top_tension"] {
+        assert!(!v["trim"][key].is_null(), "trim.{key}");
+    }
+    assert_eq!(v["trim"]["status"], "converged");
+    assert!(v["coupling"]["relative"].as_f64().unwrap() < 1e-6);
+    let long = v["blocks"]["longitudinal"]["eigenvalues"].as_array().unwrap();
+    let lat = v["blocks"]["lateral"]["eigenvalues"].as_array().unwrap();
+    assert_eq!(long.len() + lat.len(), 66);
+    let modes = v["modes"].as_array().unwrap();
+    for m in modes {
+        for key in [
+            "block",
+            "name",
+            "omega_n",
+            "zeta",
+            "period_n",
+            "period_d",
+            "eigenvalue",
+            "energy_shares",
+            "confidence",
+        ] {
+            assert!(m.get(key).is_some(), "mode field {key}");
+        }
+    }
+    assert!(modes.iter().any(|m| m["name"] == "pendulum" && m["block"] == "lateral"));
+    assert_eq!(v["case"]["name"], "baseline");
+    assert!(v["settings"]["trim"]["residual_tolerance"].is_number());
+    assert!(!v["references"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn matrix_export_reads_back_with_its_state_names() {
+    let dir = temp_dir("npy");
+    let path = dir.join("a.npy");
+    let (code, _, err) = aerostab(&[
+        "analyze",
+        "cases/baseline.json",
+        "--wind",
+        "2",
+        "--export-matrix",
+        path.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let bytes = std::fs::read(&path).unwrap();
+    let npy = npyz::NpyFile::new(&bytes[..]).unwrap();
+    assert_eq!(npy.shape(), &[66, 66]);
+    let data: Vec<f64> = npy.into_vec().unwrap();
+    assert!(data.iter().all(|x| x.is_finite()) && data.iter().any(|x| *x != 0.0));
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("a.states.json")).unwrap()).unwrap();
+    assert_eq!(meta["states"].as_array().unwrap().len(), 66);
+    assert_eq!(meta["states"][0], "node1.x");
+    assert_eq!(meta["longitudinal"].as_array().unwrap().len(), 42);
+    // Row node1.vz, column node1.z: −2k/m at U = 0 is close to it here (C order).
+    let k = meta["states"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|s| s == "node1.vz")
+        .unwrap();
+    assert!(data[k * 66 + 2] < -1e4, "d(node1.vz)/d(node1.z) = {}", data[k * 66 + 2]);
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_field() {
+    let dir = temp_dir("bad");
+    let broken = dir.join("broken.json");
+    std::fs::write(&broken, "{ \"name\": \"x\",\n  \"environment\": }").unwrap();
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (vec!["--set".into(), "tether.lenght=100".into()], "lenght"),
+        (vec!["--set".into(), "tether.length=-5".into()], "tether.length"),
+        (vec!["--set".into(), "tether.length".into()], "key=value"),
+        (vec!["--set".into(), "tether.elements=abc".into()], "elements"),
+        (vec!["--set".into(), "aerostat.mass=700".into()], "lighter than air"),
+        (
+            vec!["--set".into(), "aerostat.fins.stall_angle_deg=95".into()],
+            "stall_angle_deg",
+        ),
+        (vec!["--set".into(), "aerostat.attachment.x=1.0".into()], "exactly one"),
+    ];
+    for (extra, needle) in cases {
+        let mut args = vec!["analyze", "cases/baseline.json", "--wind", "1"];
+        args.extend(extra.iter().map(String::as_str));
+        let (code, _, err) = aerostab(&args);
+        assert_eq!(code, 2, "{extra:?}: {err}");
+        assert!(err.contains(needle), "{extra:?}: `{needle}` not in {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    let (code, _, err) = aerostab(&["analyze", broken.to_str().unwrap(), "--wind", "1"]);
+    assert_eq!(code, 2);
+    assert!(err.contains(":2:"), "line number expected: {err}");
+    let (code, _, err) = aerostab(&["analyze", "cases/baseline.json", "--wind", "-3"]);
+    assert_eq!(code, 2, "{err}");
+    let (code, _, _) = aerostab(&["analyze", "cases/none.json", "--wind", "1"]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn every_shipped_case_analyzes() {
+    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/cases")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().and_then(|e| e.to_str()) != Some("json") {
+            continue;
+        }
+        let (code, out, err) = aerostab(&["analyze", path.to_str().unwrap(), "--wind", "10"]);
+        assert_eq!(code, 0, "{}: {err}", path.display());
+        assert!(out.contains("Trim: Converged"), "{}", path.display());
+    }
+}

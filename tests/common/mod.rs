@@ -1,0 +1,52 @@
+//! Shared helpers for the integration tests.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+
+use aerostab::analysis::{analyze, Analysis};
+use aerostab::linearize::BlockKind;
+use aerostab::model::{load_case, Case, Model};
+use aerostab::modes::Mode;
+
+pub fn case_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("cases").join(name)
+}
+
+/// The baseline case with `--set` style overrides.
+pub fn baseline(overrides: &[&str]) -> (Case, Model) {
+    let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let case = load_case(&case_path("baseline.json"), &overrides).expect("baseline case loads");
+    let model = Model::from_case(&case);
+    (case, model)
+}
+
+pub fn analysis(wind: f64, overrides: &[&str]) -> Analysis {
+    let (case, model) = baseline(overrides);
+    analyze(&model, wind, &case.settings).expect("analysis completes")
+}
+
+/// The single mode of a block with this name (panics, listing the block, if not exactly one).
+pub fn mode<'a>(a: &'a Analysis, block: BlockKind, name: &'a str) -> &'a Mode {
+    let b = a.block(block);
+    let found: Vec<&Mode> = b.named(name).collect();
+    assert_eq!(
+        found.len(),
+        1,
+        "expected one `{name}` mode in the {block:?} block at U = {}, got {}; block modes: {:?}",
+        a.wind_speed,
+        found.len(),
+        b.modes
+            .iter()
+            .map(|m| (&m.name, m.metrics.period_n))
+            .collect::<Vec<_>>()
+    );
+    found[0]
+}
+
+pub fn period(m: &Mode) -> f64 {
+    m.metrics.period_n.expect("oscillatory mode has a period")
+}
+
+pub fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}

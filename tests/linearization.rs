@@ -1,0 +1,138 @@
+//! State matrix and eigen-analysis checks (MODEL.md sections 8–10): analytic entries at
+//! zero wind, decoupling, block/full eigenvalue agreement, eigenpair residuals, conjugate
+//! pairs and the finite-difference step study.
+
+mod common;
+
+use aerostab::linearize::BlockKind;
+use aerostab::modes::eigen::{eigen_decomposition, eigenvalues};
+use common::analysis;
+use nalgebra::Complex;
+
+/// Vertical tether at U = 0: the node stiffnesses are known in closed form.
+/// Axial: dF_z/dz_i = −2k; transverse: dF_x/dx_i = −(T_i/l_i + T_(i+1)/l_(i+1));
+/// damping: dF_z/dvz_i = −(b_i + b_(i+1)). The FD error is ~1e-8 relative (the step study
+/// below), so 1e-6 relative is a clear margin.
+#[test]
+fn zero_wind_tether_entries_match_the_closed_form() {
+    let a = analysis(0.0, &[]);
+    let (_, model) = common::baseline(&[]);
+    let layout = aerostab::model::StateLayout::new(model.tether.elements);
+    let m = model.tether.node_mass;
+    let k = model.tether.element_stiffness;
+    let t = &a.summary.element_tensions;
+    let l0 = model.tether.element_length;
+    let length = |e: usize| l0 + t[e] / k;
+    let am = &a.state_matrix.a;
+    for i in 1..model.tether.elements {
+        let n = layout.node(i);
+        let axial = -2.0 * k / m;
+        assert!(
+            common::rel(am[(n + 5, n + 2)], axial) < 1e-6,
+            "node {i} axial {}",
+            am[(n + 5, n + 2)]
+        );
+        let transverse = -(t[i - 1] / length(i - 1) + t[i] / length(i)) / m;
+        assert!(common::rel(am[(n + 3, n)], transverse) < 1e-6, "node {i} transverse");
+        assert!(common::rel(am[(n + 4, n + 1)], transverse) < 1e-6, "node {i} lateral");
+        let damping = -(a.damping.0[i - 1] + a.damping.0[i]) / m;
+        assert!(common::rel(am[(n + 5, n + 5)], damping) < 1e-6, "node {i} damping");
+    }
+}
+
+#[test]
+fn symmetric_trim_decouples_longitudinal_and_lateral() {
+    for u in [0.0, 1.0, 10.0, 20.0] {
+        let a = analysis(u, &[]);
+        assert!(a.coupling.relative < 1e-6, "U = {u}: coupling {:?}", a.coupling);
+        assert_eq!(a.blocks[0].states.len(), 4 * 10 + 2);
+        assert_eq!(a.blocks[1].states.len(), 2 * 10 + 4);
+    }
+}
+
+/// Match two eigenvalue sets one to one (nearest unused), returning the worst distance.
+fn worst_match(a: &[Complex<f64>], b: &[Complex<f64>]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let mut used = vec![false; b.len()];
+    let mut worst = 0.0_f64;
+    for x in a {
+        let (j, d) = b
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| !used[*j])
+            .map(|(j, y)| (j, (x - y).norm()))
+            .min_by(|p, q| p.1.total_cmp(&q.1))
+            .unwrap();
+        used[j] = true;
+        worst = worst.max(d);
+    }
+    worst
+}
+
+#[test]
+fn block_eigenvalues_are_the_full_matrix_eigenvalues() {
+    // U = 5 m/s: away from the defective neutral yaw pair of U = 0.
+    let a = analysis(5.0, &[]);
+    let full = eigenvalues(&a.state_matrix.a).unwrap();
+    let mut union: Vec<Complex<f64>> = a.blocks[0].eigenvalues.clone();
+    union.extend(a.blocks[1].eigenvalues.iter().copied());
+    let scale = full.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    let worst = worst_match(&full, &union);
+    // Coupling entries are ~1e-15 of max|A|; eigenvalue perturbation of that order.
+    assert!(
+        worst < 1e-9 * scale,
+        "worst eigenvalue mismatch {worst:e} (scale {scale:e})"
+    );
+}
+
+#[test]
+fn eigenpairs_satisfy_av_equals_lambda_v_and_come_in_conjugate_pairs() {
+    let a = analysis(10.0, &[]);
+    for b in &a.blocks {
+        let m = &b.indices;
+        let block = nalgebra::DMatrix::from_fn(m.len(), m.len(), |i, j| a.state_matrix.a[(m[i], m[j])]);
+        let norm = block.norm();
+        let cblock = block.map(|x| Complex::new(x, 0.0));
+        for p in eigen_decomposition(&block).unwrap() {
+            let r = (&cblock * &p.vector - &p.vector * p.value).norm();
+            assert!(r < 1e-10 * norm, "{:?}: ‖Av − λv‖ = {r:e} for λ = {}", b.kind, p.value);
+            assert!((p.vector.norm() - 1.0).abs() < 1e-12);
+        }
+        for l in b.eigenvalues.iter().filter(|l| l.im != 0.0) {
+            let partner = b
+                .eigenvalues
+                .iter()
+                .map(|o| (o - l.conj()).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(partner < 1e-9 * l.norm(), "{:?}: no conjugate for {l}", b.kind);
+        }
+        // One mode per conjugate pair / real eigenvalue.
+        let reals = b.eigenvalues.iter().filter(|l| l.im == 0.0).count();
+        assert_eq!(b.modes.len(), reals + (b.eigenvalues.len() - reals) / 2);
+    }
+}
+
+/// Halving every FD step moves the low modes' eigenvalues by less than 1e-6 relative:
+/// central differences are at their plateau (truncation ~h², round-off ~ε/h).
+#[test]
+fn finite_difference_step_study() {
+    for u in [1.0, 10.0] {
+        let a = analysis(u, &[]);
+        assert!(
+            a.state_matrix.step_error.relative < 1e-6,
+            "U = {u}: {:?}",
+            a.state_matrix.step_error
+        );
+        for kind in [BlockKind::Longitudinal, BlockKind::Lateral] {
+            for m in a.block(kind).modes.iter().take(4) {
+                let lambda = m.metrics.omega_n;
+                assert!(
+                    m.fd_uncertainty < 1e-6 * lambda,
+                    "U = {u} {kind:?} {}: |Δλ| = {:e} vs |λ| = {lambda}",
+                    m.name,
+                    m.fd_uncertainty
+                );
+            }
+        }
+    }
+}

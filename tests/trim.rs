@@ -1,0 +1,161 @@
+//! Trim (MODEL.md section 7): zero-wind limit, symmetry, no-equilibrium diagnosis.
+
+mod common;
+
+use aerostab::model::attachment::zero_wind_pitch;
+use aerostab::model::{loads::loads, ElementDamping};
+use aerostab::trim::{trim, TrimStatus, TrimSummary};
+use common::baseline;
+
+/// Round-off level of the node accelerations: positions ~L carry an error of ~ε L, which
+/// the element stiffness k turns into a force error k ε L on a node of mass μℓ₀; ×10 for
+/// the handful of such terms per node.
+fn round_off_acceleration(model: &aerostab::model::Model) -> f64 {
+    let t = &model.tether;
+    10.0 * t.element_stiffness * f64::EPSILON * t.length / t.node_mass
+}
+
+#[test]
+fn zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch() {
+    let (case, model) = baseline(&[]);
+    let t = trim(&model, 0.0, &case.settings.trim).unwrap();
+    assert_eq!(t.status, TrimStatus::Converged, "{:?}", t.message);
+    let s = TrimSummary::of(&model, &t);
+    // Pitch exactly θ₀ = −4° (the attachment x_l was solved from eq. 2.9 with this pull).
+    let theta0 = (-4.0f64).to_radians();
+    assert!(
+        (s.pitch_deg.to_radians() - theta0).abs() < 1e-9,
+        "pitch {}",
+        s.pitch_deg
+    );
+    // Tether vertical: every node and the attachment point on the z axis.
+    let layout = aerostab::model::StateLayout::new(model.tether.elements);
+    for i in 1..model.tether.elements {
+        let k = layout.node(i);
+        assert!(
+            t.state[k].abs() < 1e-9 && t.state[k + 1].abs() < 1e-12,
+            "node {i} off the axis"
+        );
+    }
+    assert!(s.attachment_position[0].abs() < 1e-9);
+    // Top tension = net lift F_b − m_a g; each element below carries one node weight less.
+    assert!(
+        (s.top_tension - model.net_lift()).abs() < 1e-9 * model.net_lift(),
+        "T_top {}",
+        s.top_tension
+    );
+    let w = model.tether.node_mass * model.gravity;
+    for e in 1..model.tether.elements {
+        let diff = s.element_tensions[e] - s.element_tensions[e - 1];
+        assert!(
+            (diff - w).abs() < 1e-8,
+            "element {e}: tension step {diff} vs node weight {w}"
+        );
+    }
+    assert!(t.residual <= case.settings.trim.residual_tolerance);
+    assert!(
+        t.state_residual <= round_off_acceleration(&model),
+        "‖f‖∞ = {:e}",
+        t.state_residual
+    );
+}
+
+/// MODEL.md section 2: the model's own pull gives x_l = 0.766 m (to the quoted mm).
+#[test]
+fn attachment_point_from_the_zero_wind_pitch() {
+    let (_, model) = baseline(&[]);
+    let a = &model.aerostat;
+    assert!((a.attachment.x - 0.766).abs() < 5e-4, "x_l = {}", a.attachment.x);
+    let back = zero_wind_pitch(
+        a.attachment.x,
+        a.attachment.z,
+        a.buoyancy,
+        a.centre_of_buoyancy.x,
+        a.centre_of_buoyancy.z,
+        model.net_lift(),
+    );
+    assert!((back - (-4.0f64).to_radians()).abs() < 1e-14);
+}
+
+#[test]
+fn trims_in_wind_are_symmetric_equilibria() {
+    let (case, model) = baseline(&[]);
+    let mut previous_x = 0.0;
+    for u in [1.0, 5.0, 10.0, 15.0, 20.0] {
+        let t = trim(&model, u, &case.settings.trim).unwrap();
+        assert_eq!(t.status, TrimStatus::Converged, "U = {u}: {:?}", t.message);
+        assert!(
+            t.state_residual <= round_off_acceleration(&model),
+            "U = {u}: ‖f‖∞ = {:e}",
+            t.state_residual
+        );
+        // Lateral residual: exactly symmetric loads, so only round-off of zero.
+        assert!(
+            t.lateral_residual < 1e-12,
+            "U = {u}: lateral residual {:e}",
+            t.lateral_residual
+        );
+        let s = TrimSummary::of(&model, &t);
+        // Blown downwind (−x), further with more wind, tension above the net lift.
+        assert!(
+            s.aerostat_position[0] < previous_x,
+            "U = {u}: x = {}",
+            s.aerostat_position[0]
+        );
+        previous_x = s.aerostat_position[0];
+        assert!(s.top_tension > model.net_lift());
+        // Force balance at the top, independently: the tether's pull on the aerostat
+        // cancels the aerostat's other loads.
+        let l = loads(&model, &ElementDamping::none(model.tether.elements), u, &t.state);
+        let other = l.pose.rotation * l.aerostat.force;
+        let tether = l.elements.last().unwrap().force_on_top;
+        assert!((other + tether).norm() < 1e-7 * model.net_lift(), "U = {u}");
+    }
+}
+
+#[test]
+fn no_equilibrium_is_reported_with_numbers() {
+    let (case, mut model) = baseline(&[]);
+    // Net lift below the tether's weight: 300 m × 0.02375 kg/m × g ≈ 70 N. At zero wind
+    // nothing else holds the tether up. (In 5 m/s wind the hull's lift flies this aerostat
+    // as a kite at θ ≈ −39°, fins stalled: a trim with validity warnings, not "none".)
+    model.aerostat.buoyancy = model.aerostat.lumped_mass * model.gravity + 40.0;
+    let t = trim(&model, 0.0, &case.settings.trim).unwrap();
+    assert_eq!(
+        t.status,
+        TrimStatus::NoEquilibrium,
+        "{:?} {:?}",
+        t.message,
+        TrimSummary::of(&model, &t)
+    );
+    let msg = t.message.unwrap();
+    assert!(msg.contains("slack") || msg.contains("ground"), "{msg}");
+    assert!(
+        msg.chars().any(|c| c.is_ascii_digit()),
+        "message must carry numbers: {msg}"
+    );
+    assert!(t.residual.is_finite() && t.state.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn negative_wind_is_refused() {
+    let (case, model) = baseline(&[]);
+    assert!(trim(&model, -1.0, &case.settings.trim).is_err());
+    assert!(trim(&model, f64::NAN, &case.settings.trim).is_err());
+}
+
+#[test]
+fn power_law_wind_trim_converges_and_blows_down_less() {
+    let (case, model) = baseline(&[]);
+    let (pcase, pmodel) = baseline(&[
+        "environment.wind.profile=power_law",
+        "environment.wind.reference_height=311",
+        "environment.wind.exponent=0.14",
+    ]);
+    // Same speed at the aerostat's height, less on the tether below: less blow-down.
+    let uniform = TrimSummary::of(&model, &trim(&model, 10.0, &case.settings.trim).unwrap());
+    let t = trim(&pmodel, 10.0, &pcase.settings.trim).unwrap();
+    assert_eq!(t.status, TrimStatus::Converged, "{:?}", t.message);
+    let power = TrimSummary::of(&pmodel, &t);
+    assert!(power.blow_down_deg < uniform.blow_down_deg);
+}
