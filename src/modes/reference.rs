@@ -121,9 +121,10 @@ mod tests {
 
     #[test]
     fn roots_of_x_tan_x() {
-        // Small c: x² ≈ c (pendulum); large k: x → kπ + c/(kπ).
+        // Small c: x tan x ≈ x² + x⁴/3, so x ≈ sqrt(c)(1 − c/6) (pendulum);
+        // large k: x → kπ + c/(kπ).
         let c = 1e-3;
-        assert!((x_tan_x_root(c, 0) - c.sqrt()).abs() < 1e-6);
+        assert!((x_tan_x_root(c, 0) - c.sqrt() * (1.0 - c / 6.0)).abs() < 1e-8);
         let x2 = x_tan_x_root(c, 2);
         let pi = std::f64::consts::PI;
         assert!((x2 - (2.0 * pi + c / (2.0 * pi))).abs() < 1e-8);
