@@ -15,6 +15,8 @@ pub mod cli;
 pub mod linearize;
 pub mod model;
 pub mod modes;
+pub mod numeric;
 pub mod report;
 pub mod settings;
+pub mod sweep;
 pub mod trim;

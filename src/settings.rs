@@ -16,6 +16,8 @@ pub struct Settings {
     pub linearize: LinearizeSettings,
     #[serde(default)]
     pub modes: ModeSettings,
+    #[serde(default)]
+    pub tracking: crate::modes::track::TrackSettings,
 }
 
 /// Trim solver (MODEL.md section 7).

@@ -159,3 +159,19 @@ fn power_law_wind_trim_converges_and_blows_down_less() {
     let power = TrimSummary::of(&pmodel, &t);
     assert!(power.blow_down_deg < uniform.blow_down_deg);
 }
+
+/// An aerostat that is not mirror-symmetric has no x-z plane trim: the solver must say so
+/// instead of reporting the plane solution as converged (and the analysis must refuse).
+#[test]
+fn asymmetric_aerostat_is_not_a_converged_symmetric_trim() {
+    for set in [
+        "aerostat.centre_of_buoyancy.1=0.05",
+        "aerostat.fins.list.1.lift_slope=2.5",
+    ] {
+        let (case, model) = baseline(&[set]);
+        let t = trim(&model, 5.0, &case.settings.trim).unwrap();
+        assert_eq!(t.status, TrimStatus::NotSymmetric, "{set}: {:?}", t.message);
+        assert!(t.message.unwrap().contains("mirror-symmetric"));
+        assert!(aerostab::analysis::analyze(&model, 5.0, &case.settings).is_err());
+    }
+}

@@ -2,7 +2,7 @@
 
 use super::args::AnalyzeArgs;
 use super::error::CliError;
-use crate::analysis::{analyze, AnalysisError};
+use crate::analysis::analyze;
 use crate::model::{load_case, Model};
 use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
 
@@ -15,14 +15,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         )));
     }
     let model = Model::from_case(&case);
-    let a = match analyze(&model, args.wind, &case.settings) {
-        Ok(a) => a,
-        Err(AnalysisError::NoTrim { trim }) => {
-            eprint!("{}", text::render_failed_trim(&case.name, &trim));
-            return Err(AnalysisError::NoTrim { trim }.into());
-        }
-        Err(e) => return Err(e.into()),
-    };
+    let a = analyze(&model, args.wind, &case.settings)?;
     out(&text::render_analysis(&case.name, &a));
     if let Some(path) = &args.json {
         write_atomic(path, AnalyzeReport::new(&case, &a).to_json().as_bytes())?;

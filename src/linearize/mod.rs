@@ -65,8 +65,8 @@ pub fn state_matrix(
         });
     }
     let a_half_step = fd::jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 0.5));
-    let max_change = (&a - &a_half_step).iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let a_max = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let max_change = crate::numeric::max_abs((&a - &a_half_step).iter().copied());
+    let a_max = crate::numeric::max_abs(a.iter().copied());
     Ok(StateMatrix {
         wind_speed: u,
         step_error: StepErrorEstimate {

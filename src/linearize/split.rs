@@ -53,7 +53,7 @@ fn sub(a: &DMatrix<f64>, rows: &[usize], cols: &[usize]) -> DMatrix<f64> {
 }
 
 fn max_abs(a: &DMatrix<f64>) -> f64 {
-    a.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+    crate::numeric::max_abs(a.iter().copied())
 }
 
 /// Split A. With `frozen_rotation` (the point-mass limit) the Euler angles and body rates

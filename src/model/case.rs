@@ -24,9 +24,19 @@ pub struct Case {
     pub environment: Environment,
     pub aerostat: AerostatSpec,
     pub tether: TetherSpec,
+    /// Default wind speeds of a sweep; 0, 1, …, 20 m/s when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sweep: Option<SweepSpec>,
     /// Numerical settings (trim, finite differences, classification); defaults if absent.
     #[serde(default)]
     pub settings: Settings,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// Reference wind speeds [m/s], increasing.
+    pub wind_speeds: Vec<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -236,4 +246,8 @@ pub enum DampingRule {
     ElementMass,
     /// b = ζ_t sqrt(k μ ℓ₀) (MoorDyn).
     Moordyn,
+    /// b = 2 ζ_t sqrt(n k T_trim/g): a Kelvin–Voigt material, ζ_t being the damping ratio
+    /// of the *whole* tether holding its trim tension as a hanging load. Unlike the
+    /// per-element rules, the axial modes' damping does not change with n.
+    KelvinVoigt,
 }

@@ -3,7 +3,9 @@
 //! - free node i: `ṙ_i = v_i`, `v̇_i = F_i / (μ ℓ₀)` (inertial);
 //! - aerostat translation, body components of the c.m.'s inertial acceleration:
 //!   `inertial` form `M_e (Rᵀ r̈) = F_B`;
-//!   `relative` form `M_e (Rᵀ r̈) = F_B + M_A (ω × v_r) − ω × (M_A v_r)`, `v_r = V_a`;
+//!   `relative` form `M_e (Rᵀ r̈) = F_B + M_A (ω × v_r) − ω × (M_A v_r) + M_A Rᵀ (dw/dz) ż`,
+//!   `v_r = V_a`; the last term (zero in uniform wind) comes from `v̇_r` in a wind that
+//!   changes with height, which MODEL.md 5.1 leaves out;
 //!   then `r̈ = R (Rᵀ r̈)`;
 //! - rotation: `J ω̇ = M_B − ω × (J ω)`; Euler rates from [`euler_rates`];
 //! - `freeze_rotation`: ω̇ = 0 and the Euler angles do not change (point-mass limit).
@@ -42,7 +44,9 @@ pub fn state_derivative_into(
     if a.added_mass_form == AddedMassForm::Relative {
         let v_r = l.aerostat.v_air;
         let m_a = a.added_mass;
-        force += m_a.component_mul(&pose.omega.cross(&v_r)) - pose.omega.cross(&m_a.component_mul(&v_r));
+        let shear = pose.rotation.transpose() * model.wind.gradient(wind_speed, pose.position.z) * pose.velocity.z;
+        force += m_a.component_mul(&pose.omega.cross(&v_r)) - pose.omega.cross(&m_a.component_mul(&v_r))
+            + m_a.component_mul(&shear);
     }
     let acc = pose.rotation * force.component_div(&a.effective_mass);
     let (omega_dot, euler_dot) = if a.freeze_rotation {

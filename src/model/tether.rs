@@ -70,7 +70,13 @@ pub fn element_load(
 ///
 /// - `trim_tension`: `b = 2 ζ_t sqrt(k T_trim/g)` (the thesis: ζ_t measured on a hanging load);
 /// - `element_mass`: `b = 2 ζ_t sqrt(k μ ℓ₀)`;
-/// - `moordyn`: `b = ζ_t sqrt(k μ ℓ₀)` (a quarter of the segment mass as reference).
+/// - `moordyn`: `b = ζ_t sqrt(k μ ℓ₀)` (a quarter of the segment mass as reference);
+/// - `kelvin_voigt`: `b = 2 ζ_t sqrt(n k T_trim/g)` (material damping: b scales like k
+///   with 1/ℓ₀, and the whole tether with its trim tension hanging has damping ratio ζ_t).
+///
+/// With the per-element rules the whole tether's axial damping ratio falls like 1/√n
+/// (ζ_axial ≈ ζ_t sqrt(m_ref/(n M)) for top mass M): a discretization dependence the
+/// thesis' rule carries; `kelvin_voigt` is free of it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ElementDamping(pub Vec<f64>);
 
@@ -92,6 +98,7 @@ impl ElementDamping {
                     DampingRule::TrimTension => 2.0 * zeta * (k * t.max(0.0) / gravity).sqrt(),
                     DampingRule::ElementMass => 2.0 * zeta * (k * element_mass).sqrt(),
                     DampingRule::Moordyn => zeta * (k * element_mass).sqrt(),
+                    DampingRule::KelvinVoigt => 2.0 * zeta * (tether.elements as f64 * k * t.max(0.0) / gravity).sqrt(),
                 })
                 .collect(),
         )

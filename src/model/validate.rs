@@ -181,6 +181,23 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     c.non_negative("tether.tangential_drag", t.tangential_drag);
     c.positive("tether.break_strength", t.break_strength);
 
+    if let Some(sweep) = &case.sweep {
+        let w = &sweep.wind_speeds;
+        if w.is_empty() {
+            c.fail("sweep.wind_speeds", "must hold at least one wind speed");
+        }
+        for (i, u) in w.iter().enumerate() {
+            if c.finite(&format!("sweep.wind_speeds.{i}"), *u) && *u < 0.0 {
+                c.fail(&format!("sweep.wind_speeds.{i}"), format!("must be >= 0 m/s, got {u}"));
+            }
+        }
+        if w.windows(2).any(|p| p[1] <= p[0]) {
+            c.fail(
+                "sweep.wind_speeds",
+                "must be strictly increasing (the trims are continued from one speed to the next)",
+            );
+        }
+    }
     let s = &case.settings;
     c.positive("settings.trim.residual_tolerance", s.trim.residual_tolerance);
     for (field, value) in [
@@ -202,6 +219,15 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         c.fail("settings.modes.dominance", format!("must be in (0, 1], got {d}"));
     }
     c.non_negative("settings.modes.neutral_rate", s.modes.neutral_rate);
+    c.positive("settings.tracking.frequency_scale", s.tracking.frequency_scale);
+    for (field, v) in [
+        ("settings.tracking.min_score", s.tracking.min_score),
+        ("settings.tracking.low_mac", s.tracking.low_mac),
+    ] {
+        if c.finite(field, v) && !(0.0..=1.0).contains(&v) {
+            c.fail(field, format!("must be in [0, 1], got {v}"));
+        }
+    }
 
     if c.problems.is_empty() {
         lift_rules(case, &mut c);
@@ -227,13 +253,17 @@ fn lift_rules(case: &Case, c: &mut Checker) {
         );
         return;
     }
+    // The lumped chain's exact zero-wind limit: the aerostat carries its own mass plus half
+    // the top element (m_a) and must hold up the n − 1 free nodes.
     let t = &case.tether;
-    let tether_weight = t.density * std::f64::consts::PI * t.diameter * t.diameter / 4.0 * t.length * g;
-    if net_lift <= tether_weight {
+    let mu_l0 = t.density * std::f64::consts::PI * t.diameter * t.diameter / 4.0 * t.length / t.elements as f64;
+    let pull = net_lift - 0.5 * mu_l0 * g;
+    let hanging = (t.elements - 1) as f64 * mu_l0 * g;
+    if pull <= hanging {
         c.fail(
             "tether.length",
             format!(
-                "net lift {net_lift:.1} N cannot hold up the tether's weight {tether_weight:.1} N: no equilibrium exists"
+                "at zero wind the aerostat's pull {pull:.1} N cannot hold up the tether's {hanging:.1} N of free node weight: no equilibrium exists"
             ),
         );
     }

@@ -51,6 +51,20 @@ impl WindProfile {
         matches!(*self, Self::PowerLaw { exponent, .. } if exponent != 0.0)
     }
 
+    /// dw/dz, inertial components [1/s].
+    pub fn gradient(&self, u_ref: f64, z: f64) -> Vector3<f64> {
+        match *self {
+            Self::Uniform => Vector3::zeros(),
+            Self::PowerLaw { exponent, .. } => {
+                if z <= 0.0 {
+                    Vector3::zeros()
+                } else {
+                    Vector3::new(-exponent * self.speed(u_ref, z) / z, 0.0, 0.0)
+                }
+            }
+        }
+    }
+
     /// Wind velocity w(z), inertial components [m/s].
     pub fn velocity(&self, u_ref: f64, z: f64) -> Vector3<f64> {
         Vector3::new(-self.speed(u_ref, z), 0.0, 0.0)
@@ -71,5 +85,8 @@ mod tests {
         assert!((p.speed(4.0, 40.0) - 8.0).abs() < 1e-12);
         assert_eq!(p.speed(4.0, 0.0), 0.0);
         assert_eq!(p.speed(4.0, -1.0), 0.0);
+        let h = 1e-4;
+        let fd = (p.velocity(4.0, 40.0 + h) - p.velocity(4.0, 40.0 - h)) / (2.0 * h);
+        assert!((fd - p.gradient(4.0, 40.0)).norm() < 1e-8);
     }
 }

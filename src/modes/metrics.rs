@@ -22,9 +22,9 @@ pub struct ModeMetrics {
     pub sigma: f64,
     pub omega_d: f64,
     pub omega_n: f64,
-    /// None for λ = 0.
+    /// None for λ = 0 (|λ| within the neutral band).
     pub zeta: Option<f64>,
-    /// None for λ = 0.
+    /// None for λ = 0 (|λ| within the neutral band).
     pub period_n: Option<f64>,
     /// None for a real eigenvalue.
     pub period_d: Option<f64>,
@@ -43,6 +43,8 @@ impl ModeMetrics {
         let omega_n = lambda.norm();
         let tau = std::f64::consts::TAU;
         let real = omega_d == 0.0;
+        // A zero eigenvalue (within the neutral band): no frequency, damping or period.
+        let zero = omega_n <= neutral_band;
         let stability = if sigma.abs() <= neutral_band {
             Stability::Neutral
         } else if sigma < 0.0 {
@@ -55,11 +57,11 @@ impl ModeMetrics {
             sigma,
             omega_d,
             omega_n,
-            zeta: (omega_n > 0.0).then(|| -sigma / omega_n),
-            period_n: (omega_n > 0.0).then(|| tau / omega_n),
-            period_d: (!real).then(|| tau / omega_d),
-            time_to_half: (real && sigma < 0.0).then(|| ln2 / -sigma),
-            time_to_double: (real && sigma > 0.0).then(|| ln2 / sigma),
+            zeta: (!zero).then(|| -sigma / omega_n),
+            period_n: (!zero).then(|| tau / omega_n),
+            period_d: (!zero && !real).then(|| tau / omega_d),
+            time_to_half: (!zero && real && sigma < 0.0).then(|| ln2 / -sigma),
+            time_to_double: (!zero && real && sigma > 0.0).then(|| ln2 / sigma),
             stability,
         }
     }

@@ -2,6 +2,7 @@
 //! faer ([`eigen`]), metrics ([`metrics`]), kinetic-energy shares ([`energy`]), tether
 //! shapes ([`shape`]), names ([`classify`]) and analytic references ([`reference`]).
 
+pub mod assignment;
 pub mod classify;
 pub mod eigen;
 pub mod energy;
@@ -10,6 +11,7 @@ pub mod geometry;
 pub mod metrics;
 pub mod reference;
 pub mod shape;
+pub mod track;
 
 pub use error::ModesError;
 pub use metrics::{ModeMetrics, Stability};

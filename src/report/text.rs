@@ -5,23 +5,12 @@ use std::fmt::Write;
 
 use crate::analysis::{Analysis, BlockAnalysis};
 use crate::modes::Mode;
-use crate::trim::Trim;
 
 fn opt(v: Option<f64>, width: usize, precision: usize) -> String {
     match v {
         Some(x) => format!("{x:>width$.precision$}"),
         None => format!("{:>width$}", "–"),
     }
-}
-
-/// A trim that failed: what happened and why.
-pub fn render_failed_trim(case_name: &str, trim: &Trim) -> String {
-    format!(
-        "case {case_name}, U = {} m/s: no trim ({:?})\n  {}\n",
-        trim.wind_speed,
-        trim.status,
-        trim.message.as_deref().unwrap_or("no further information")
-    )
 }
 
 pub fn render_analysis(case_name: &str, a: &Analysis) -> String {

@@ -128,11 +128,7 @@ pub fn convex_stage(
                 message: format!("static tether QP ended {:?} at alternation {alternation}", chain.status),
             });
         }
-        record.last_change = nodes
-            .iter()
-            .zip(&chain.nodes)
-            .map(|(a, b)| (a - b).norm())
-            .fold(0.0, f64::max);
+        record.last_change = crate::numeric::max_abs(nodes.iter().zip(&chain.nodes).map(|(a, b)| (a - b).norm()));
         nodes = chain.nodes;
         stretch = chain.stretch;
         let rotation = body_to_inertial(0.0, theta, 0.0);

@@ -6,8 +6,10 @@
 //!    globally convergent, and the place where "no equilibrium" is detected;
 //! 2. [`newton`]: damped Newton with line search on the 2n + 1 symmetric-plane residuals
 //!    ([`residual`]) to round-off;
-//! 3. the full 3-D residual `‖f(X*)‖∞` over all 6n + 6 states is evaluated and reported,
-//!    with the lateral part separately (zero by symmetry).
+//! 3. the full 3-D static residual is evaluated (every force and moment component): a trim
+//!    is `Converged` only when it too is below the tolerance, else `NotSymmetric`; the
+//!    state residual `‖f(X*)‖∞` over all 6n + 6 states is reported, with its lateral part
+//!    separately (zero by symmetry); a node below the anchor means no equilibrium.
 //!
 //! A continuation trim ([`trim_from`]) starts Newton from a neighbouring trim and falls
 //! back to the full path if that fails.
@@ -31,7 +33,7 @@ use crate::model::{state_derivative, ElementDamping, Model, StateLayout};
 use crate::settings::TrimSettings;
 use conic::ClarabelBackend;
 use newton::NewtonStatus;
-use residual::{state_from_unknowns, static_residual, unknowns_from_state, ResidualScale};
+use residual::{full_static_residual, state_from_unknowns, static_residual, unknowns_from_state, ResidualScale};
 
 /// The eq. 2.9 pitch with the model's own pull: the zero-wind trim pitch, and the seed of
 /// every pitch search.
@@ -110,6 +112,24 @@ fn polish(
             "Newton ended {:?} after {} iterations with scaled residual {:.3e} (tolerance {:.1e})",
             out.status, out.iterations, out.residual, settings.residual_tolerance
         ));
+        return t;
+    }
+    // The symmetric-plane solution must also be a 3-D equilibrium.
+    if t.residual > settings.residual_tolerance {
+        t.status = TrimStatus::NotSymmetric;
+        t.message = Some(format!(
+            "the x-z plane trim leaves a full 3-D scaled residual of {:.3e} (tolerance {:.1e}; lateral ‖f‖∞ = {:.3e}): the aerostat is not mirror-symmetric about its x-z plane (check the y components of centre_of_buoyancy, nose and fin positions, and per-fin overrides); the symmetric trim and the long/lat split do not apply",
+            t.residual, settings.residual_tolerance, t.lateral_residual
+        ));
+        return t;
+    }
+    let layout = StateLayout::new(model.tether.elements);
+    if let Some(i) = (1..layout.elements).find(|&i| t.state[layout.node(i) + 2] < 0.0) {
+        t.status = TrimStatus::NoEquilibrium;
+        t.message = Some(format!(
+            "at U = {wind_speed} m/s the equilibrium has node {i} {:.2} m below the anchor: the tether would lie on the ground",
+            -t.state[layout.node(i) + 2]
+        ));
     }
     t
 }
@@ -124,14 +144,11 @@ fn finish(
 ) -> Trim {
     let layout = StateLayout::new(model.tether.elements);
     let scale = ResidualScale::of(model);
-    let residual = static_residual(model, wind_speed, &scale, &u)
-        .iter()
-        .fold(0.0_f64, |m, v| m.max(v.abs()));
     let state = state_from_unknowns(&layout, &u);
+    let residual = full_static_residual(model, wind_speed, &scale, &state);
     let xdot = state_derivative(model, &ElementDamping::none(layout.elements), wind_speed, &state);
-    let max_over = |idx: &mut dyn Iterator<Item = usize>| idx.fold(0.0_f64, |m, i| m.max(xdot[i].abs()));
-    let state_residual = max_over(&mut (0..layout.len()));
-    let lateral_residual = max_over(&mut layout.lateral_indices().into_iter());
+    let state_residual = crate::numeric::max_abs(xdot.iter().copied());
+    let lateral_residual = crate::numeric::max_abs(layout.lateral_indices().into_iter().map(|i| xdot[i]));
     Trim {
         wind_speed,
         status,

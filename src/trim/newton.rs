@@ -30,7 +30,7 @@ pub struct NewtonOutcome {
 }
 
 fn max_abs(r: &[f64]) -> f64 {
-    r.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+    crate::numeric::max_abs(r.iter().copied())
 }
 
 fn finite(r: &[f64]) -> bool {

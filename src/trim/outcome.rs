@@ -18,6 +18,8 @@ pub enum TrimStatus {
     LineSearchFailed,
     /// Newton hit a singular Jacobian or its iteration limit.
     NewtonStalled,
+    /// The x-z plane equilibrium is not a 3-D one: the aerostat is not mirror-symmetric.
+    NotSymmetric,
 }
 
 /// The convex first stage's record.
@@ -39,7 +41,7 @@ pub struct Trim {
     pub message: Option<String>,
     /// The full state at the trim (velocities zero); the best estimate when not converged.
     pub state: Vec<f64>,
-    /// ‖static residual‖∞, scaled (forces / net lift, moment / (net lift·|r₁|)).
+    /// Full 3-D static residual ‖·‖∞, scaled (forces / net lift, moments / (net lift·|r₁|)).
     pub residual: f64,
     /// ‖f(X)‖∞ over all 6n + 6 state derivatives at the trim [m/s², rad/s²].
     pub state_residual: f64,

@@ -61,6 +61,20 @@ pub fn unknowns_from_state(layout: &StateLayout, x: &[f64]) -> Vec<f64> {
     u
 }
 
+/// Scaled full 3-D static residual ‖·‖∞ at a state (velocities taken as zero): every
+/// component of every node force and of the aerostat's force and moment, scaled like the
+/// symmetric-plane residual. +∞ if anything is not finite.
+pub fn full_static_residual(model: &Model, wind_speed: f64, scale: &ResidualScale, x: &[f64]) -> f64 {
+    let l = loads(model, &ElementDamping::none(model.tether.elements), wind_speed, x);
+    let forces = l
+        .node_forces
+        .iter()
+        .chain(std::iter::once(&l.aerostat_force))
+        .flat_map(|f| f.iter().map(|v| v / scale.force).collect::<Vec<_>>());
+    let moments = l.aerostat_moment.iter().map(|m| m / scale.moment).collect::<Vec<_>>();
+    crate::numeric::max_abs(forces.chain(moments))
+}
+
 /// Scaled static residual at the unknowns `u`.
 pub fn static_residual(model: &Model, wind_speed: f64, scale: &ResidualScale, u: &[f64]) -> Vec<f64> {
     let layout = StateLayout::new(model.tether.elements);

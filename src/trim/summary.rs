@@ -53,7 +53,7 @@ impl TrimSummary {
         let l = loads(model, &ElementDamping::none(n), trim.wind_speed, &trim.state);
         let (attach, _) = l.pose.point(&model.aerostat.attachment);
         let tensions: Vec<f64> = l.elements.iter().map(|e| e.tension).collect();
-        let max_tension = tensions.iter().cloned().fold(0.0, f64::max);
+        let max_tension = crate::numeric::max_abs(tensions.iter().copied());
         let elevation = |t: &nalgebra::Vector3<f64>| t.z.atan2(t.x.hypot(t.y)).to_degrees();
         let fins: Vec<FinAngle> = model
             .aerostat

@@ -1,0 +1,226 @@
+//! Mode tracking across a wind-speed sweep (MODEL.md section 11).
+//!
+//! Between neighbouring speeds, modes are matched by the modal assurance criterion of their
+//! eigenvectors, `MAC(v, w) = |vᴴw|² / (|v|² |w|²)`, weighted by frequency closeness
+//! `exp(−|ln((ω_a + ω₀)/(ω_b + ω₀))| / s)` (ω₀ = 1e-3 rad/s keeps λ = 0 finite), and the
+//! matching is solved as an assignment problem (Hungarian method: the best total, not a
+//! greedy pick), where a pair scoring below the minimum is left unmatched: its
+//! predecessor's branch ends and a new branch starts (e.g. a complex pair that splits into
+//! two real eigenvalues, or the neutral yaw at U = 0).
+
+use nalgebra::{Complex, DVector};
+use serde::{Deserialize, Serialize};
+
+use super::assignment::match_or_leave;
+use super::Mode;
+
+/// What the tracker needs of a mode.
+pub trait Trackable {
+    fn eigenvalue(&self) -> Complex<f64>;
+    fn shape(&self) -> &DVector<Complex<f64>>;
+}
+
+impl Trackable for Mode {
+    fn eigenvalue(&self) -> Complex<f64> {
+        Complex::new(self.eigenvalue[0], self.eigenvalue[1])
+    }
+    fn shape(&self) -> &DVector<Complex<f64>> {
+        &self.vector
+    }
+}
+
+/// Tracker settings, with defaults beside each field.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrackSettings {
+    /// Frequency-closeness scale s of the match score. Default 0.25 (a 25 % frequency
+    /// change costs a factor e⁻¹).
+    pub frequency_scale: f64,
+    /// A pair scoring below this is not the same mode. Default 0.1.
+    pub min_score: f64,
+    /// A match with MAC below this is flagged as low-confidence. Default 0.8.
+    pub low_mac: f64,
+}
+
+impl Default for TrackSettings {
+    fn default() -> Self {
+        Self {
+            frequency_scale: 0.25,
+            min_score: 0.1,
+            low_mac: 0.8,
+        }
+    }
+}
+
+/// MAC of two complex vectors (0 when either is zero).
+pub fn mac(v: &DVector<Complex<f64>>, w: &DVector<Complex<f64>>) -> f64 {
+    let vw = v.dotc(w).norm_sqr();
+    let vv = v.norm_squared();
+    let ww = w.norm_squared();
+    if vv == 0.0 || ww == 0.0 {
+        0.0
+    } else {
+        vw / (vv * ww)
+    }
+}
+
+const OMEGA_FLOOR: f64 = 1e-3;
+
+/// Match score of two modes in [0, 1].
+pub fn match_score<T: Trackable>(a: &T, b: &T, settings: &TrackSettings) -> (f64, f64) {
+    let m = mac(a.shape(), b.shape());
+    let (wa, wb) = (a.eigenvalue().norm() + OMEGA_FLOOR, b.eigenvalue().norm() + OMEGA_FLOOR);
+    let closeness = (-(wa / wb).ln().abs() / settings.frequency_scale).exp();
+    (m * closeness, m)
+}
+
+/// One point of a branch: mode `mode` of step `step`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BranchPoint {
+    pub step: usize,
+    pub mode: usize,
+    /// MAC with the branch's previous point (None at the branch's start).
+    pub mac: Option<f64>,
+}
+
+/// A tracked branch: one physical mode followed across the steps.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Branch {
+    pub id: usize,
+    pub points: Vec<BranchPoint>,
+}
+
+/// Track the modes of consecutive steps (one block, increasing wind speed).
+pub fn track<T: Trackable>(steps: &[&[T]], settings: &TrackSettings) -> Vec<Branch> {
+    let mut branches: Vec<Branch> = vec![];
+    // For the previous step: mode index → branch index.
+    let mut open: Vec<usize> = vec![];
+    for (s, modes) in steps.iter().enumerate() {
+        let mut now = vec![usize::MAX; modes.len()];
+        if s > 0 && !steps[s - 1].is_empty() && !modes.is_empty() {
+            let prev = steps[s - 1];
+            let scores: Vec<Vec<(f64, f64)>> = prev
+                .iter()
+                .map(|a| modes.iter().map(|b| match_score(a, b, settings)).collect())
+                .collect();
+            let cost: Vec<Vec<f64>> = scores
+                .iter()
+                .map(|r| r.iter().map(|(sc, _)| 1.0 - sc).collect())
+                .collect();
+            let matched = match_or_leave(&cost, modes.len(), 1.0 - settings.min_score);
+            for (i, j) in matched.iter().enumerate() {
+                if let Some(j) = *j {
+                    let b = open[i];
+                    branches[b].points.push(BranchPoint {
+                        step: s,
+                        mode: j,
+                        mac: Some(scores[i][j].1),
+                    });
+                    now[j] = b;
+                }
+            }
+        }
+        for (j, slot) in now.iter_mut().enumerate() {
+            if *slot == usize::MAX {
+                branches.push(Branch {
+                    id: branches.len(),
+                    points: vec![BranchPoint {
+                        step: s,
+                        mode: j,
+                        mac: None,
+                    }],
+                });
+                *slot = branches.len() - 1;
+            }
+        }
+        open = now;
+    }
+    branches
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Synthetic {
+        lambda: Complex<f64>,
+        shape: DVector<Complex<f64>>,
+    }
+
+    impl Trackable for Synthetic {
+        fn eigenvalue(&self) -> Complex<f64> {
+            self.lambda
+        }
+        fn shape(&self) -> &DVector<Complex<f64>> {
+            &self.shape
+        }
+    }
+
+    fn mode(omega: f64, shape: [f64; 3]) -> Synthetic {
+        Synthetic {
+            lambda: Complex::new(-0.01, omega),
+            shape: DVector::from_iterator(3, shape.iter().map(|&x| Complex::new(x, 0.0))),
+        }
+    }
+
+    /// Two modes whose frequencies cross (A rises through B): sorted by frequency, the
+    /// labels would swap at the crossing; by eigenvector they must not.
+    #[test]
+    fn crossing_modes_keep_their_identity() {
+        let omegas_a = [1.0, 1.4, 1.8, 2.2, 2.6];
+        let omega_b = 2.0;
+        let steps: Vec<Vec<Synthetic>> = omegas_a
+            .iter()
+            .map(|&wa| {
+                // List them by increasing frequency, as an eigen-solver would.
+                let a = mode(wa, [1.0, 0.1, 0.0]);
+                let b = mode(omega_b, [0.0, 0.2, 1.0]);
+                if wa < omega_b {
+                    vec![a, b]
+                } else {
+                    vec![b, a]
+                }
+            })
+            .collect();
+        let refs: Vec<&[Synthetic]> = steps.iter().map(|s| s.as_slice()).collect();
+        let branches = track(&refs, &TrackSettings::default());
+        assert_eq!(branches.len(), 2, "{branches:?}");
+        for b in &branches {
+            assert_eq!(b.points.len(), omegas_a.len());
+            let first = &steps[0][b.points[0].mode];
+            for p in &b.points {
+                let m = &steps[p.step][p.mode];
+                assert!(
+                    mac(first.shape(), m.shape()) > 0.99,
+                    "branch {} jumped at step {}",
+                    b.id,
+                    p.step
+                );
+            }
+        }
+        // A frequency sort would have paired index 0 with index 0 throughout: check the
+        // tracker did not.
+        let a_branch = branches.iter().find(|b| b.points[0].mode == 0).unwrap();
+        assert_eq!(a_branch.points.last().unwrap().mode, 1);
+    }
+
+    #[test]
+    fn a_mode_that_appears_starts_a_branch() {
+        let steps = [
+            vec![mode(1.0, [1.0, 0.0, 0.0])],
+            vec![mode(1.05, [1.0, 0.0, 0.0]), mode(5.0, [0.0, 0.0, 1.0])],
+        ];
+        let refs: Vec<&[Synthetic]> = steps.iter().map(|s| s.as_slice()).collect();
+        let branches = track(&refs, &TrackSettings::default());
+        assert_eq!(branches.len(), 2);
+        assert_eq!(branches[0].points.len(), 2);
+        assert_eq!(branches[1].points[0].step, 1);
+    }
+
+    #[test]
+    fn mac_is_scale_and_phase_invariant() {
+        let v = DVector::from_vec(vec![Complex::new(1.0, 2.0), Complex::new(-0.5, 0.1)]);
+        let w = &v * Complex::new(0.0, -3.0);
+        assert!((mac(&v, &w) - 1.0).abs() < 1e-14);
+    }
+}
