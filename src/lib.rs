@@ -12,6 +12,7 @@
 
 pub mod analysis;
 pub mod cli;
+pub mod compare;
 pub mod linearize;
 pub mod model;
 pub mod modes;

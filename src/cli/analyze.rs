@@ -2,6 +2,7 @@
 
 use super::args::AnalyzeArgs;
 use super::error::CliError;
+use super::out;
 use crate::analysis::analyze;
 use crate::model::{load_case, Model};
 use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
@@ -30,10 +31,4 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         ));
     }
     Ok(())
-}
-
-/// Print to stdout; a closed pipe (`aerostab … | head`) is not an error worth a panic.
-fn out(text: &str) {
-    use std::io::Write;
-    let _ = std::io::stdout().lock().write_all(text.as_bytes());
 }

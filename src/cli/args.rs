@@ -19,6 +19,10 @@ pub struct Cli {
 pub enum Command {
     /// Trim, linearize and classify the modes at one wind speed.
     Analyze(AnalyzeArgs),
+    /// Analyse over a range of wind speeds, track the modes, write a report folder.
+    Sweep(SweepArgs),
+    /// Sweep several cases or variants of one case and compare them mode by mode.
+    Compare(CompareArgs),
 }
 
 /// Options every command that reads a case takes.
@@ -44,4 +48,48 @@ pub struct AnalyzeArgs {
     /// Export the state matrix as .npy (state names in FILE.states.json).
     #[arg(long, value_name = "FILE.npy")]
     pub export_matrix: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Wind speeds [m/s]: START:STOP:STEP or a comma list (default: the case's
+    /// `sweep.wind_speeds`, else 0:20:1).
+    #[arg(long)]
+    pub wind: Option<String>,
+    /// Report folder (default: reports/<case name>).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Plot every tracked mode, not only the six lowest of each block.
+    #[arg(long)]
+    pub all_modes: bool,
+    /// Replace the output folder even if it does not look like an aerostab report.
+    #[arg(long)]
+    pub force: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// Case files (JSON); variants are made from the first one.
+    #[arg(required = true)]
+    pub cases: Vec<PathBuf>,
+    /// A variant of the first case: NAME:key=value[,key=value…] (repeatable).
+    #[arg(long = "set-variant", value_name = "NAME:K=V,…")]
+    pub variants: Vec<String>,
+    /// Override applied to every configuration (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub overrides: Vec<String>,
+    /// Wind speeds [m/s]: START:STOP:STEP or a comma list (default as for sweep).
+    #[arg(long)]
+    pub wind: Option<String>,
+    /// Wind speeds of the comparison table (default: 1, 5, 10, 20 where swept).
+    #[arg(long)]
+    pub at: Option<String>,
+    /// Report folder (default: reports/compare-<first case name>).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Replace the output folder even if it does not look like an aerostab report.
+    #[arg(long)]
+    pub force: bool,
 }

@@ -3,7 +3,10 @@
 
 pub mod analyze;
 pub mod args;
+pub mod compare;
 pub mod error;
+pub mod speeds;
+pub mod sweep;
 
 pub use args::Cli;
 pub use error::CliError;
@@ -12,5 +15,13 @@ pub use error::CliError;
 pub fn run(cli: &Cli) -> Result<(), CliError> {
     match &cli.command {
         args::Command::Analyze(a) => analyze::run(a),
+        args::Command::Sweep(a) => sweep::run(a),
+        args::Command::Compare(a) => compare::run(a),
     }
+}
+
+/// Print to stdout; a closed pipe (`aerostab … | head`) is not an error worth a panic.
+pub(crate) fn out(text: &str) {
+    use std::io::Write;
+    let _ = std::io::stdout().lock().write_all(text.as_bytes());
 }

@@ -6,12 +6,12 @@
 //! finite-difference noise; their largest entries are reported against A's largest.
 
 use nalgebra::DMatrix;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::model::state::StateKind;
 use crate::model::StateLayout;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum BlockKind {
     Longitudinal,
@@ -36,7 +36,7 @@ pub struct Block {
 }
 
 /// The coupling figure.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct Coupling {
     /// max |∂f_long/∂X_lat| (the block A_lc).
     pub longitudinal_from_lateral: f64,

@@ -38,6 +38,8 @@ pub struct Classification {
     /// Heading participation `|ψ_rot| L / |δy₁|`: the aerostat's yaw per radian of the
     /// tether's lateral swing angle (large in the weathervane mode).
     pub heading_participation: f64,
+    /// Complex eigenvalue (an oscillation), not a real (aperiodic) one.
+    pub oscillatory: bool,
 }
 
 /// `|yaw| · L / |lateral displacement of the attachment point|` (∞ without lateral motion).
@@ -91,6 +93,7 @@ fn family_name(
 
 /// Inputs of the classifier for one mode.
 pub struct ModeEvidence<'a> {
+    pub eigenvalue: Complex<f64>,
     pub shares: &'a EnergyShares,
     /// The total the shares are fractions of.
     pub total: f64,
@@ -115,6 +118,7 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
             harmonic,
             runner_up,
             heading_participation: heading,
+            oscillatory: e.eigenvalue.im != 0.0,
         };
     }
     Classification {
@@ -123,6 +127,7 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
         harmonic: None,
         runner_up,
         heading_participation: heading,
+        oscillatory: e.eigenvalue.im != 0.0,
     }
 }
 
@@ -132,33 +137,40 @@ pub const WEATHERVANE_HEADING_RATIO: f64 = 2.0;
 
 /// Make names unique within a block.
 ///
-/// Lateral `pendulum` claimants: the one with the smallest heading participation keeps the
-/// name (in the pendulum the aerostat's heading moves least per metre of sway); one whose
-/// heading participation is at least [`WEATHERVANE_HEADING_RATIO`] times the keeper's is
-/// the weathervane branch of the same sway–heading pair and is named `yaw` (its energy is
-/// mostly sway, since yawing about the c.m. moves little mass, but its heading swings far
-/// more per metre of sway). Every other name: the most confident claimant keeps it. A
-/// claimant that does not keep a name becomes `mixed:<name>+<runner-up>`.
+/// Lateral `pendulum` claimants are the roots of one sway–heading pair. The keeper is an
+/// oscillatory one (the pendulum swings) with the smallest heading participation (in the
+/// pendulum the heading moves least per metre of sway). Another claimant is the
+/// directional (weathervane) root and is named `yaw` when it is aperiodic (a real
+/// eigenvalue) while the keeper oscillates, or when its heading participation is at least
+/// [`WEATHERVANE_HEADING_RATIO`] times the keeper's: its energy is mostly sway, because
+/// yawing about the c.m. moves little mass, but its heading swings far more. Every other
+/// name: the most confident claimant keeps it. A claimant that does not keep a name
+/// becomes `mixed:<name>+<runner-up>`.
 pub fn resolve_duplicates(classes: &mut [Classification], lateral: bool) {
     let is_swing = |c: &Classification| lateral && c.name == "pendulum";
     let mut order: Vec<usize> = (0..classes.len()).collect();
     order.sort_by(|&a, &b| {
         let (ca, cb) = (&classes[a], &classes[b]);
         match (is_swing(ca), is_swing(cb)) {
-            (true, true) => ca.heading_participation.total_cmp(&cb.heading_participation),
+            (true, true) => cb
+                .oscillatory
+                .cmp(&ca.oscillatory)
+                .then(ca.heading_participation.total_cmp(&cb.heading_participation)),
             _ => cb.confidence.total_cmp(&ca.confidence),
         }
     });
-    let mut kept: Vec<(String, f64)> = vec![];
+    let mut kept: Vec<(String, f64, bool)> = vec![];
     for i in order {
         let c = &classes[i];
-        let Some((_, keeper_heading)) = kept.iter().find(|(n, _)| *n == c.name).cloned() else {
-            kept.push((c.name.clone(), c.heading_participation));
+        let Some((_, keeper_heading, keeper_oscillates)) = kept.iter().find(|(n, _, _)| *n == c.name).cloned() else {
+            kept.push((c.name.clone(), c.heading_participation, c.oscillatory));
             continue;
         };
         let swing = is_swing(c);
         let c = &mut classes[i];
-        if swing && c.heading_participation >= WEATHERVANE_HEADING_RATIO * keeper_heading {
+        let directional = (keeper_oscillates && !c.oscillatory)
+            || c.heading_participation >= WEATHERVANE_HEADING_RATIO * keeper_heading;
+        if swing && directional {
             c.name = "yaw".into();
             c.harmonic = None;
         } else if !c.name.starts_with("mixed:") {

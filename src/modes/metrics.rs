@@ -7,9 +7,9 @@
 //! has no aerodynamic damping and a neutral yaw.
 
 use nalgebra::Complex;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Stability {
     Stable,
@@ -17,7 +17,7 @@ pub enum Stability {
     Unstable,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ModeMetrics {
     pub sigma: f64,
     pub omega_d: f64,

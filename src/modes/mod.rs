@@ -71,6 +71,7 @@ pub fn analyze_block(
             let (shares, total) = energy::energy_shares(model, geometry, &d);
             let c = classify::classify(
                 &classify::ModeEvidence {
+                    eigenvalue: p.value,
                     shares: &shares,
                     total,
                     displacement: &d,

@@ -33,8 +33,9 @@ impl Trackable for Mode {
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct TrackSettings {
-    /// Frequency-closeness scale s of the match score. Default 0.25 (a 25 % frequency
-    /// change costs a factor e⁻¹).
+    /// Frequency-closeness scale s of the match score. Default 1.0: a frequency that
+    /// doubles between neighbouring speeds (an aerodynamic mode at low U, ω ∝ U) still
+    /// scores half its MAC; the eigenvectors decide.
     pub frequency_scale: f64,
     /// A pair scoring below this is not the same mode. Default 0.1.
     pub min_score: f64,
@@ -45,7 +46,7 @@ pub struct TrackSettings {
 impl Default for TrackSettings {
     fn default() -> Self {
         Self {
-            frequency_scale: 0.25,
+            frequency_scale: 1.0,
             min_score: 0.1,
             low_mac: 0.8,
         }

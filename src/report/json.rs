@@ -32,7 +32,7 @@
 //! }
 //! ```
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::analysis::Analysis;
 use crate::linearize::{Coupling, StepErrorEstimate};
@@ -41,17 +41,17 @@ use crate::modes::{reference::Reference, Mode};
 use crate::settings::Settings;
 use crate::trim::{outcome::ConvexStageRecord, Trim, TrimStatus, TrimSummary};
 
-#[derive(Debug, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ToolInfo {
-    pub name: &'static str,
-    pub version: &'static str,
+    pub name: String,
+    pub version: String,
 }
 
 impl ToolInfo {
     pub fn current() -> Self {
         Self {
-            name: env!("CARGO_PKG_NAME"),
-            version: env!("CARGO_PKG_VERSION"),
+            name: env!("CARGO_PKG_NAME").into(),
+            version: env!("CARGO_PKG_VERSION").into(),
         }
     }
 }

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Regenerates every committed example report. Run from the repository root:
+#   bash reports/regenerate.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release --quiet
+bin=target/release/aerostab
+$bin analyze cases/baseline.json --wind 1 --json reports/baseline-U1.json > reports/baseline-U1.txt
+for case in cases/*.json; do
+  $bin sweep "$case" --out "reports/$(basename "$case" .json)" > /dev/null
+done
+$bin compare cases/baseline.json cases/pitch-7deg.json cases/pitch-1deg.json --out reports/compare-pitch > /dev/null
+$bin compare cases/baseline.json cases/tether-100m.json cases/tether-33m.json --out reports/compare-tether-length > /dev/null
+$bin compare cases/baseline.json cases/cross-flow-0.28.json --out reports/compare-cross-flow-drag > /dev/null
+$bin compare cases/baseline.json --set-variant relative:aerostat.added_mass.form=relative \
+  --out reports/compare-added-mass-form > /dev/null
+echo "reports regenerated"

@@ -1,0 +1,75 @@
+//! Wind-speed lists on the command line: `START:STOP:STEP` (inclusive of STOP when the
+//! steps land on it) or a comma list `0,2,5,10`.
+
+/// At most this many speeds in one sweep.
+pub const MAX_SPEEDS: usize = 10_000;
+
+pub fn parse_speeds(text: &str) -> Result<Vec<f64>, String> {
+    let bad = |why: String| format!("--wind {text}: {why}");
+    let number = |s: &str| -> Result<f64, String> {
+        let v: f64 = s.trim().parse().map_err(|_| bad(format!("`{s}` is not a number")))?;
+        if !v.is_finite() || v < 0.0 {
+            return Err(bad(format!("wind speeds must be finite and >= 0 m/s, got {v}")));
+        }
+        Ok(v)
+    };
+    let speeds = if text.contains(':') {
+        let parts: Vec<&str> = text.split(':').collect();
+        let [start, stop, step] = parts.as_slice() else {
+            return Err(bad("expected START:STOP:STEP, e.g. 0:20:1".into()));
+        };
+        let (start, stop) = (number(start)?, number(stop)?);
+        let step: f64 = step
+            .trim()
+            .parse()
+            .map_err(|_| bad(format!("step `{step}` is not a number")))?;
+        if !(step.is_finite() && step > 0.0) {
+            return Err(bad(format!("the step must be > 0, got {step}")));
+        }
+        if stop < start {
+            return Err(bad(format!("STOP {stop} is below START {start}")));
+        }
+        let count = ((stop - start) / step + 1e-9).floor() as usize + 1;
+        if count > MAX_SPEEDS {
+            return Err(bad(format!("{count} speeds exceed the limit of {MAX_SPEEDS}")));
+        }
+        (0..count)
+            .map(|k| start + k as f64 * step)
+            .map(|u| (u * 1e9).round() / 1e9)
+            .collect()
+    } else {
+        text.split(',').map(number).collect::<Result<Vec<_>, _>>()?
+    };
+    if speeds.is_empty() {
+        return Err(bad("no wind speed".into()));
+    }
+    if speeds.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(bad("speeds must be strictly increasing".into()));
+    }
+    Ok(speeds)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_and_lists() {
+        assert_eq!(parse_speeds("0:20:1").unwrap().len(), 21);
+        assert_eq!(parse_speeds("0:1:0.1").unwrap().last(), Some(&1.0));
+        assert_eq!(parse_speeds("1,2,5").unwrap(), vec![1.0, 2.0, 5.0]);
+        for bad in [
+            "0:20:0",
+            "0:20:-1",
+            "5:1:1",
+            "a:b:c",
+            "1,1",
+            "-1,2",
+            "0:1e9:1e-6",
+            "1:2",
+            "",
+        ] {
+            assert!(parse_speeds(bad).is_err(), "{bad}");
+        }
+    }
+}

@@ -1,0 +1,62 @@
+//! `aerostab sweep CASE [--wind 0:20:1] [--out DIR] [--all-modes] [--force] [--set k=v]…`
+
+use std::path::PathBuf;
+
+use super::args::SweepArgs;
+use super::error::CliError;
+use super::out;
+use super::speeds::parse_speeds;
+use crate::model::{load_case, Model};
+use crate::report::folder::write_folder;
+use crate::report::sweep_files::{stability_summary, sweep_files};
+use crate::report::sweep_json::SweepReport;
+use crate::sweep::{default_speeds, run_sweep};
+
+pub fn run(args: &SweepArgs) -> Result<(), CliError> {
+    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let speeds = match &args.wind {
+        Some(w) => parse_speeds(w).map_err(CliError::BadArgument)?,
+        None => case
+            .sweep
+            .as_ref()
+            .map(|s| s.wind_speeds.clone())
+            .unwrap_or_else(default_speeds),
+    };
+    let model = Model::from_case(&case);
+    let sweep = run_sweep(&model, &speeds, &case.settings);
+    let report = SweepReport::new(&case, &sweep);
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("reports").join(&case.name));
+    write_folder(&dir, &sweep_files(&report, args.all_modes)?, args.force)?;
+    let mut text = format!(
+        "case {}: {} wind speeds from {} to {} m/s\n",
+        case.name,
+        speeds.len(),
+        speeds[0],
+        speeds[speeds.len() - 1]
+    );
+    text.push_str(&stability_summary(&report));
+    text.push('\n');
+    for p in report.points.iter().filter(|p| p.status != "analyzed") {
+        text.push_str(&format!(
+            "no trim at U = {} m/s: {}\n",
+            p.wind_speed,
+            p.reason.as_deref().unwrap_or("")
+        ));
+    }
+    text.push_str("least damped (resolved modes):\n");
+    for l in &report.least_damped {
+        text.push_str(&format!(
+            "  U = {:>5} m/s  {:<12} {:<22} ζ = {:.4}\n",
+            l.wind_speed,
+            l.block.as_str(),
+            l.mode,
+            l.zeta
+        ));
+    }
+    text.push_str(&format!("report: {}/index.html\n", dir.display()));
+    out(&text);
+    Ok(())
+}

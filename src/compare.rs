@@ -1,0 +1,103 @@
+//! Configuration comparisons: several cases, or variants of one case made with `--set`
+//! overrides, swept over the same wind speeds; per named mode, the damping ratio and
+//! period of every configuration side by side.
+
+use crate::linearize::BlockKind;
+use crate::model::{parse_case, Case, CaseError, Model};
+use crate::report::sweep_files::plotted_tracks;
+use crate::report::sweep_json::{SweepReport, TrackRecord};
+use crate::sweep::run_sweep;
+
+/// One configuration to compare.
+#[derive(Debug, Clone)]
+pub struct Configuration {
+    pub label: String,
+    /// Overrides that made it from its case file (empty for a plain case).
+    pub overrides: Vec<String>,
+    pub case: Case,
+}
+
+/// A variant argument `NAME:k=v,k=v` → (name, overrides).
+pub fn parse_variant(text: &str) -> Result<(String, Vec<String>), String> {
+    let (name, sets) = text
+        .split_once(':')
+        .ok_or_else(|| format!("--set-variant {text}: expected NAME:key=value[,key=value…]"))?;
+    let name = name.trim();
+    if name.is_empty() {
+        return Err(format!("--set-variant {text}: the NAME before ':' is empty"));
+    }
+    let sets: Vec<String> = sets
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .collect();
+    if sets.is_empty() {
+        return Err(format!("--set-variant {text}: no key=value after the name"));
+    }
+    Ok((name.to_string(), sets))
+}
+
+/// Load a case file with overrides, for a configuration.
+pub fn configuration(
+    path: &std::path::Path,
+    label: String,
+    overrides: Vec<String>,
+) -> Result<Configuration, CaseError> {
+    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
+    let case = parse_case(&text, &path.display().to_string(), &overrides)?;
+    Ok(Configuration { label, overrides, case })
+}
+
+/// A configuration's sweep.
+pub struct ConfigurationSweep {
+    pub configuration: Configuration,
+    pub report: SweepReport,
+}
+
+pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Vec<ConfigurationSweep> {
+    configurations
+        .into_iter()
+        .map(|c| {
+            let model = Model::from_case(&c.case);
+            let sweep = run_sweep(&model, speeds, &c.case.settings);
+            let report = SweepReport::new(&c.case, &sweep);
+            ConfigurationSweep {
+                configuration: c,
+                report,
+            }
+        })
+        .collect()
+}
+
+/// The named modes compared: the names of the first configuration's plotted modes in each
+/// block (mixed modes left out), in frequency order.
+pub fn compared_modes(sweeps: &[ConfigurationSweep]) -> Vec<(BlockKind, String)> {
+    let mut out = vec![];
+    if let Some(first) = sweeps.first() {
+        for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
+            for t in plotted_tracks(&first.report, block, false) {
+                if !t.name.starts_with("mixed:") && !out.contains(&(block, t.name.clone())) {
+                    out.push((block, t.name.clone()));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// A configuration's branch for a named mode: the longest branch with that name.
+pub fn branch<'a>(report: &'a SweepReport, block: BlockKind, name: &str) -> Option<&'a TrackRecord> {
+    report
+        .tracked_modes
+        .iter()
+        .filter(|t| t.block == block && t.name == name)
+        .max_by_key(|t| t.points.len())
+}
+
+/// Smallest damping ratio of a branch over the sweep (worst case).
+pub fn worst_zeta(t: &TrackRecord) -> Option<f64> {
+    t.points.iter().filter_map(|p| p.zeta).min_by(f64::total_cmp)
+}

@@ -1,0 +1,82 @@
+//! Self-contained HTML pages: inline CSS, no JavaScript and no network fetch; plots are
+//! referenced as the SVG files beside the page.
+
+use std::fmt::Write;
+
+/// Escape text for HTML.
+pub fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+const STYLE: &str = "body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1200px;color:#222;padding:0 1em}\
+h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}\
+table{border-collapse:collapse;font-size:.85em;margin:.5em 0}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:right}\
+th{background:#f3f3f3}td.l,th.l{text-align:left}.bad{color:#b00;font-weight:bold}.ok{color:#070}\
+.note{color:#555;font-size:.9em}img{max-width:100%;border:1px solid #ddd;margin:.5em 0}code{background:#f5f5f5;padding:0 .2em}";
+
+/// A page under construction.
+pub struct Page {
+    body: String,
+    title: String,
+}
+
+impl Page {
+    pub fn new(title: &str) -> Self {
+        Self {
+            body: String::new(),
+            title: title.to_string(),
+        }
+    }
+    pub fn h1(&mut self, t: &str) {
+        let _ = writeln!(self.body, "<h1>{}</h1>", esc(t));
+    }
+    pub fn h2(&mut self, t: &str) {
+        let _ = writeln!(self.body, "<h2>{}</h2>", esc(t));
+    }
+    /// A paragraph of already-escaped HTML.
+    pub fn raw(&mut self, html: &str) {
+        self.body.push_str(html);
+        self.body.push('\n');
+    }
+    pub fn p(&mut self, t: &str) {
+        let _ = writeln!(self.body, "<p>{}</p>", esc(t));
+    }
+    pub fn image(&mut self, file: &str, alt: &str) {
+        let _ = writeln!(self.body, "<p><img src=\"{}\" alt=\"{}\"></p>", esc(file), esc(alt));
+    }
+    /// A table; the first column is left-aligned. Cells are escaped.
+    pub fn table(&mut self, header: &[&str], rows: &[Vec<String>]) {
+        let mut t = String::from("<table><tr>");
+        for (k, h) in header.iter().enumerate() {
+            let _ = write!(t, "<th{}>{}</th>", if k == 0 { " class=\"l\"" } else { "" }, esc(h));
+        }
+        t.push_str("</tr>\n");
+        for r in rows {
+            t.push_str("<tr>");
+            for (k, c) in r.iter().enumerate() {
+                let _ = write!(t, "<td{}>{}</td>", if k == 0 { " class=\"l\"" } else { "" }, esc(c));
+            }
+            t.push_str("</tr>\n");
+        }
+        t.push_str("</table>");
+        self.raw(&t);
+    }
+    pub fn finish(self) -> String {
+        format!(
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title><style>{STYLE}</style></head>\n<body>\n{}</body></html>\n",
+            esc(&self.title),
+            self.body
+        )
+    }
+}
+
+/// A number with `digits` significant decimals, or "–".
+pub fn num(v: Option<f64>, decimals: usize) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{x:.decimals$}"),
+        _ => "–".into(),
+    }
+}

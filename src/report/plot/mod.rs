@@ -1,0 +1,58 @@
+//! SVG plots with plotters (SVG backend only: text is written as `<text>` elements, so no
+//! font library is needed). A plot is drawn into a string and written with the rest of a
+//! report.
+//!
+//! - [`root_locus`]: eigenvalues in the complex plane, one branch per tracked mode;
+//! - [`curves`]: a quantity (ζ, τ) against wind speed, in panels.
+
+pub mod curves;
+pub mod root_locus;
+
+use plotters::style::RGBColor;
+
+/// One curve: a label, a colour and its points.
+#[derive(Debug, Clone)]
+pub struct Series {
+    pub label: String,
+    pub color: RGBColor,
+    pub points: Vec<SeriesPoint>,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct SeriesPoint {
+    pub wind_speed: f64,
+    pub sigma: f64,
+    pub omega_d: f64,
+    pub zeta: Option<f64>,
+    pub period: Option<f64>,
+}
+
+/// Tableau-10 qualitative colours: distinct in print and for most colour-blind readers.
+pub const PALETTE: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
+pub fn color(k: usize) -> RGBColor {
+    PALETTE[k % PALETTE.len()]
+}
+
+/// `#rrggbb` of a colour, as plotters writes it into the SVG.
+pub fn hex(c: &RGBColor) -> String {
+    format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)
+}
+
+/// Errors of drawing are plotters' own; they become report errors upstream.
+pub type PlotResult = Result<String, String>;
+
+fn err<E: std::fmt::Debug>(e: E) -> String {
+    format!("{e:?}")
+}

@@ -1,0 +1,192 @@
+//! Sweeps, mode tracking and the report files (issue 3).
+
+mod common;
+
+use aerostab::linearize::BlockKind::{self, Lateral, Longitudinal};
+use aerostab::report::plot::{color, hex};
+use aerostab::report::sweep_files::{plotted_tracks, sweep_files, PLOT_FILES};
+use aerostab::report::sweep_json::{SweepReport, CSV_HEADER};
+use aerostab::sweep::{default_speeds, run_sweep, Sweep};
+
+fn baseline_sweep() -> (aerostab::model::Case, Sweep) {
+    let (case, model) = common::baseline(&[]);
+    let sweep = run_sweep(&model, &default_speeds(), &case.settings);
+    (case, sweep)
+}
+
+/// The named modes of MODEL.md section 11: each must be one branch over 1–20 m/s.
+const NAMED: [(BlockKind, &str); 8] = [
+    (Longitudinal, "pendulum"),
+    (Longitudinal, "pitch"),
+    (Longitudinal, "axial_spring"),
+    (Longitudinal, "tether_harmonic_1"),
+    (Lateral, "pendulum"),
+    (Lateral, "roll"),
+    (Lateral, "tether_harmonic_1"),
+    (Lateral, "tether_harmonic_2"),
+];
+
+#[test]
+fn named_modes_are_tracked_over_the_whole_sweep() {
+    let (_, sweep) = baseline_sweep();
+    assert!(
+        sweep.points.iter().all(|p| p.analysis().is_some()),
+        "every baseline speed trims"
+    );
+    for (block, name) in NAMED {
+        let branch = sweep
+            .tracks
+            .iter()
+            .filter(|t| t.block == block && t.name == name)
+            .max_by_key(|t| t.points.len())
+            .unwrap_or_else(|| panic!("no {block:?} `{name}` branch"));
+        let speeds: Vec<f64> = branch.points.iter().map(|p| p.wind_speed).collect();
+        for u in 1..=20 {
+            assert!(
+                speeds.contains(&(u as f64)),
+                "{block:?} {name}: missing U = {u} in {speeds:?}"
+            );
+        }
+        // No label jumps: the per-speed name is the branch's name, or the change is flagged.
+        for p in branch.points.iter().filter(|p| p.wind_speed >= 1.0) {
+            if p.name != name {
+                assert!(
+                    branch
+                        .flags
+                        .iter()
+                        .any(|f| f.contains(&format!("U = {} m/s", p.wind_speed))),
+                    "{block:?} {name}: unflagged name `{}` at {}",
+                    p.name,
+                    p.wind_speed
+                );
+            }
+        }
+        // Eigenvalue continuity: a 1 m/s step moves |λ| by less than a quarter.
+        for w in branch.points.windows(2).filter(|w| w[0].wind_speed >= 1.0) {
+            let (a, b) = (w[0].metrics.omega_n, w[1].metrics.omega_n);
+            assert!(
+                (a - b).abs() < 0.25 * a.max(b),
+                "{block:?} {name}: |λ| {a} → {b} at U = {}",
+                w[1].wind_speed
+            );
+        }
+    }
+}
+
+/// The baseline's lateral pendulum is unstable in light wind (MODEL.md section 13 warns
+/// of this small, sensitive margin): the range is reported, bisected to 0.01 m/s.
+#[test]
+fn instability_ranges_are_found_and_bisected() {
+    let (_, sweep) = baseline_sweep();
+    let r = &sweep.instability_ranges;
+    assert_eq!(r.len(), 1, "{r:?}");
+    assert_eq!((r[0].block, r[0].mode.as_str()), (Lateral, "pendulum"));
+    // Bracketed by the sweep points (1 stable, 2 and 3 unstable, 4 stable) and resolved.
+    assert!(
+        r[0].from > 1.0 && r[0].from < 2.0 && r[0].to > 3.0 && r[0].to < 4.0,
+        "{r:?}"
+    );
+    let (case, model) = common::baseline(&[]);
+    for (u, unstable) in [
+        (r[0].from - 0.02, false),
+        (r[0].from + 0.02, true),
+        (r[0].to - 0.02, true),
+        (r[0].to + 0.02, false),
+    ] {
+        let a = aerostab::analysis::analyze(&model, u, &case.settings).unwrap();
+        let m = common::mode(&a, Lateral, "pendulum");
+        assert_eq!(
+            m.metrics.stability == aerostab::modes::Stability::Unstable,
+            unstable,
+            "U = {u}: ζ = {:?}",
+            m.metrics.zeta
+        );
+    }
+}
+
+#[test]
+fn report_files_are_complete_and_consistent() {
+    let (case, sweep) = baseline_sweep();
+    let report = SweepReport::new(&case, &sweep);
+    // JSON round-trips through serde.
+    let back: SweepReport = serde_json::from_str(&report.to_json()).unwrap();
+    assert_eq!(back, report);
+    let files = sweep_files(&report, false).unwrap();
+    let file = |name: &str| -> String {
+        String::from_utf8(
+            files
+                .iter()
+                .find(|(n, _)| n == name)
+                .unwrap_or_else(|| panic!("{name}"))
+                .1
+                .clone(),
+        )
+        .unwrap()
+    };
+    // CSV: the documented header, one row per (speed, tracked mode).
+    let csv = file("modes.csv");
+    let rows: usize = report.tracked_modes.iter().map(|t| t.points.len()).sum();
+    assert_eq!(csv.lines().next(), Some(CSV_HEADER));
+    assert_eq!(csv.lines().count(), rows + 1);
+    assert!(!csv.contains("NaN"));
+    // SVGs parse as XML and hold one coloured series per plotted mode.
+    for (name, block) in [
+        (PLOT_FILES[0], Some(Longitudinal)),
+        (PLOT_FILES[1], Some(Lateral)),
+        (PLOT_FILES[2], None),
+        (PLOT_FILES[3], None),
+    ] {
+        let svg = file(name);
+        let doc = roxmltree::Document::parse(&svg).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let blocks = match block {
+            Some(b) => vec![b],
+            None => vec![Longitudinal, Lateral],
+        };
+        for b in blocks {
+            let tracks = plotted_tracks(&report, b, false);
+            assert!(tracks.len() >= 4, "{name}: {} modes plotted", tracks.len());
+            for (k, t) in tracks.iter().enumerate() {
+                let stroke = hex(&color(k));
+                let series = doc
+                    .descendants()
+                    .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(stroke.as_str()))
+                    .count();
+                assert!(series >= 1, "{name}: no series for #{} {}", t.id, t.name);
+                let label = format!("#{} {}", t.id, t.name);
+                assert!(
+                    doc.descendants().any(|n| n.text().is_some_and(|x| x.trim() == label)),
+                    "{name}: no legend `{label}`"
+                );
+            }
+        }
+    }
+    // The page references every plot and the data, and holds the tables.
+    let html = file("index.html");
+    for f in PLOT_FILES.iter().chain(["report.json", "modes.csv"].iter()) {
+        assert!(html.contains(&format!("\"{f}\"")), "index.html does not reference {f}");
+    }
+    assert!(html.matches("<table>").count() >= 5);
+    assert!(html.contains("UNSTABLE") && html.contains("lateral pendulum"));
+    assert!(!html.contains("<script") && !html.contains("http://") && !html.contains("https://"));
+}
+
+#[test]
+fn a_failed_speed_is_recorded_and_the_sweep_goes_on() {
+    let (case, mut model) = common::baseline(&[]);
+    // An asymmetric centre of buoyancy: no x-z plane trim exists at any speed.
+    model.aerostat.centre_of_buoyancy.y = 0.05;
+    let sweep = run_sweep(&model, &[0.0, 1.0, 2.0], &case.settings);
+    assert_eq!(sweep.points.len(), 3);
+    for p in &sweep.points {
+        assert!(p.analysis().is_none());
+        let aerostab::sweep::PointOutcome::Failed { reason } = &p.outcome else {
+            unreachable!()
+        };
+        assert!(reason.contains("mirror-symmetric"), "{reason}");
+    }
+    let report = SweepReport::new(&case, &sweep);
+    assert!(
+        sweep_files(&report, false).is_ok(),
+        "a report is written even when every point fails"
+    );
+}
