@@ -89,7 +89,7 @@ pub fn draw(title: &str, quantity: Quantity, panels: &[Panel]) -> PlotResult {
                         vec![(u0, 0.0), (u1, 0.0)],
                         6,
                         4,
-                        BLACK.stroke_width(2).into(),
+                        BLACK.stroke_width(2),
                     ))
                     .map_err(err)?;
             }
