@@ -168,3 +168,104 @@ fn every_shipped_case_analyzes() {
         assert!(out.contains("Trim: Converged"), "{}", path.display());
     }
 }
+
+#[test]
+fn compare_with_two_cases_produces_both_series() {
+    let dir = temp_dir("compare").join("out");
+    let (code, out, err) = aerostab(&[
+        "compare",
+        "cases/baseline.json",
+        "cases/tether-100m.json",
+        "--wind",
+        "0:10:2",
+        "--at",
+        "2,10",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("baseline") && out.contains("tether-100m"), "{out}");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
+    assert_eq!(v["configurations"].as_array().unwrap().len(), 2);
+    let modes = v["modes"].as_array().unwrap();
+    assert!(modes.iter().any(|m| m["name"] == "pendulum" && m["block"] == "lateral"));
+    for m in modes {
+        assert_eq!(m["rows"].as_array().unwrap().len(), 2, "{}", m["name"]);
+    }
+    let svg = std::fs::read_to_string(dir.join("compare-damping.svg")).unwrap();
+    roxmltree::Document::parse(&svg).unwrap();
+    for k in 0..2 {
+        let stroke = format!(
+            "stroke=\"{}\"",
+            aerostab::report::plot::hex(&aerostab::report::plot::color(k))
+        );
+        assert!(svg.contains(&stroke), "configuration {k} has no series");
+    }
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(html.contains("compare-damping.svg") && html.contains("compare-period.svg"));
+    let csv = std::fs::read_to_string(dir.join("modes.csv")).unwrap();
+    assert!(csv.lines().any(|l| l.starts_with("tether-100m,lateral,")));
+}
+
+#[test]
+fn sweep_writes_a_report_and_protects_other_folders() {
+    let base = temp_dir("sweep");
+    let out = base.join("report");
+    let (code, text, err) = aerostab(&[
+        "sweep",
+        "cases/baseline.json",
+        "--wind",
+        "0,1,2,3,4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("UNSTABLE: lateral pendulum"), "{text}");
+    for f in [
+        "report.json",
+        "modes.csv",
+        "index.html",
+        "damping.svg",
+        "period.svg",
+        "root-locus-lateral.svg",
+        "root-locus-longitudinal.svg",
+    ] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    // Replacing an aerostab report is fine; a foreign folder is refused.
+    let (code, _, err) = aerostab(&[
+        "sweep",
+        "cases/baseline.json",
+        "--wind",
+        "0,1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let foreign = base.join("foreign");
+    std::fs::create_dir_all(&foreign).unwrap();
+    std::fs::write(foreign.join("thesis.tex"), "keep me").unwrap();
+    let (code, _, err) = aerostab(&[
+        "sweep",
+        "cases/baseline.json",
+        "--wind",
+        "0,1",
+        "--out",
+        foreign.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("does not look like an aerostab report"), "{err}");
+    assert_eq!(std::fs::read_to_string(foreign.join("thesis.tex")).unwrap(), "keep me");
+    for bad in ["0:20:0", "5,1", "a"] {
+        let (code, _, err) = aerostab(&[
+            "sweep",
+            "cases/baseline.json",
+            "--wind",
+            bad,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(code, 2, "--wind {bad}: {err}");
+    }
+}

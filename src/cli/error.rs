@@ -1,6 +1,6 @@
 //! Errors that end a command, with their exit codes: 2 for bad input (case file, --set,
-//! arguments), 1 for an analysis that could not be completed (no trim, non-finite
-//! matrix), 1 for an output that could not be written.
+//! arguments, an output folder that is not a report), 1 for an analysis that could not be
+//! completed (no trim, non-finite matrix) or an output that could not be written.
 
 use crate::analysis::AnalysisError;
 use crate::model::CaseError;
@@ -22,6 +22,7 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             Self::Case(_) | Self::BadArgument(_) => 2,
+            Self::Report(ReportError::NotAReport { .. }) => 2,
             Self::Analysis(AnalysisError::Trim(crate::trim::TrimError::InvalidWindSpeed(_))) => 2,
             Self::Analysis(_) | Self::Report(_) => 1,
         }

@@ -24,7 +24,7 @@ use super::html::{esc, num, Page};
 use super::json::ToolInfo;
 use super::plot::{curves, curves::Quantity};
 use super::sweep_files::series_of;
-use super::sweep_json::{RangeRecord, TrackRecord, CSV_HEADER};
+use super::sweep_json::{csv_rows, RangeRecord, TrackRecord, CSV_HEADER};
 use super::ReportError;
 use crate::compare::{branch, compared_modes, worst_zeta, ConfigurationSweep};
 use crate::linearize::BlockKind;
@@ -153,32 +153,8 @@ impl CompareReport {
 
 fn csv(r: &CompareReport) -> String {
     let mut s = format!("config,{CSV_HEADER}\n");
-    let opt = |v: Option<f64>| v.map(|x| format!("{x}")).unwrap_or_default();
     for c in &r.configurations {
-        for t in &c.tracked_modes {
-            for p in &t.points {
-                let stable = match p.stability {
-                    crate::modes::Stability::Stable => "true",
-                    crate::modes::Stability::Unstable => "false",
-                    crate::modes::Stability::Neutral => "neutral",
-                };
-                s.push_str(&format!(
-                    "{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                    c.label.replace(',', ";"),
-                    t.block.as_str(),
-                    t.id,
-                    t.name,
-                    p.wind_speed,
-                    p.sigma,
-                    p.omega_d,
-                    p.omega_n,
-                    opt(p.zeta),
-                    opt(p.period_n),
-                    opt(p.period_d),
-                    stable
-                ));
-            }
-        }
+        s.push_str(&csv_rows(&c.tracked_modes, Some(&c.label.replace(',', ";"))));
     }
     s
 }

@@ -221,16 +221,24 @@ fn least_record(l: &LeastDamped) -> LeastDampedRecord {
 /// `block,id,name,U,sigma,omega_d,omega_n,zeta,period_n,period_d,stable`; empty cells
 /// where a quantity is undefined; `stable` is `true`, `false` or `neutral`.
 pub fn modes_csv(report: &SweepReport) -> String {
-    let mut s = String::from(CSV_HEADER);
-    s.push('\n');
+    format!("{CSV_HEADER}\n{}", csv_rows(&report.tracked_modes, None))
+}
+
+/// The CSV rows of tracked modes, each prefixed with `prefix,` when given.
+pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
+    let mut s = String::new();
     let opt = |v: Option<f64>| v.map(|x| format!("{x}")).unwrap_or_default();
-    for t in &report.tracked_modes {
+    for t in tracks {
         for p in &t.points {
             let stable = match p.stability {
                 Stability::Stable => "true",
                 Stability::Unstable => "false",
                 Stability::Neutral => "neutral",
             };
+            if let Some(prefix) = prefix {
+                s.push_str(prefix);
+                s.push(',');
+            }
             s.push_str(&format!(
                 "{},{},{},{},{},{},{},{},{},{},{}\n",
                 t.block.as_str(),
