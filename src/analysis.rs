@@ -107,7 +107,7 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
     let (blocks, coupling) = split(&layout, &sm.a, frozen);
     let (half_blocks, _) = split(&layout, &sm.a_half_step, frozen);
     let geometry = TrimGeometry::of(model, &trim);
-    let references = reference::references(model, summary.top_tension);
+    let references = reference::references(model, summary.top_tension, &geometry);
     let modes_error = |source| AnalysisError::Modes { wind_speed: u, source };
     let analyse = |block: &linearize::Block, half: &linearize::Block| -> Result<BlockAnalysis, AnalysisError> {
         let modes = modes::analyze_block(model, &geometry, block, &half.matrix, &references, &settings.modes)

@@ -269,3 +269,47 @@ fn sweep_writes_a_report_and_protects_other_folders() {
         assert_eq!(code, 2, "--wind {bad}: {err}");
     }
 }
+
+#[test]
+fn check_fails_on_a_wrong_expectation_and_on_a_missing_mode() {
+    let (code, out, err) = aerostab(&["check", "cases/baseline.json"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("Lambert") || out.contains("pendulum"));
+    let dir = temp_dir("check");
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/baseline.json")).unwrap();
+    let mut case: serde_json::Value = serde_json::from_str(&text).unwrap();
+    // A deliberately wrong thesis value: 30 s for the 44.4 s longitudinal pendulum.
+    case["checks"][0]["period_s"] = serde_json::json!(30.0);
+    let wrong = dir.join("wrong.json");
+    std::fs::write(&wrong, serde_json::to_string(&case).unwrap()).unwrap();
+    let (code, out, _) = aerostab(&["check", wrong.to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}");
+    assert!(
+        out.lines().any(|l| l.contains("pendulum") && l.contains("FAIL")),
+        "{out}"
+    );
+    assert!(out.contains("1 failed"), "{out}");
+    // A mode that does not exist fails with its reason, never passes silently.
+    case["checks"][0]["period_s"] = serde_json::json!(44.4);
+    case["checks"][0]["mode"] = serde_json::json!("tether_harmonic_42");
+    let missing = dir.join("missing.json");
+    std::fs::write(&missing, serde_json::to_string(&case).unwrap()).unwrap();
+    let (code, out, _) = aerostab(&[
+        "check",
+        missing.to_str().unwrap(),
+        "--json",
+        dir.join("r.json").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(out.contains("no longitudinal mode named `tether_harmonic_42`"), "{out}");
+    let results: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("r.json")).unwrap()).unwrap();
+    assert!(results.as_array().unwrap().iter().any(|r| r["passed"] == false));
+    // A check without a tolerance is bad input.
+    case["checks"][0]["tolerance_pct"] = serde_json::Value::Null;
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, serde_json::to_string(&case).unwrap()).unwrap();
+    let (code, _, err) = aerostab(&["check", bad.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("checks.0"), "{err}");
+}

@@ -23,6 +23,8 @@ pub enum Command {
     Sweep(SweepArgs),
     /// Sweep several cases or variants of one case and compare them mode by mode.
     Compare(CompareArgs),
+    /// Verify reference values: each case's `checks` and the analytic zero-wind checks.
+    Check(CheckArgs),
 }
 
 /// Options every command that reads a case takes.
@@ -92,4 +94,16 @@ pub struct CompareArgs {
     /// Replace the output folder even if it does not look like an aerostab report.
     #[arg(long)]
     pub force: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// Case files or folders of them (default: cases/).
+    pub cases: Vec<PathBuf>,
+    /// Write the results as JSON here.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    /// Override applied to every case (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub overrides: Vec<String>,
 }

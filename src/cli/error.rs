@@ -16,6 +16,8 @@ pub enum CliError {
     Analysis(#[from] AnalysisError),
     #[error(transparent)]
     Report(#[from] ReportError),
+    #[error("{failed} of {total} checks failed")]
+    ChecksFailed { failed: usize, total: usize },
 }
 
 impl CliError {
@@ -24,7 +26,7 @@ impl CliError {
             Self::Case(_) | Self::BadArgument(_) => 2,
             Self::Report(ReportError::NotAReport { .. }) => 2,
             Self::Analysis(AnalysisError::Trim(crate::trim::TrimError::InvalidWindSpeed(_))) => 2,
-            Self::Analysis(_) | Self::Report(_) => 1,
+            Self::Analysis(_) | Self::Report(_) | Self::ChecksFailed { .. } => 1,
         }
     }
 }

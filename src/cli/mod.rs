@@ -3,6 +3,7 @@
 
 pub mod analyze;
 pub mod args;
+pub mod check;
 pub mod compare;
 pub mod error;
 pub mod speeds;
@@ -17,6 +18,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         args::Command::Analyze(a) => analyze::run(a),
         args::Command::Sweep(a) => sweep::run(a),
         args::Command::Compare(a) => compare::run(a),
+        args::Command::Check(a) => check::run(a),
     }
 }
 

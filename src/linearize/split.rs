@@ -11,21 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::model::state::StateKind;
 use crate::model::StateLayout;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BlockKind {
-    Longitudinal,
-    Lateral,
-}
-
-impl BlockKind {
-    pub fn as_str(&self) -> &'static str {
-        match self {
-            Self::Longitudinal => "longitudinal",
-            Self::Lateral => "lateral",
-        }
-    }
-}
+pub use crate::model::state::BlockKind;
 
 /// One diagonal block and the full-state indices of its states.
 #[derive(Debug, Clone)]

@@ -10,6 +10,25 @@
 //! Longitudinal states (MODEL.md section 9): every x and z position and velocity, θ and q
 //! (4n + 2). Lateral: every y position and velocity, φ, ψ, p and r (2n + 4).
 
+use serde::{Deserialize, Serialize};
+
+/// The two decoupled blocks of a symmetric trim (MODEL.md section 9).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BlockKind {
+    Longitudinal,
+    Lateral,
+}
+
+impl BlockKind {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Self::Longitudinal => "longitudinal",
+            Self::Lateral => "lateral",
+        }
+    }
+}
+
 /// What a state is, for the finite-difference step and the block split.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StateKind {

@@ -15,8 +15,18 @@
 
 use serde::Serialize;
 
+use nalgebra::{Matrix3, Vector3};
+
+use super::geometry::TrimGeometry;
 use crate::linearize::BlockKind;
 use crate::model::Model;
+
+/// Effective mass of the pitched body (aerostat mass m, not m_a) along inertial `d`.
+fn mass_along(model: &Model, geometry: &TrimGeometry, d: &Vector3<f64>) -> f64 {
+    let a = &model.aerostat;
+    let body = Matrix3::from_diagonal(&a.added_mass.add_scalar(a.mass));
+    (d.transpose() * geometry.rotation * body * geometry.rotation.transpose() * d)[(0, 0)]
+}
 
 /// Reference periods [s] of one named mode.
 #[derive(Debug, Clone, Serialize)]
@@ -25,6 +35,10 @@ pub struct Reference {
     pub mode: String,
     /// Section 12 point-mass (or ideal-string) formula.
     pub point_mass: f64,
+    /// The same with the pitched aerostat's effective mass along the motion,
+    /// `M = d̂ᵀ R M_e Rᵀ d̂` (pendulum and axial spring): the body's added mass is
+    /// anisotropic, so at θ₀ = −7° the swing direction already carries 1.2 % of k₃ρV.
+    pub point_mass_at_trim_attitude: Option<f64>,
     /// The same for the lumped chain of n elements (harmonics only).
     pub lumped_chain: Option<f64>,
     /// Heavy-spring estimate with M + m_t/3 (axial spring only).
@@ -55,7 +69,7 @@ pub fn x_tan_x_root(c: f64, k: usize) -> f64 {
 /// Highest harmonic number listed.
 pub const HARMONICS: usize = 3;
 
-pub fn references(model: &Model, top_tension: f64) -> Vec<Reference> {
+pub fn references(model: &Model, top_tension: f64, geometry: &TrimGeometry) -> Vec<Reference> {
     let a = &model.aerostat;
     let t = &model.tether;
     let tau = std::f64::consts::TAU;
@@ -69,12 +83,17 @@ pub fn references(model: &Model, top_tension: f64) -> Vec<Reference> {
     let c_transverse = (top_tension / mu).sqrt();
     let c_axial = (t.axial_stiffness / mu).sqrt();
     let n = t.elements as f64;
+    let top = geometry.frames.last().expect("n >= 1");
     let mut out = vec![];
-    for (block, m) in [(BlockKind::Longitudinal, m_x), (BlockKind::Lateral, m_y)] {
+    for (block, m, d) in [
+        (BlockKind::Longitudinal, m_x, top[1]),
+        (BlockKind::Lateral, m_y, top[2]),
+    ] {
         out.push(Reference {
             block,
             mode: "pendulum".into(),
             point_mass: tau * (m * l / top_tension).sqrt(),
+            point_mass_at_trim_attitude: Some(tau * (mass_along(model, geometry, &d) * l / top_tension).sqrt()),
             lumped_chain: None,
             heavy_spring: None,
             continuum: tau * l / (x_tan_x_root(m_t / m, 0) * c_transverse),
@@ -87,6 +106,7 @@ pub fn references(model: &Model, top_tension: f64) -> Vec<Reference> {
                 block,
                 mode: format!("tether_harmonic_{k}"),
                 point_mass: tau / omega,
+                point_mass_at_trim_attitude: None,
                 lumped_chain: Some(tau / (omega * x.sin() / x)),
                 heavy_spring: None,
                 continuum: tau * l / (x_tan_x_root(m_t / m, k) * c_transverse),
@@ -98,6 +118,7 @@ pub fn references(model: &Model, top_tension: f64) -> Vec<Reference> {
         block: BlockKind::Longitudinal,
         mode: "axial_spring".into(),
         point_mass: tau * (m_z * l / t.axial_stiffness).sqrt(),
+        point_mass_at_trim_attitude: Some(tau * (mass_along(model, geometry, &top[0]) * l / t.axial_stiffness).sqrt()),
         lumped_chain: None,
         heavy_spring: Some(tau * ((m_z + m_t / 3.0) * l / t.axial_stiffness).sqrt()),
         continuum: tau * l / (x_tan_x_root(m_t / m_z, 0) * c_axial),
@@ -107,6 +128,7 @@ pub fn references(model: &Model, top_tension: f64) -> Vec<Reference> {
         block: BlockKind::Longitudinal,
         mode: "axial_harmonic_1".into(),
         point_mass: tau * l / (pi * c_axial),
+        point_mass_at_trim_attitude: None,
         lumped_chain: None,
         heavy_spring: None,
         continuum: tau * l / (x_tan_x_root(m_t / m_z, 1) * c_axial),

@@ -1,0 +1,89 @@
+//! `aerostab check [CASE|DIR]… [--json FILE] [--set k=v]…`: run every case's checks and
+//! the automatic analytic ones; exit 0 when all pass, 1 when any fails, 2 on bad input.
+
+use std::path::PathBuf;
+
+use super::args::CheckArgs;
+use super::error::CliError;
+use super::out;
+use crate::check::{run_checks, CheckResult};
+use crate::model::load_case;
+use crate::report::write::write_atomic;
+
+fn case_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, CliError> {
+    let mut files = vec![];
+    for p in paths {
+        if p.is_dir() {
+            let mut in_dir: Vec<PathBuf> = std::fs::read_dir(p)
+                .map_err(|e| CliError::BadArgument(format!("{}: {e}", p.display())))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|f| f.extension().and_then(|x| x.to_str()) == Some("json"))
+                .collect();
+            in_dir.sort();
+            if in_dir.is_empty() {
+                return Err(CliError::BadArgument(format!(
+                    "{}: no case files (*.json)",
+                    p.display()
+                )));
+            }
+            files.extend(in_dir);
+        } else {
+            files.push(p.clone());
+        }
+    }
+    Ok(files)
+}
+
+fn fmt(v: Option<f64>) -> String {
+    v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "–".into())
+}
+
+pub fn run(args: &CheckArgs) -> Result<(), CliError> {
+    let paths = if args.cases.is_empty() {
+        vec![PathBuf::from("cases")]
+    } else {
+        args.cases.clone()
+    };
+    let mut cases = vec![];
+    for f in case_files(&paths)? {
+        cases.push(load_case(&f, &args.overrides)?);
+    }
+    let results: Vec<CheckResult> = cases.iter().flat_map(run_checks).collect();
+    let mut text = format!(
+        "{:<16} {:<72} {:>10} {:>10} {:>10} {:>8}  result\n",
+        "case", "check", "expected", "got", "deviation", "tol."
+    );
+    for r in &results {
+        let verdict = if r.passed {
+            "PASS".to_string()
+        } else {
+            format!(
+                "FAIL{}",
+                r.reason.as_ref().map(|w| format!(": {w}")).unwrap_or_default()
+            )
+        };
+        text.push_str(&format!(
+            "{:<16} {:<72} {:>10} {:>10} {:>10} {:>8}  {verdict}\n",
+            r.case,
+            r.check,
+            fmt(Some(r.expected).filter(|e| e.is_finite())),
+            fmt(r.got),
+            fmt(r.deviation),
+            r.tolerance
+        ));
+    }
+    let failed = results.iter().filter(|r| !r.passed).count();
+    text.push_str(&format!("{} passed, {failed} failed\n", results.len() - failed));
+    out(&text);
+    if let Some(path) = &args.json {
+        let json = serde_json::to_string_pretty(&results).expect("check results serialize");
+        write_atomic(path, json.as_bytes())?;
+    }
+    if failed > 0 {
+        return Err(CliError::ChecksFailed {
+            failed,
+            total: results.len(),
+        });
+    }
+    Ok(())
+}
