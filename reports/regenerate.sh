@@ -14,4 +14,10 @@ $bin compare cases/baseline.json cases/tether-100m.json cases/tether-33m.json --
 $bin compare cases/baseline.json cases/cross-flow-0.28.json --out reports/compare-cross-flow-drag > /dev/null
 $bin compare cases/baseline.json --set-variant relative:aerostat.added_mass.form=relative \
   --out reports/compare-added-mass-form > /dev/null
+$bin simulate cases/baseline.json --wind 10 --out reports/simulate-baseline-U10 > reports/simulate-baseline-U10.txt
+$bin simulate cases/baseline.json --wind 2 --perturb y=0.05 --duration 1500 --interval 0.5 \
+  --out reports/simulate-baseline-U2-unstable > reports/simulate-baseline-U2-unstable.txt
+$bin converge cases/baseline.json --wind 1 > reports/converge-baseline-U1.txt
+$bin converge cases/baseline.json --wind 10 > reports/converge-baseline-U10.txt
+$bin check cases/ > reports/check.txt
 echo "reports regenerated"

@@ -313,3 +313,54 @@ fn check_fails_on_a_wrong_expectation_and_on_a_missing_mode() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("checks.0"), "{err}");
 }
+
+#[test]
+fn simulate_converge_and_fd_study_run_from_the_command_line() {
+    let dir = temp_dir("sim").join("out");
+    let (code, out, err) = aerostab(&[
+        "simulate",
+        "cases/baseline.json",
+        "--wind",
+        "10",
+        "--duration",
+        "20",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("agreement") && out.contains("RK4"), "{out}");
+    for f in ["report.json", "response.csv", "response.svg"] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    let svg = std::fs::read_to_string(dir.join("response.svg")).unwrap();
+    roxmltree::Document::parse(&svg).unwrap();
+    let csv = std::fs::read_to_string(dir.join("response.csv")).unwrap();
+    assert!(csv.starts_with("t,x_linear,x_nonlinear,y_linear"));
+    assert_eq!(csv.lines().count(), 202);
+    let (code, _, err) = aerostab(&[
+        "simulate",
+        "cases/baseline.json",
+        "--wind",
+        "10",
+        "--perturb",
+        "q=1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    let (code, out, err) = aerostab(&[
+        "converge",
+        "cases/baseline.json",
+        "--wind",
+        "1",
+        "--elements",
+        "5,10,20",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("tether_harmonic_1") && out.contains("limit"), "{out}");
+    let (code, _, _) = aerostab(&["converge", "cases/baseline.json", "--wind", "1", "--elements", "10"]);
+    assert_eq!(code, 2);
+    let (code, out, err) = aerostab(&["analyze", "cases/baseline.json", "--wind", "1", "--fd-study"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("FD step study"), "{out}");
+}

@@ -22,6 +22,24 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         write_atomic(path, AnalyzeReport::new(&case, &a).to_json().as_bytes())?;
         out(&format!("\nJSON report: {}\n", path.display()));
     }
+    if args.fd_study {
+        let rows = crate::converge::fd_study(&model, &case, args.wind)
+            .map_err(|e| CliError::BadArgument(format!("--fd-study: {e}")))?;
+        let mut t = String::from("\nFD step study: |λ(h·s) − λ(h)| / |λ(h)| for s =");
+        for s in crate::converge::FD_SCALES {
+            t.push_str(&format!(" {s:>9}"));
+        }
+        t.push('\n');
+        for r in &rows {
+            t.push_str(&format!("  {:<12} {:<20}        ", r.block.as_str(), r.mode));
+            for c in &r.relative_change {
+                t.push_str(&format!(" {c:>9.1e}"));
+            }
+            t.push('\n');
+        }
+        t.push_str("  a plateau (changes near round-off for s around 1) means the step is neither truncation- nor round-off-limited\n");
+        out(&t);
+    }
     if let Some(path) = &args.export_matrix {
         npy::export_matrix(path, &a)?;
         out(&format!(

@@ -25,6 +25,10 @@ pub enum Command {
     Compare(CompareArgs),
     /// Verify reference values: each case's `checks` and the analytic zero-wind checks.
     Check(CheckArgs),
+    /// Nonlinear time response from the trim plus a perturbation, against the linear one.
+    Simulate(SimulateArgs),
+    /// Named-mode periods and damping against the number of tether elements.
+    Converge(ConvergeArgs),
 }
 
 /// Options every command that reads a case takes.
@@ -50,6 +54,9 @@ pub struct AnalyzeArgs {
     /// Export the state matrix as .npy (state names in FILE.states.json).
     #[arg(long, value_name = "FILE.npy")]
     pub export_matrix: Option<PathBuf>,
+    /// Also show the low modes' eigenvalues for finite-difference steps h·{4, 2, 1, 1/2, 1/4}.
+    #[arg(long)]
+    pub fd_study: bool,
 }
 
 #[derive(Debug, Args)]
@@ -106,4 +113,44 @@ pub struct CheckArgs {
     /// Override applied to every case (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<String>,
+}
+
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Reference wind speed U [m/s].
+    #[arg(long, allow_negative_numbers = true)]
+    pub wind: f64,
+    /// Aerostat perturbation, e.g. x=0.1,y=0.1,z=0.1,phi=0.01,theta=0.01,psi=0.01 (the
+    /// default, the thesis' one); metres and radians.
+    #[arg(long)]
+    pub perturb: Option<String>,
+    /// Simulated time [s].
+    #[arg(long, default_value_t = 60.0)]
+    pub duration: f64,
+    /// Output interval [s].
+    #[arg(long, default_value_t = 0.1)]
+    pub interval: f64,
+    /// Output folder (default: reports/<case>-simulate-U<U>).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Replace the output folder even if it does not look like an aerostab report.
+    #[arg(long)]
+    pub force: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct ConvergeArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Reference wind speed U [m/s].
+    #[arg(long, allow_negative_numbers = true)]
+    pub wind: f64,
+    /// Element counts, comma separated (each doubling the last is best for Richardson).
+    #[arg(long, default_value = "5,10,20,40,80")]
+    pub elements: String,
+    /// Write the table as JSON here.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
 }

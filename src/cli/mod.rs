@@ -5,7 +5,9 @@ pub mod analyze;
 pub mod args;
 pub mod check;
 pub mod compare;
+pub mod converge;
 pub mod error;
+pub mod simulate;
 pub mod speeds;
 pub mod sweep;
 
@@ -19,6 +21,8 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         args::Command::Sweep(a) => sweep::run(a),
         args::Command::Compare(a) => compare::run(a),
         args::Command::Check(a) => check::run(a),
+        args::Command::Simulate(a) => simulate::run(a),
+        args::Command::Converge(a) => converge::run(a),
     }
 }
 

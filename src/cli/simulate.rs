@@ -1,0 +1,91 @@
+//! `aerostab simulate CASE --wind U [--perturb x=0.1,y=0.1,z=0.1,phi=0.01,theta=0.01,psi=0.01]
+//! [--duration 60] [--interval 0.1] [--out DIR] [--set k=v]…`
+
+use std::path::PathBuf;
+
+use super::args::SimulateArgs;
+use super::error::CliError;
+use super::out;
+use crate::analysis::analyze;
+use crate::model::{load_case, Model};
+use crate::report::folder::write_folder;
+use crate::report::simulation_files::{simulation_files, INTEGRATOR};
+use crate::simulate::{simulate, Perturbation, VARIABLES};
+
+/// `x=0.1,phi=0.01,…` → a perturbation (unnamed components are zero).
+pub fn parse_perturbation(text: &str) -> Result<Perturbation, String> {
+    let mut p = Perturbation::THESIS.scaled(0.0);
+    for part in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let (k, v) = part
+            .split_once('=')
+            .ok_or_else(|| format!("--perturb {text}: `{part}` is not key=value"))?;
+        let v: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("--perturb {text}: `{v}` is not a number"))?;
+        if !v.is_finite() {
+            return Err(format!("--perturb {text}: `{k}` must be finite"));
+        }
+        let slot = match k.trim() {
+            "x" => &mut p.x,
+            "y" => &mut p.y,
+            "z" => &mut p.z,
+            "phi" => &mut p.phi,
+            "theta" => &mut p.theta,
+            "psi" => &mut p.psi,
+            other => {
+                return Err(format!(
+                    "--perturb {text}: unknown variable `{other}` (x, y, z [m], phi, theta, psi [rad])"
+                ))
+            }
+        };
+        *slot = v;
+    }
+    Ok(p)
+}
+
+pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
+    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let bad = |what: &str, v: f64| CliError::BadArgument(format!("--{what}: must be a finite number > 0, got {v}"));
+    if !(args.wind.is_finite() && args.wind >= 0.0) {
+        return Err(CliError::BadArgument(format!(
+            "--wind: must be a finite wind speed >= 0 m/s, got {}",
+            args.wind
+        )));
+    }
+    if !(args.duration.is_finite() && args.duration > 0.0) {
+        return Err(bad("duration", args.duration));
+    }
+    if !(args.interval.is_finite() && args.interval > 0.0 && args.interval <= args.duration) {
+        return Err(bad("interval", args.interval));
+    }
+    let perturbation = match &args.perturb {
+        Some(p) => parse_perturbation(p).map_err(CliError::BadArgument)?,
+        None => Perturbation::THESIS,
+    };
+    let model = Model::from_case(&case);
+    let a = analyze(&model, args.wind, &case.settings)?;
+    let s = simulate(&model, &a, perturbation, args.duration, args.interval);
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("reports").join(format!("{}-simulate-U{}", case.name, args.wind)));
+    write_folder(&dir, &simulation_files(&case, &s)?, args.force)?;
+    let mut text = format!(
+        "case {}, U = {} m/s: {} s from the trim + {:?}\nintegrator: {INTEGRATOR}; |λ|max = {:.1} 1/s, h = {:.3e} s\nagreement (RMS of nonlinear − linear over RMS of linear):\n",
+        case.name, args.wind, s.duration, perturbation, s.fastest_eigenvalue, s.step
+    );
+    for (v, a) in VARIABLES.iter().zip(s.agreement) {
+        text.push_str(&format!(
+            "  {v:<6} {}\n",
+            a.map(|x| format!("{:.2} %", 100.0 * x))
+                .unwrap_or_else(|| "– (not excited)".into())
+        ));
+    }
+    for w in &s.validity_warnings {
+        text.push_str(&format!("WARNING outside the model's validity: {w}\n"));
+    }
+    text.push_str(&format!("report: {}/response.svg\n", dir.display()));
+    out(&text);
+    Ok(())
+}

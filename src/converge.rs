@@ -1,0 +1,222 @@
+//! Discretization and finite-difference studies: how far to trust a number.
+//!
+//! - [`converge`]: the named modes' periods and damping ratios against the number of
+//!   tether elements n, with the Richardson-extrapolated limit. The lumped chain's
+//!   harmonic frequencies err by `1 − sin(kπ/2n)/(kπ/2n) ≈ (kπ/2n)²/6` (order 2); the
+//!   modes dominated by the aerostat converge more slowly (order ≈ 1, the lumped top mass
+//!   and tether inertia). The order p observed from the three finest counts is used when
+//!   it lies in [0.5, 4], else 2: `T∞ = T₂ + (T₂ − T₁)/((n₂/n₁)^p − 1)` from the two finest. The discretization error
+//!   of the case's own n is `|T(n) − T∞|/T∞`. Tether harmonics with k > n/2 are above the
+//!   chain's resolution and are flagged.
+//! - [`fd_study`]: the low modes' eigenvalues for FD steps h·{4, 2, 1, 1/2, 1/4}; a
+//!   plateau (changes at round-off level between neighbours) shows where truncation and
+//!   round-off balance.
+
+use nalgebra::Complex;
+use serde::Serialize;
+
+use crate::analysis::{analyze, Analysis};
+use crate::model::state::BlockKind::{self, Lateral, Longitudinal};
+use crate::model::{Case, Model};
+
+/// The modes a study follows.
+pub const STUDIED: [(BlockKind, &str); 11] = [
+    (Longitudinal, "pendulum"),
+    (Longitudinal, "pitch"),
+    (Longitudinal, "axial_spring"),
+    (Longitudinal, "tether_harmonic_1"),
+    (Longitudinal, "tether_harmonic_2"),
+    (Longitudinal, "tether_harmonic_3"),
+    (Lateral, "pendulum"),
+    (Lateral, "roll"),
+    (Lateral, "tether_harmonic_1"),
+    (Lateral, "tether_harmonic_2"),
+    (Lateral, "tether_harmonic_3"),
+];
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ConvergencePoint {
+    pub elements: usize,
+    pub period_n: Option<f64>,
+    pub zeta: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ConvergenceRow {
+    pub block: BlockKind,
+    pub mode: String,
+    pub points: Vec<ConvergencePoint>,
+    /// Richardson limit of τ_n (the two finest counts, order `order_used`).
+    pub period_limit: Option<f64>,
+    pub zeta_limit: Option<f64>,
+    /// Convergence order of τ_n observed from the three finest counts.
+    pub observed_order: Option<f64>,
+    /// The order the extrapolation used.
+    pub order_used: f64,
+    /// |τ_n(n_case) − τ∞| / τ∞.
+    pub case_period_error: Option<f64>,
+    /// A harmonic above n/2 for the case's n.
+    pub unresolved: bool,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Convergence {
+    pub wind_speed: f64,
+    pub case_elements: usize,
+    pub rows: Vec<ConvergenceRow>,
+    /// Element counts whose analysis failed, with the reason.
+    pub failures: Vec<(usize, String)>,
+}
+
+fn with_elements(case: &Case, n: usize) -> Case {
+    let mut c = case.clone();
+    c.tether.elements = n;
+    c
+}
+
+fn one(a: &Analysis, block: BlockKind, name: &str) -> Option<(Option<f64>, Option<f64>)> {
+    let found: Vec<_> = a.block(block).named(name).collect();
+    match found.as_slice() {
+        [m] => Some((m.metrics.period_n, m.metrics.zeta)),
+        _ => None,
+    }
+}
+
+/// Richardson limit of values at counts n1 < n2 for order p.
+fn richardson(n1: usize, v1: f64, n2: usize, v2: f64, p: f64) -> f64 {
+    v2 + (v2 - v1) / ((n2 as f64 / n1 as f64).powf(p) - 1.0)
+}
+
+pub fn converge(case: &Case, wind_speed: f64, elements: &[usize]) -> Convergence {
+    let mut counts: Vec<usize> = elements.to_vec();
+    if !counts.contains(&case.tether.elements) {
+        counts.push(case.tether.elements);
+    }
+    counts.sort_unstable();
+    counts.dedup();
+    let mut analyses = vec![];
+    let mut failures = vec![];
+    for &n in &counts {
+        let c = with_elements(case, n);
+        match analyze(&Model::from_case(&c), wind_speed, &c.settings) {
+            Ok(a) => analyses.push((n, a)),
+            Err(e) => failures.push((n, e.to_string())),
+        }
+    }
+    let rows = STUDIED
+        .iter()
+        .map(|&(block, mode)| {
+            let points: Vec<ConvergencePoint> = analyses
+                .iter()
+                .map(|(n, a)| {
+                    let (period_n, zeta) = one(a, block, mode).unwrap_or((None, None));
+                    ConvergencePoint {
+                        elements: *n,
+                        period_n,
+                        zeta,
+                    }
+                })
+                .collect();
+            let known: Vec<(usize, f64, Option<f64>)> = points
+                .iter()
+                .filter_map(|p| p.period_n.map(|t| (p.elements, t, p.zeta)))
+                .collect();
+            let observed_order = match known.as_slice() {
+                [.., (n1, t1, _), (n2, t2, _), (_, t3, _)] if (t2 - t3).abs() > 0.0 && (t1 - t2) / (t2 - t3) > 0.0 => {
+                    Some(((t1 - t2) / (t2 - t3)).ln() / (*n2 as f64 / *n1 as f64).ln())
+                }
+                _ => None,
+            };
+            let order_used = observed_order.filter(|p| (0.5..=4.0).contains(p)).unwrap_or(2.0);
+            let (period_limit, zeta_limit) = match known.as_slice() {
+                [.., (n1, t1, z1), (n2, t2, z2)] => (
+                    Some(richardson(*n1, *t1, *n2, *t2, order_used)),
+                    z1.zip(*z2).map(|(a, b)| richardson(*n1, a, *n2, b, order_used)),
+                ),
+                _ => (None, None),
+            };
+            let case_period = known.iter().find(|k| k.0 == case.tether.elements).map(|k| k.1);
+            let case_period_error = case_period.zip(period_limit).map(|(t, l)| (t - l).abs() / l);
+            let unresolved = mode
+                .strip_prefix("tether_harmonic_")
+                .and_then(|k| k.parse::<usize>().ok())
+                .is_some_and(|k| 2 * k > case.tether.elements);
+            ConvergenceRow {
+                block,
+                mode: mode.to_string(),
+                points,
+                period_limit,
+                zeta_limit,
+                observed_order,
+                order_used,
+                case_period_error,
+                unresolved,
+            }
+        })
+        .collect();
+    Convergence {
+        wind_speed,
+        case_elements: case.tether.elements,
+        rows,
+        failures,
+    }
+}
+
+/// Step scales of the FD study.
+pub const FD_SCALES: [f64; 5] = [4.0, 2.0, 1.0, 0.5, 0.25];
+
+#[derive(Debug, Clone, Serialize)]
+pub struct FdRow {
+    pub block: BlockKind,
+    pub mode: String,
+    /// λ = [re, im] per scale of [`FD_SCALES`] (nearest eigenvalue of the block).
+    pub eigenvalues: Vec<[f64; 2]>,
+    /// |λ(scale) − λ(1)| / |λ(1)| per scale.
+    pub relative_change: Vec<f64>,
+}
+
+/// The four lowest modes of each block at the case's steps, followed over step scales.
+pub fn fd_study(model: &Model, case: &Case, wind_speed: f64) -> Result<Vec<FdRow>, String> {
+    let analyses: Vec<Analysis> = FD_SCALES
+        .iter()
+        .map(|s| {
+            let mut settings = case.settings.clone();
+            let l = &mut settings.linearize;
+            l.step_position *= s;
+            l.step_velocity *= s;
+            l.step_angle *= s;
+            l.step_rate *= s;
+            analyze(model, wind_speed, &settings).map_err(|e| e.to_string())
+        })
+        .collect::<Result<_, _>>()?;
+    let base = &analyses[2];
+    let mut rows = vec![];
+    for block in [Longitudinal, Lateral] {
+        for m in base
+            .block(block)
+            .modes
+            .iter()
+            .filter(|m| m.metrics.omega_n > 0.0)
+            .take(4)
+        {
+            let l0 = Complex::new(m.eigenvalue[0], m.eigenvalue[1]);
+            let nearest: Vec<Complex<f64>> = analyses
+                .iter()
+                .map(|a| {
+                    *a.block(block)
+                        .eigenvalues
+                        .iter()
+                        .min_by(|x, y| (*x - l0).norm().total_cmp(&(*y - l0).norm()))
+                        .expect("a block has eigenvalues")
+                })
+                .collect();
+            rows.push(FdRow {
+                block,
+                mode: m.name.clone(),
+                eigenvalues: nearest.iter().map(|c| [c.re, c.im]).collect(),
+                relative_change: nearest.iter().map(|c| (c - l0).norm() / l0.norm()).collect(),
+            });
+        }
+    }
+    Ok(rows)
+}

@@ -1,0 +1,80 @@
+//! Time responses: six panels (the aerostat's x, y, z, φ, θ, ψ deviations from the trim),
+//! the linear response solid and the nonlinear one dashed — the thesis' Figure 3.1.
+
+use plotters::prelude::*;
+
+use super::{color, err, PlotResult};
+
+/// One panel's curves: (label, unit, linear, nonlinear) over `times`.
+pub struct ResponsePanel<'a> {
+    pub label: &'a str,
+    pub unit: &'a str,
+    pub linear: Vec<f64>,
+    pub nonlinear: Vec<f64>,
+}
+
+pub fn draw(title: &str, times: &[f64], panels: &[ResponsePanel]) -> PlotResult {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1400, 1000)).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let root = root.titled(title, ("sans-serif", 26)).map_err(err)?;
+        let areas = root.split_evenly((3, 2));
+        let t1 = times.last().copied().unwrap_or(1.0).max(1e-9);
+        for (p, area) in panels.iter().zip(areas.iter()) {
+            let all = p.linear.iter().chain(&p.nonlinear).copied();
+            let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
+            let (lo, hi) = if lo.is_finite() && hi > lo {
+                (lo, hi)
+            } else {
+                (-1e-6, 1e-6)
+            };
+            let pad = 0.08 * (hi - lo);
+            let mut chart = ChartBuilder::on(area)
+                .caption(p.label, ("sans-serif", 20))
+                .margin(10)
+                .x_label_area_size(44)
+                .y_label_area_size(84)
+                .build_cartesian_2d(0.0..t1, (lo - pad)..(hi + pad))
+                .map_err(err)?;
+            chart
+                .configure_mesh()
+                .x_desc("time t [s]")
+                .y_desc(format!("Δ{} [{}]", p.label, p.unit))
+                .axis_desc_style(("sans-serif", 16))
+                .label_style(("sans-serif", 13))
+                .light_line_style(WHITE.mix(0.0))
+                .draw()
+                .map_err(err)?;
+            let (lc, nc) = (color(0), color(3));
+            chart
+                .draw_series(LineSeries::new(
+                    times.iter().copied().zip(p.linear.iter().copied()),
+                    lc.stroke_width(2),
+                ))
+                .map_err(err)?
+                .label("linear")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], lc.stroke_width(3)));
+            chart
+                .draw_series(DashedLineSeries::new(
+                    times.iter().copied().zip(p.nonlinear.iter().copied()),
+                    7,
+                    5,
+                    nc.stroke_width(2),
+                ))
+                .map_err(err)?
+                .label("nonlinear")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], nc.stroke_width(3)));
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .border_style(BLACK.mix(0.4))
+                .background_style(WHITE.mix(0.9))
+                .label_font(("sans-serif", 14))
+                .draw()
+                .map_err(err)?;
+        }
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}

@@ -1,0 +1,205 @@
+//! Nonlinear time response against the linear one (MODEL.md section 13: the thesis'
+//! Figure 3.1), from the trim plus a perturbation of the aerostat's position and attitude.
+//!
+//! - Nonlinear: classical Runge–Kutta (RK4) on `Ẋ = f(X)` with a fixed step chosen from
+//!   the fastest eigenvalue of the state matrix, `h = Δt_out / ceil(Δt_out |λ|max)`, so
+//!   that `h |λ|max ≤ 1`: inside RK4's stability region (|hλ| < 2.8) for the stiff axial
+//!   tether modes, with a local error ~ (h|λ|)⁵/120 on them.
+//! - Linear: `δX(t) = exp(A t) δX₀`, stepped exactly with `exp(A Δt_out)`.
+//! - Agreement: per variable, the RMS of (nonlinear − linear) over the run divided by the
+//!   RMS of the linear response (a normalized RMS difference).
+//!
+//! Only the aerostat is perturbed (the tether nodes start at their trim positions), as in
+//! the thesis. The run records whether it leaves the model's validity (a fin past 90°,
+//! i.e. reversed flow, or a slack element).
+
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+use crate::analysis::Analysis;
+use crate::model::loads::loads;
+use crate::model::state::{EULER, POSITION};
+use crate::model::{state_derivative_into, Model, StateLayout};
+
+/// The perturbation of the aerostat: c.m. position [m] and Euler angles [rad].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Perturbation {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub phi: f64,
+    pub theta: f64,
+    pub psi: f64,
+}
+
+impl Perturbation {
+    /// The thesis' perturbation: 0.1 m on each translation, 0.01 rad on each rotation.
+    pub const THESIS: Self = Self {
+        x: 0.1,
+        y: 0.1,
+        z: 0.1,
+        phi: 0.01,
+        theta: 0.01,
+        psi: 0.01,
+    };
+
+    pub fn scaled(&self, k: f64) -> Self {
+        Self {
+            x: k * self.x,
+            y: k * self.y,
+            z: k * self.z,
+            phi: k * self.phi,
+            theta: k * self.theta,
+            psi: k * self.psi,
+        }
+    }
+
+    fn as_array(&self) -> [f64; 6] {
+        [self.x, self.y, self.z, self.phi, self.theta, self.psi]
+    }
+}
+
+/// Names of the six recorded deviations.
+pub const VARIABLES: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Simulation {
+    pub wind_speed: f64,
+    pub perturbation: Perturbation,
+    pub duration: f64,
+    /// Output interval Δt_out [s].
+    pub output_interval: f64,
+    /// RK4 step h [s].
+    pub step: f64,
+    /// |λ|max of the state matrix [1/s].
+    pub fastest_eigenvalue: f64,
+    pub times: Vec<f64>,
+    /// Aerostat deviations from the trim (x, y, z [m], φ, θ, ψ [rad]) per output time.
+    pub nonlinear: Vec<[f64; 6]>,
+    pub linear: Vec<[f64; 6]>,
+    /// Normalized RMS difference per variable (None where the linear response is zero).
+    pub agreement: [Option<f64>; 6],
+    /// Reasons the nonlinear run left the model's validity (empty when it did not).
+    pub validity_warnings: Vec<String>,
+}
+
+fn aerostat_deviation(layout: &StateLayout, x: &[f64], trim: &[f64]) -> [f64; 6] {
+    let a = layout.aerostat();
+    let idx = [
+        a + POSITION,
+        a + POSITION + 1,
+        a + POSITION + 2,
+        a + EULER,
+        a + EULER + 1,
+        a + EULER + 2,
+    ];
+    idx.map(|i| x[i] - trim[i])
+}
+
+pub fn simulate(
+    model: &Model,
+    analysis: &Analysis,
+    perturbation: Perturbation,
+    duration: f64,
+    output_interval: f64,
+) -> Simulation {
+    let layout = StateLayout::new(model.tether.elements);
+    let n = layout.len();
+    let u = analysis.wind_speed;
+    let trim = &analysis.trim.state;
+    let a = &analysis.state_matrix.a;
+    let fastest = analysis
+        .blocks
+        .iter()
+        .flat_map(|b| b.eigenvalues.iter())
+        .map(|l| l.norm())
+        .fold(0.0_f64, f64::max)
+        .max(1e-9);
+    let substeps = ((output_interval * fastest).ceil() as usize).max(1);
+    let h = output_interval / substeps as f64;
+    let outputs = (duration / output_interval).round() as usize;
+
+    let mut dx0 = DVector::zeros(n);
+    let base = layout.aerostat();
+    let offsets = [POSITION, POSITION + 1, POSITION + 2, EULER, EULER + 1, EULER + 2];
+    for (k, v) in offsets.iter().zip(perturbation.as_array()) {
+        dx0[base + k] = v;
+    }
+    let propagator: DMatrix<f64> = (a * output_interval).exp();
+    let mut lin = dx0.clone();
+    let mut x: Vec<f64> = trim.iter().zip(dx0.iter()).map(|(t, d)| t + d).collect();
+
+    let damping = &analysis.damping;
+    let mut k1 = vec![0.0; n];
+    let mut k2 = vec![0.0; n];
+    let mut k3 = vec![0.0; n];
+    let mut k4 = vec![0.0; n];
+    let mut tmp = vec![0.0; n];
+    let mut times = vec![0.0];
+    let mut nonlinear = vec![aerostat_deviation(&layout, &x, trim)];
+    let mut linear = vec![aerostat_deviation(&layout, lin.as_slice(), &vec![0.0; n])];
+    let mut warnings: Vec<String> = vec![];
+    let mut warn = |w: String| {
+        if !warnings.contains(&w) {
+            warnings.push(w);
+        }
+    };
+    for step_out in 1..=outputs {
+        for _ in 0..substeps {
+            state_derivative_into(model, damping, u, &x, &mut k1);
+            for i in 0..n {
+                tmp[i] = x[i] + 0.5 * h * k1[i];
+            }
+            state_derivative_into(model, damping, u, &tmp, &mut k2);
+            for i in 0..n {
+                tmp[i] = x[i] + 0.5 * h * k2[i];
+            }
+            state_derivative_into(model, damping, u, &tmp, &mut k3);
+            for i in 0..n {
+                tmp[i] = x[i] + h * k3[i];
+            }
+            state_derivative_into(model, damping, u, &tmp, &mut k4);
+            for i in 0..n {
+                x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+        }
+        lin = &propagator * lin;
+        let t = step_out as f64 * output_interval;
+        let l = loads(model, damping, u, &x);
+        for (fin, load) in model.aerostat.fins.iter().zip(&l.aerostat.fins) {
+            if load.alpha.abs() > std::f64::consts::FRAC_PI_2 {
+                warn(format!(
+                    "fin `{}` in reversed flow (|α| > 90°) from t = {t:.1} s",
+                    fin.name
+                ));
+            }
+        }
+        if let Some(e) = l.elements.iter().position(|e| e.tension <= 0.0) {
+            warn(format!("element {} slack from t = {t:.1} s", e + 1));
+        }
+        times.push(t);
+        nonlinear.push(aerostat_deviation(&layout, &x, trim));
+        linear.push(aerostat_deviation(&layout, lin.as_slice(), &vec![0.0; n]));
+    }
+    let agreement = std::array::from_fn(|v| {
+        let rms = |f: &dyn Fn(usize) -> f64| {
+            (times.iter().enumerate().map(|(k, _)| f(k).powi(2)).sum::<f64>() / times.len() as f64).sqrt()
+        };
+        let lin_rms = rms(&|k| linear[k][v]);
+        let diff_rms = rms(&|k| nonlinear[k][v] - linear[k][v]);
+        (lin_rms > 1e-12).then(|| diff_rms / lin_rms)
+    });
+    Simulation {
+        wind_speed: u,
+        perturbation,
+        duration: outputs as f64 * output_interval,
+        output_interval,
+        step: h,
+        fastest_eigenvalue: fastest,
+        times,
+        nonlinear,
+        linear,
+        agreement,
+        validity_warnings: warnings,
+    }
+}

@@ -1,0 +1,63 @@
+//! Discretization convergence (MODEL.md section 12: the lumped chain's harmonics are low by
+//! sin(kπ/2n)/(kπ/2n), an O(1/n²) error) and the FD step plateau.
+
+mod common;
+
+use aerostab::converge::{converge, fd_study};
+use aerostab::linearize::BlockKind::{Lateral, Longitudinal};
+
+/// Rotation frozen, zero wind: the harmonics converge at order 2, and the extrapolated
+/// limit is the continuum string — up to the tension falling down the tether, which the
+/// uniform-tension continuum formula leaves out: τ_limit / τ_continuum ≈ sqrt(T_top/T_mean)
+/// (0.64 % here). 0.15 %: the remaining effects are the tether's own inertia distribution
+/// beyond the mean-tension estimate.
+#[test]
+fn harmonics_converge_at_order_two_to_the_continuum() {
+    let (case, model) = common::baseline(&["aerostat.freeze_rotation=true"]);
+    let c = converge(&case, 0.0, &[10, 20, 40, 80]);
+    assert!(c.failures.is_empty(), "{:?}", c.failures);
+    let a = aerostab::analysis::analyze(&model, 0.0, &case.settings).unwrap();
+    let t = &a.summary.element_tensions;
+    let mean = t.iter().sum::<f64>() / t.len() as f64;
+    let tension_factor = (a.summary.top_tension / mean).sqrt();
+    for block in [Longitudinal, Lateral] {
+        for k in 1..=2 {
+            let name = format!("tether_harmonic_{k}");
+            let row = c.rows.iter().find(|r| r.block == block && r.mode == name).unwrap();
+            let order = row.observed_order.expect("three counts");
+            assert!((order - 2.0).abs() < 0.1, "{block:?} {name}: order {order}");
+            let continuum = common::mode(&a, block, &name).reference.as_ref().unwrap().continuum;
+            let limit = row.period_limit.unwrap();
+            assert!(
+                common::rel(limit / continuum, tension_factor) < 1.5e-3,
+                "{block:?} {name}: {limit} vs {continuum} × {tension_factor}"
+            );
+        }
+    }
+    // Flagging: with n = 10, harmonics above 5 are unresolved; 3 is resolved.
+    assert!(c
+        .rows
+        .iter()
+        .filter(|r| r.mode == "tether_harmonic_3")
+        .all(|r| !r.unresolved));
+}
+
+#[test]
+fn finite_difference_steps_sit_on_a_plateau() {
+    let (case, model) = common::baseline(&[]);
+    let rows = fd_study(&model, &case, 1.0).unwrap();
+    assert_eq!(rows.len(), 8);
+    for r in rows {
+        // h/2 … 2h change the low modes by less than 1e-7 relative (measured ~1e-9).
+        for (s, change) in aerostab::converge::FD_SCALES.iter().zip(&r.relative_change) {
+            if (0.5..=2.0).contains(s) {
+                assert!(
+                    *change < 1e-7,
+                    "{:?} {}: step ×{s} changes λ by {change:e}",
+                    r.block,
+                    r.mode
+                );
+            }
+        }
+    }
+}
