@@ -190,3 +190,45 @@ fn a_failed_speed_is_recorded_and_the_sweep_goes_on() {
         "a report is written even when every point fails"
     );
 }
+
+/// The same case and settings give byte-identical JSON and CSV (no timestamps, no
+/// unordered maps, no parallelism in the numbers).
+#[test]
+fn reports_are_deterministic() {
+    let render = || {
+        let (case, sweep) = baseline_sweep();
+        let report = SweepReport::new(&case, &sweep);
+        sweep_files(&report, false).unwrap()
+    };
+    let (a, b) = (render(), render());
+    for ((name, x), (_, y)) in a.iter().zip(&b) {
+        assert!(x == y, "{name} differs between two identical runs");
+    }
+}
+
+/// A failure between two files leaves the previous report intact and no partial files.
+#[test]
+fn an_interrupted_write_leaves_the_previous_report() {
+    use aerostab::report::folder::write_folder;
+    let base = std::env::temp_dir().join(format!("aerostab-interrupted-{}", std::process::id()));
+    let dir = base.join("report");
+    let good: Vec<(String, Vec<u8>)> = vec![
+        ("report.json".into(), b"{\"old\": true}".to_vec()),
+        ("modes.csv".into(), b"old".to_vec()),
+    ];
+    write_folder(&dir, &good, false).unwrap();
+    // The second file cannot be written (its name points into a missing folder).
+    let bad: Vec<(String, Vec<u8>)> = vec![
+        ("report.json".into(), b"{\"new\": true}".to_vec()),
+        ("missing/modes.csv".into(), b"new".to_vec()),
+    ];
+    assert!(write_folder(&dir, &bad, false).is_err());
+    assert_eq!(std::fs::read(dir.join("report.json")).unwrap(), b"{\"old\": true}");
+    assert_eq!(std::fs::read(dir.join("modes.csv")).unwrap(), b"old");
+    let leftovers: Vec<String> = std::fs::read_dir(&base)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "report")
+        .collect();
+    assert!(leftovers.is_empty(), "partial files left: {leftovers:?}");
+}

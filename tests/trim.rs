@@ -175,3 +175,31 @@ fn asymmetric_aerostat_is_not_a_converged_symmetric_trim() {
         assert!(aerostab::analysis::analyze(&model, 5.0, &case.settings).is_err());
     }
 }
+
+/// Found by the property test: weak fins pitch the aerostat far nose-up at high wind. The
+/// trim from scratch must find the statically stable, pulled-up pitch balance (θ ≈ −31.5°),
+/// not a nearer nose-down root where the aerostat would be pushed to the ground, and it
+/// must agree with the trim reached by continuation from 20 m/s.
+#[test]
+fn far_pitched_trim_is_found_from_scratch_and_by_continuation() {
+    let (case, model) = baseline(&[
+        "aerostat.mass=250",
+        "tether.length=30",
+        "tether.elements=2",
+        "aerostat.hull.cross_flow_drag=0.2",
+        "aerostat.fins.lift_slope=1",
+    ]);
+    let scratch = trim(&model, 23.0, &case.settings.trim).unwrap();
+    assert_eq!(scratch.status, TrimStatus::Converged, "{:?}", scratch.message);
+    let seed = trim(&model, 20.0, &case.settings.trim).unwrap();
+    let continued = aerostab::trim::trim_from(&model, 23.0, &case.settings.trim, &seed).unwrap();
+    let pitch = |t: &aerostab::trim::Trim| TrimSummary::of(&model, t).pitch_deg;
+    assert!(pitch(&scratch) < -25.0, "θ = {}", pitch(&scratch));
+    assert!((pitch(&scratch) - pitch(&continued)).abs() < 1e-6);
+    let s = TrimSummary::of(&model, &scratch);
+    assert!(
+        s.validity_warnings.iter().any(|w| w.contains("stall")),
+        "{:?}",
+        s.validity_warnings
+    );
+}

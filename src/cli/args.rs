@@ -127,10 +127,10 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub perturb: Option<String>,
     /// Simulated time [s].
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
     pub duration: f64,
     /// Output interval [s].
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
     pub interval: f64,
     /// Output folder (default: reports/<case>-simulate-U<U>).
     #[arg(long, value_name = "DIR")]

@@ -298,4 +298,18 @@ fn lift_rules(case: &Case, c: &mut Checker) {
             ),
         );
     }
+    // Eq. 2.9: the aerostat hangs from its attachment point, pitch-stable only when the
+    // point lies below F_b z_b / F_lz (the denominator F_lz z_l − F_b z_b must be < 0);
+    // above it the zero-wind pitch balance is inverted and θ₀ cannot be a stable trim.
+    let z_b = a.centre_of_buoyancy[2];
+    let highest = buoyancy * z_b / pull;
+    if a.attachment.z >= highest {
+        c.fail(
+            "aerostat.attachment.z",
+            format!(
+                "z_l = {} m is not below F_b z_b / F_lz = {highest:.3} m: the aerostat would hang upside down in pitch (eq. 2.9 has no stable zero-wind trim)",
+                a.attachment.z
+            ),
+        );
+    }
 }

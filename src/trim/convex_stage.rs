@@ -50,19 +50,39 @@ fn pose_at(position: Vector3<f64>, theta: f64) -> Pose {
     }
 }
 
-/// Pitch and inertial non-tether load at a c.m. position.
+/// Pitch and inertial non-tether load at a c.m. position: the stable pitch balance nearest
+/// `seed` at which the aerostat is still pulled up.
 fn aerostat_pull(
     model: &Model,
     wind_speed: f64,
     position: &Vector3<f64>,
     seed: f64,
 ) -> Result<(f64, Vector3<f64>), StageFailure> {
-    let theta = trim_pitch(model, wind_speed, position, seed).ok_or_else(|| StageFailure {
-        status: TrimStatus::NoEquilibrium,
-        message: format!(
-            "no pitch balance within ±80° at U = {wind_speed} m/s: the aerodynamic pitch moment overwhelms the tether's restoring moment for every attitude"
-        ),
-    })?;
+    let lift_at = |theta: f64| {
+        let pose = pose_at(*position, theta);
+        (pose.rotation * aerostat_loads(model, wind_speed, &pose).force).z
+    };
+    let Some(theta) = trim_pitch(model, wind_speed, position, seed, &|t| lift_at(t) > 0.0) else {
+        let roots = super::pitch::pitch_roots(model, wind_speed, position);
+        let listed: Vec<String> = roots
+            .iter()
+            .map(|(t, stable)| {
+                format!(
+                    "{:.1}° ({}, vertical force {:.0} N)",
+                    t.to_degrees(),
+                    if *stable { "stable" } else { "unstable" },
+                    lift_at(*t)
+                )
+            })
+            .collect();
+        return Err(StageFailure {
+            status: TrimStatus::NoEquilibrium,
+            message: format!(
+                "no statically stable pitch balance with the aerostat pulled up at U = {wind_speed} m/s (balances within ±80°: {}); if the fins cannot hold the hull's destabilizing (Munk) moment the aerostat diverges in pitch: larger fins or lift slope, or an attachment point further forward",
+                if listed.is_empty() { "none".to_string() } else { listed.join(", ") }
+            ),
+        });
+    };
     let pose = pose_at(*position, theta);
     let force = pose.rotation * aerostat_loads(model, wind_speed, &pose).force;
     Ok((theta, force))
@@ -80,15 +100,6 @@ pub fn convex_stage(
     let r1 = model.aerostat.attachment;
     let mut position = Vector3::new(0.0, 0.0, t.length);
     let (mut theta, mut pull) = aerostat_pull(model, wind_speed, &position, attachment_pitch_seed(model))?;
-    if pull.z <= 0.0 {
-        return Err(StageFailure {
-            status: TrimStatus::NoEquilibrium,
-            message: format!(
-                "at U = {wind_speed} m/s the aerostat's net vertical force is {:.1} N (buoyancy − weight + aerodynamic lift): it cannot fly",
-                pull.z
-            ),
-        });
-    }
     // Start: a straight chain along the pull, stretched by it.
     let direction = Vector2::new(pull.x, pull.z).normalize();
     let stretched = t.element_length * (1.0 + pull.norm() / t.axial_stiffness);

@@ -10,8 +10,9 @@
 //! ```
 //!
 //! At zero wind this is eq. 2.9. A statically stable root has dG/dθ < 0 (a nose-down
-//! perturbation meets a nose-up moment); the search starts at a seed (eq. 2.9, or the
-//! previous trim) and brackets the nearest sign change, preferring a stable root.
+//! perturbation meets a nose-up moment). The search scans ±80° for every sign change,
+//! bisects each, and takes the stable root nearest the seed (eq. 2.9, or the previous
+//! trim) among those the caller accepts (the aerostat must still be pulled up).
 
 use nalgebra::Vector3;
 
@@ -35,31 +36,41 @@ pub fn pitch_balance(model: &Model, wind_speed: f64, position: &Vector3<f64>, th
 /// Largest |θ| the search goes to [rad]: 80°, short of the Euler singularity at 90°.
 const THETA_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
 
-/// Root of G near `seed` [rad], or `None` when there is no sign change within ±80°.
-pub fn trim_pitch(model: &Model, wind_speed: f64, position: &Vector3<f64>, seed: f64) -> Option<f64> {
+/// Grid of the root scan [rad]: 0.25°.
+const SCAN_STEP: f64 = 0.25 * std::f64::consts::PI / 180.0;
+
+/// Every root of G in ±80°, each with whether it is statically stable (dG/dθ < 0).
+pub fn pitch_roots(model: &Model, wind_speed: f64, position: &Vector3<f64>) -> Vec<(f64, bool)> {
     let g = |t: f64| pitch_balance(model, wind_speed, position, t);
-    let g0 = g(seed);
-    if g0 == 0.0 {
-        return Some(seed);
-    }
-    // Expand outward on both sides; a stable root lies above the seed when G > 0 there.
-    let preferred = if g0 > 0.0 { 1.0 } else { -1.0 };
-    let mut step = 1e-3;
-    while step < 2.0 * THETA_LIMIT {
-        for direction in [preferred, -preferred] {
-            let t = seed + direction * step;
-            if t.abs() > THETA_LIMIT {
-                continue;
-            }
-            let gt = g(t);
-            if gt.signum() != g0.signum() {
-                let (lo, hi) = if direction > 0.0 { (seed, t) } else { (t, seed) };
-                return Some(bisect(&g, lo, hi));
-            }
+    let steps = (2.0 * THETA_LIMIT / SCAN_STEP).round() as usize;
+    let mut roots = vec![];
+    let mut t0 = -THETA_LIMIT;
+    let mut g0 = g(t0);
+    for k in 1..=steps {
+        let t1 = -THETA_LIMIT + k as f64 * SCAN_STEP;
+        let g1 = g(t1);
+        if g0 == 0.0 || g0.signum() != g1.signum() {
+            roots.push((bisect(&g, t0, t1), g0 > g1));
         }
-        step *= 1.6;
+        (t0, g0) = (t1, g1);
     }
-    None
+    roots
+}
+
+/// The trim pitch: among the statically stable roots of G within ±80° that `accept`
+/// (e.g. a positive net vertical force), the one nearest `seed`; `None` when there is none.
+pub fn trim_pitch(
+    model: &Model,
+    wind_speed: f64,
+    position: &Vector3<f64>,
+    seed: f64,
+    accept: &dyn Fn(f64) -> bool,
+) -> Option<f64> {
+    pitch_roots(model, wind_speed, position)
+        .into_iter()
+        .filter(|&(t, stable)| stable && accept(t))
+        .map(|(t, _)| t)
+        .min_by(|a, b| (a - seed).abs().total_cmp(&(b - seed).abs()))
 }
 
 /// Bisection to the last bit (G is cheap, and may have kinks at fin stall).

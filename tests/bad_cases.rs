@@ -1,0 +1,55 @@
+//! The bad-input corpus (`tests/bad_cases/`): every file (or argument) with the exit code
+//! and message fragments it must produce. `expected.json` lists them; the case files were
+//! made from the baseline with one fault each (`several-problems.json` has three, all of
+//! which must be reported at once). Nothing may panic.
+
+use std::process::Command;
+
+#[test]
+fn every_bad_input_is_rejected_with_a_clear_message() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/bad_cases");
+    let manifest: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(format!("{dir}/expected.json")).unwrap()).unwrap();
+    assert!(manifest.len() >= 40, "corpus has {} entries", manifest.len());
+    let mut failures = vec![];
+    for entry in &manifest {
+        let file = format!("{dir}/{}", entry["file"].as_str().unwrap());
+        let command: Vec<&str> = entry["command"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_str().unwrap())
+            .collect();
+        let args: Vec<&str> = entry["args"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_str().unwrap())
+            .collect();
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_aerostab"));
+        cmd.arg(command[0]).arg(&file).args(&command[1..]).args(&args);
+        let out = cmd.output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let code = out.status.code().unwrap_or(-1);
+        let expected = entry["exit"].as_i64().unwrap() as i32;
+        let missing: Vec<&str> = entry["fragments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| f.as_str().unwrap())
+            .filter(|f| !stderr.contains(f))
+            .collect();
+        if code != expected || !missing.is_empty() || stderr.contains("panicked") {
+            failures.push(format!(
+                "{file} {command:?} {args:?}: exit {code} (want {expected}), missing {missing:?}\n  {stderr}"
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {} bad inputs mishandled:\n{}",
+        failures.len(),
+        manifest.len(),
+        failures.join("\n")
+    );
+}
