@@ -24,11 +24,12 @@ pub struct BlockAnalysis {
 }
 
 impl BlockAnalysis {
-    /// The mode with the smallest damping ratio, neutral modes excluded.
+    /// The mode with the smallest damping ratio, neutral modes and chain harmonics the
+    /// discretization does not resolve ([`Mode::resolved`]) excluded.
     pub fn least_damped(&self) -> Option<&Mode> {
         self.modes
             .iter()
-            .filter(|m| m.metrics.stability != modes::Stability::Neutral)
+            .filter(|m| m.metrics.stability != modes::Stability::Neutral && m.resolved)
             .filter(|m| m.metrics.zeta.is_some())
             .min_by(|a, b| a.metrics.zeta.unwrap().total_cmp(&b.metrics.zeta.unwrap()))
     }

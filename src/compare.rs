@@ -97,7 +97,12 @@ pub fn branch<'a>(report: &'a SweepReport, block: BlockKind, name: &str) -> Opti
         .max_by_key(|t| t.points.len())
 }
 
-/// Smallest damping ratio of a branch over the sweep (worst case).
+/// Smallest damping ratio of a branch over the sweep (worst case), neutral points (zero
+/// wind: no damping at all) left out.
 pub fn worst_zeta(t: &TrackRecord) -> Option<f64> {
-    t.points.iter().filter_map(|p| p.zeta).min_by(f64::total_cmp)
+    t.points
+        .iter()
+        .filter(|p| p.stability != crate::modes::Stability::Neutral)
+        .filter_map(|p| p.zeta)
+        .min_by(f64::total_cmp)
 }

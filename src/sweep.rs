@@ -117,11 +117,6 @@ fn analyze_point(model: &Model, u: f64, settings: &Settings, seed: Option<&Trim>
     analyze_trim(model, t, settings).map_err(|e| e.to_string())
 }
 
-/// Is a mode resolved by the chain (not a lumped-chain harmonic above n/2)?
-pub fn resolved(model: &Model, harmonic: Option<usize>) -> bool {
-    harmonic.is_none_or(|k| 2 * k <= model.tether.elements)
-}
-
 pub fn run_sweep(model: &Model, speeds: &[f64], settings: &Settings) -> Sweep {
     let mut points: Vec<SweepPoint> = Vec::with_capacity(speeds.len());
     let mut seed: Option<Trim> = None;
@@ -147,7 +142,7 @@ pub fn run_sweep(model: &Model, speeds: &[f64], settings: &Settings) -> Sweep {
             a.blocks
                 .iter()
                 .flat_map(|b| b.modes.iter())
-                .filter(|m| m.metrics.stability != Stability::Neutral && resolved(model, m.harmonic))
+                .filter(|m| m.metrics.stability != Stability::Neutral && m.resolved)
                 .filter_map(|m| m.metrics.zeta.map(|z| (m, z)))
                 .min_by(|x, y| x.1.total_cmp(&y.1))
                 .map(|(m, z)| LeastDamped {
@@ -198,10 +193,8 @@ fn track_block(points: &[SweepPoint], kind: BlockKind, settings: &Settings, firs
                 .collect();
             let name = majority_name(&pts);
             let mut flags = vec![];
+            flags.extend(name_changes(&pts, &name));
             for p in &pts {
-                if p.name != name {
-                    flags.push(format!("named `{}` at U = {} m/s", p.name, p.wind_speed));
-                }
                 if let Some(mac) = p.mac.filter(|m| *m < settings.tracking.low_mac) {
                     flags.push(format!(
                         "low-confidence match at U = {} m/s (MAC {mac:.2})",
@@ -220,6 +213,32 @@ fn track_block(points: &[SweepPoint], kind: BlockKind, settings: &Settings, firs
         .collect();
     flag_crossings(&mut out);
     out
+}
+
+/// Runs of consecutive points named otherwise than the branch: "named `x` at U = a–b m/s".
+fn name_changes(points: &[TrackedPoint], name: &str) -> Vec<String> {
+    let mut runs: Vec<(String, f64, f64)> = vec![];
+    let mut previous_matched = true;
+    for p in points {
+        if p.name == name {
+            previous_matched = true;
+            continue;
+        }
+        match runs.last_mut() {
+            Some(run) if !previous_matched && run.0 == p.name => run.2 = p.wind_speed,
+            _ => runs.push((p.name.clone(), p.wind_speed, p.wind_speed)),
+        }
+        previous_matched = false;
+    }
+    runs.into_iter()
+        .map(|(n, a, b)| {
+            if a == b {
+                format!("named `{n}` at U = {a} m/s")
+            } else {
+                format!("named `{n}` at U = {a}–{b} m/s")
+            }
+        })
+        .collect()
 }
 
 fn majority_name(points: &[TrackedPoint]) -> String {

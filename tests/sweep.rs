@@ -51,10 +51,7 @@ fn named_modes_are_tracked_over_the_whole_sweep() {
         for p in branch.points.iter().filter(|p| p.wind_speed >= 1.0) {
             if p.name != name {
                 assert!(
-                    branch
-                        .flags
-                        .iter()
-                        .any(|f| f.contains(&format!("U = {} m/s", p.wind_speed))),
+                    branch.flags.iter().any(|f| f.contains(&format!("named `{}`", p.name))),
                     "{block:?} {name}: unflagged name `{}` at {}",
                     p.name,
                     p.wind_speed

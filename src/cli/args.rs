@@ -65,7 +65,7 @@ pub struct SweepArgs {
     pub case: CaseArgs,
     /// Wind speeds [m/s]: START:STOP:STEP or a comma list (default: the case's
     /// `sweep.wind_speeds`, else 0:20:1).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub wind: Option<String>,
     /// Report folder (default: reports/<case name>).
     #[arg(long, value_name = "DIR")]
@@ -90,7 +90,7 @@ pub struct CompareArgs {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<String>,
     /// Wind speeds [m/s]: START:STOP:STEP or a comma list (default as for sweep).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub wind: Option<String>,
     /// Wind speeds of the comparison table (default: 1, 5, 10, 20 where swept).
     #[arg(long)]

@@ -49,11 +49,20 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
         cases.push(load_case(&f, &args.overrides)?);
     }
     let results: Vec<CheckResult> = cases.iter().flat_map(run_checks).collect();
+    let mut sources: Vec<(String, String)> = vec![];
     let mut text = format!(
-        "{:<16} {:<72} {:>10} {:>10} {:>10} {:>8}  result\n",
-        "case", "check", "expected", "got", "deviation", "tol."
+        "{:<16} {:<72} {:>10} {:>10} {:>10} {:>8} {:>4}  result\n",
+        "case", "check", "expected", "got", "deviation", "tol.", "src"
     );
     for r in &results {
+        let key = (r.source.clone(), r.note.clone());
+        let src = match sources.iter().position(|s| *s == key) {
+            Some(k) => k + 1,
+            None => {
+                sources.push(key);
+                sources.len()
+            }
+        };
         let verdict = if r.passed {
             "PASS".to_string()
         } else {
@@ -63,13 +72,26 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
             )
         };
         text.push_str(&format!(
-            "{:<16} {:<72} {:>10} {:>10} {:>10} {:>8}  {verdict}\n",
+            "{:<16} {:<72} {:>10} {:>10} {:>10} {:>8} {:>4}  {verdict}\n",
             r.case,
             r.check,
             fmt(Some(r.expected).filter(|e| e.is_finite())),
             fmt(r.got),
             fmt(r.deviation),
-            r.tolerance
+            r.tolerance,
+            format!("[{src}]")
+        ));
+    }
+    text.push_str("sources:\n");
+    for (k, (source, note)) in sources.iter().enumerate() {
+        text.push_str(&format!(
+            "  [{}] {source}{}\n",
+            k + 1,
+            if note.is_empty() {
+                String::new()
+            } else {
+                format!(" — {note}")
+            }
         ));
     }
     let failed = results.iter().filter(|r| !r.passed).count();

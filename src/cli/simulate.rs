@@ -72,8 +72,18 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         .unwrap_or_else(|| PathBuf::from("reports").join(format!("{}-simulate-U{}", case.name, args.wind)));
     write_folder(&dir, &simulation_files(&case, &s)?, args.force)?;
     let mut text = format!(
-        "case {}, U = {} m/s: {} s from the trim + {:?}\nintegrator: {INTEGRATOR}; |λ|max = {:.1} 1/s, h = {:.3e} s\nagreement (RMS of nonlinear − linear over RMS of linear):\n",
-        case.name, args.wind, s.duration, perturbation, s.fastest_eigenvalue, s.step
+        "case {}, U = {} m/s: {} s from the trim + perturbation x = {} m, y = {} m, z = {} m, φ = {} rad, θ = {} rad, ψ = {} rad\nintegrator: {INTEGRATOR}; |λ|max = {:.1} 1/s, h = {:.3e} s\nagreement (RMS of nonlinear − linear over RMS of linear):\n",
+        case.name,
+        args.wind,
+        s.duration,
+        perturbation.x,
+        perturbation.y,
+        perturbation.z,
+        perturbation.phi,
+        perturbation.theta,
+        perturbation.psi,
+        s.fastest_eigenvalue,
+        s.step
     );
     for (v, a) in VARIABLES.iter().zip(s.agreement) {
         text.push_str(&format!(

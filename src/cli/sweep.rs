@@ -40,11 +40,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     text.push_str(&stability_summary(&report));
     text.push('\n');
     for p in report.points.iter().filter(|p| p.status != "analyzed") {
-        text.push_str(&format!(
-            "no trim at U = {} m/s: {}\n",
-            p.wind_speed,
-            p.reason.as_deref().unwrap_or("")
-        ));
+        text.push_str(&format!("{}\n", p.reason.as_deref().unwrap_or("no trim")));
     }
     text.push_str("least damped (resolved modes):\n");
     for l in &report.least_damped {

@@ -28,7 +28,8 @@ pub fn parse_case(text: &str, origin: &str, overrides: &[String]) -> Result<Case
         overrides::apply(&mut tree, argument)?;
     }
     let shape_error = |e: serde_path_to_error::Error<serde_json::Error>| {
-        let field = e.path().to_string();
+        // Name list elements with dots, as `--set` and the value checks do: `list.1.name`.
+        let field = e.path().to_string().replace('[', ".").replace(']', "");
         let inner = e.into_inner();
         CaseError::Parse {
             // Line numbers refer to the file; after overrides only the field is meaningful.
@@ -39,7 +40,7 @@ pub fn parse_case(text: &str, origin: &str, overrides: &[String]) -> Result<Case
             },
             location: (overrides.is_empty() && inner.line() > 0).then(|| (inner.line(), inner.column())),
             field: (field != ".").then_some(field),
-            message: inner.to_string(),
+            message: inner.to_string().replace("expected usize", "expected a whole number"),
         }
     };
     let case: Case = if overrides.is_empty() {

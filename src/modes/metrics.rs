@@ -24,7 +24,7 @@ pub struct ModeMetrics {
     pub omega_n: f64,
     /// None for λ = 0 (|λ| within the neutral band).
     pub zeta: Option<f64>,
-    /// None for λ = 0 (|λ| within the neutral band).
+    /// None for λ = 0 (|λ| within the neutral band) and for a real eigenvalue.
     pub period_n: Option<f64>,
     /// None for a real eigenvalue.
     pub period_d: Option<f64>,
@@ -58,7 +58,8 @@ impl ModeMetrics {
             omega_d,
             omega_n,
             zeta: (!zero).then(|| -sigma / omega_n),
-            period_n: (!zero).then(|| tau / omega_n),
+            // A real root does not oscillate: its time constant is the time to half/double.
+            period_n: (!zero && !real).then(|| tau / omega_n),
             period_d: (!zero && !real).then(|| tau / omega_d),
             time_to_half: (!zero && real && sigma < 0.0).then(|| ln2 / -sigma),
             time_to_double: (!zero && real && sigma > 0.0).then(|| ln2 / sigma),
@@ -87,7 +88,7 @@ mod tests {
         let grow = ModeMetrics::of(Complex::new(0.5, 0.0), 1e-9);
         assert_eq!(grow.stability, Stability::Unstable);
         assert!((grow.time_to_double.unwrap() - 2f64.ln() / 0.5).abs() < 1e-12);
-        assert!(grow.period_d.is_none());
+        assert!(grow.period_d.is_none() && grow.period_n.is_none());
         let zero = ModeMetrics::of(Complex::new(0.0, 0.0), 1e-9);
         assert_eq!(zero.stability, Stability::Neutral);
         assert!(zero.zeta.is_none() && zero.period_n.is_none());

@@ -40,6 +40,10 @@ pub struct Mode {
     pub harmonic: Option<usize>,
     /// |λ(h) − λ(h/2)|: how much the eigenvalue moves when the FD steps are halved.
     pub fd_uncertainty: f64,
+    /// False for a chain harmonic k > n/4: the lumped chain misplaces its frequency by
+    /// (kπ/2n)²/6 and, because element drag sees the mean of its two end velocities, damps
+    /// it by only cos²(kπ/2n) of the continuum value (50 % at k = n/2).
+    pub resolved: bool,
     /// The matching analytic reference, when there is one.
     pub reference: Option<Reference>,
     /// Eigenvector over the block's states (unit norm, largest entry real positive).
@@ -105,6 +109,7 @@ pub fn analyze_block(
                 confidence: c.confidence,
                 harmonic: c.harmonic,
                 fd_uncertainty,
+                resolved: c.harmonic.is_none_or(|k| 4 * k <= model.tether.elements),
                 reference,
                 vector: p.vector,
             }

@@ -107,12 +107,23 @@ pub fn sweep_files(report: &SweepReport, all_modes: bool) -> Result<Files, Repor
 
 /// One-line verdict on stability over the sweep.
 pub fn stability_summary(report: &SweepReport) -> String {
-    let (lo, hi) = (
-        report.wind_speeds.first().copied().unwrap_or(0.0),
-        report.wind_speeds.last().copied().unwrap_or(0.0),
-    );
+    let analyzed: Vec<f64> = report
+        .points
+        .iter()
+        .filter(|p| p.status == "analyzed")
+        .map(|p| p.wind_speed)
+        .collect();
+    let failed = report.points.len() - analyzed.len();
+    let (Some(lo), Some(hi)) = (analyzed.first(), analyzed.last()) else {
+        return "No wind speed could be analysed (no trim at any of them).".into();
+    };
+    let missing = if failed > 0 {
+        format!(" ({failed} speed(s) without a trim)")
+    } else {
+        String::new()
+    };
     if report.instability_ranges.is_empty() {
-        return format!("No mode is unstable over U = {lo} … {hi} m/s.");
+        return format!("No mode is unstable over the analysed U = {lo} … {hi} m/s{missing}.");
     }
     let ranges: Vec<String> = report
         .instability_ranges
@@ -128,7 +139,7 @@ pub fn stability_summary(report: &SweepReport) -> String {
             )
         })
         .collect();
-    format!("UNSTABLE: {}.", ranges.join("; "))
+    format!("UNSTABLE: {}{missing}.", ranges.join("; "))
 }
 
 fn index_html(r: &SweepReport, all_modes: bool) -> String {
@@ -202,8 +213,8 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
             "U [m/s]",
             "status",
             "pitch [deg]",
-            "x [m]",
-            "z [m]",
+            "c.m. x [m]",
+            "c.m. z [m]",
             "top tension [N]",
             "safety factor",
             "blow-down [deg]",
@@ -226,7 +237,7 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
         })
         .collect();
     page.table(&["U [m/s]", "block", "mode", "ζ"], &rows);
-    page.p("Lumped-chain harmonics above n/2 are left out here: the chain does not resolve them.");
+    page.p("Chain harmonics above n/4 are left out here: the lumped chain misplaces their frequency and, because element drag sees the mean of the two end velocities, under-damps them by cos²(kπ/2n).");
     page.h2("Root loci");
     page.image(PLOT_FILES[0], "root locus, longitudinal block");
     page.image(PLOT_FILES[1], "root locus, lateral block");

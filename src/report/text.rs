@@ -105,7 +105,13 @@ fn render_block(s: &mut String, b: &BlockAnalysis) {
         .filter(|m| m.metrics.stability == crate::modes::Stability::Unstable)
         .map(|m| m.name.as_str())
         .collect();
-    let verdict = if unstable.is_empty() {
+    let all_neutral = b
+        .modes
+        .iter()
+        .all(|m| m.metrics.stability == crate::modes::Stability::Neutral);
+    let verdict = if all_neutral {
+        "neutral: no mode is damped (zero wind has no aerodynamic damping)".to_string()
+    } else if unstable.is_empty() {
         "stable".to_string()
     } else {
         format!("UNSTABLE: {}", unstable.join(", "))

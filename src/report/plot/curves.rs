@@ -67,12 +67,14 @@ pub fn draw(title: &str, quantity: Quantity, panels: &[Panel]) -> PlotResult {
                 lo = lo.min(0.0);
             }
             let pad = ((hi - lo) * 0.08).max(1e-3);
+            // Headroom above the curves for the legend.
+            let top = hi + (hi - lo).max(1e-3) * (0.12 + 0.055 * panel.series.len() as f64);
             let mut chart = ChartBuilder::on(area)
                 .caption(&panel.title, ("sans-serif", 22))
                 .margin(12)
                 .x_label_area_size(52)
-                .y_label_area_size(76)
-                .build_cartesian_2d(u0..u1, (lo - pad)..(hi + pad))
+                .y_label_area_size(92)
+                .build_cartesian_2d(u0..u1, (lo - pad)..top)
                 .map_err(err)?;
             chart
                 .configure_mesh()
@@ -121,12 +123,7 @@ pub fn draw(title: &str, quantity: Quantity, panels: &[Panel]) -> PlotResult {
             }
             chart
                 .configure_series_labels()
-                // Damping rises with U from zero at the left; periods mostly fall.
-                .position(if quantity == Quantity::Damping {
-                    SeriesLabelPosition::UpperLeft
-                } else {
-                    SeriesLabelPosition::UpperRight
-                })
+                .position(SeriesLabelPosition::UpperRight)
                 .border_style(BLACK.mix(0.4))
                 .background_style(WHITE.mix(0.9))
                 .label_font(("sans-serif", 16))
