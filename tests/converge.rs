@@ -61,3 +61,31 @@ fn finite_difference_steps_sit_on_a_plateau() {
         }
     }
 }
+
+/// The lumped chain's drag law (MODEL.md section 4: drag from the element's midpoint
+/// velocity, the mean of its two ends) filters short waves: harmonic k keeps only
+/// cos²(kπ/2n) of the aerodynamic damping a continuous string would have (σ constant over
+/// k for uniform drag). Measured at U = 10 m/s, lateral block, k = 3 … 9 (k = 1, 2 couple
+/// with roll): σ_k / cos²(kπ/2n) is the same to 3 %. This is why the reports pick the
+/// least-damped mode among the harmonics up to n/4 only.
+#[test]
+fn chain_harmonics_lose_damping_as_cos_squared() {
+    let a = common::analysis(10.0, &[]);
+    let n = 10.0;
+    let ratios: Vec<f64> = (3..=9)
+        .map(|k| {
+            let m = common::mode(&a, Lateral, &format!("tether_harmonic_{k}"));
+            -m.metrics.sigma / (k as f64 * std::f64::consts::PI / (2.0 * n)).cos().powi(2)
+        })
+        .collect();
+    let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
+    for (k, r) in (3..).zip(&ratios) {
+        assert!(common::rel(*r, mean) < 0.03, "k = {k}: σ/cos² = {r} vs mean {mean}");
+    }
+    // And the reports' least-damped mode is never an unresolved harmonic.
+    for b in &a.blocks {
+        if let Some(m) = b.least_damped() {
+            assert!(m.resolved, "{}", m.name);
+        }
+    }
+}
