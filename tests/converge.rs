@@ -74,7 +74,8 @@ fn chain_harmonics_lose_damping_as_cos_squared() {
     let n = 10.0;
     let ratios: Vec<f64> = (3..=9)
         .map(|k| {
-            let m = common::mode(&a, Lateral, &format!("tether_harmonic_{k}"));
+            let name = format!("tether_harmonic_{k}");
+            let m = common::mode(&a, Lateral, &name);
             -m.metrics.sigma / (k as f64 * std::f64::consts::PI / (2.0 * n)).cos().powi(2)
         })
         .collect();
