@@ -43,6 +43,17 @@ impl Pose {
         }
     }
 
+    /// At rest at `position`, pitched by `theta` (φ = ψ = 0): a pose of a symmetric trim.
+    pub fn at_rest(position: Vector3<f64>, theta: f64) -> Self {
+        Self {
+            position,
+            velocity: Vector3::zeros(),
+            euler: Vector3::new(0.0, theta, 0.0),
+            omega: Vector3::zeros(),
+            rotation: body_to_inertial(0.0, theta, 0.0),
+        }
+    }
+
     /// Inertial position and velocity of a body-fixed point `r` (body components).
     pub fn point(&self, r: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
         (

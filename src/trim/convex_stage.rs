@@ -40,16 +40,6 @@ fn to3(v: &Vector2<f64>) -> Vector3<f64> {
     Vector3::new(v.x, 0.0, v.y)
 }
 
-fn pose_at(position: Vector3<f64>, theta: f64) -> Pose {
-    Pose {
-        position,
-        velocity: Vector3::zeros(),
-        euler: Vector3::new(0.0, theta, 0.0),
-        omega: Vector3::zeros(),
-        rotation: body_to_inertial(0.0, theta, 0.0),
-    }
-}
-
 /// Pitch and inertial non-tether load at a c.m. position: the stable pitch balance nearest
 /// `seed` at which the aerostat is still pulled up.
 fn aerostat_pull(
@@ -59,7 +49,7 @@ fn aerostat_pull(
     seed: f64,
 ) -> Result<(f64, Vector3<f64>), StageFailure> {
     let lift_at = |theta: f64| {
-        let pose = pose_at(*position, theta);
+        let pose = Pose::at_rest(*position, theta);
         (pose.rotation * aerostat_loads(model, wind_speed, &pose).force).z
     };
     let Some(theta) = trim_pitch(model, wind_speed, position, seed, &|t| lift_at(t) > 0.0) else {
@@ -83,7 +73,7 @@ fn aerostat_pull(
             ),
         });
     };
-    let pose = pose_at(*position, theta);
+    let pose = Pose::at_rest(*position, theta);
     let force = pose.rotation * aerostat_loads(model, wind_speed, &pose).force;
     Ok((theta, force))
 }

@@ -16,19 +16,12 @@
 
 use nalgebra::Vector3;
 
-use crate::model::frames::body_to_inertial;
 use crate::model::loads::{aerostat_loads, Pose};
 use crate::model::Model;
 
 /// Pitch moment G(θ) [N·m] at c.m. position `position` in wind `wind_speed`.
 pub fn pitch_balance(model: &Model, wind_speed: f64, position: &Vector3<f64>, theta: f64) -> f64 {
-    let pose = Pose {
-        position: *position,
-        velocity: Vector3::zeros(),
-        euler: Vector3::new(0.0, theta, 0.0),
-        omega: Vector3::zeros(),
-        rotation: body_to_inertial(0.0, theta, 0.0),
-    };
+    let pose = Pose::at_rest(*position, theta);
     let loads = aerostat_loads(model, wind_speed, &pose);
     (loads.moment + model.aerostat.attachment.cross(&(-loads.force))).y
 }
