@@ -60,6 +60,9 @@ pub struct LinearizeSettings {
     pub step_rate: f64,
     /// Refuse to linearize at a trim whose scaled residual exceeds this. Default 1e-7.
     pub max_trim_residual: f64,
+    /// Perturb non-interacting columns together (the same matrix, bit for bit, with
+    /// 2 × 30 evaluations of f instead of 2 × (6n + 6)). Default true.
+    pub coloured: bool,
 }
 
 impl Default for LinearizeSettings {
@@ -70,6 +73,7 @@ impl Default for LinearizeSettings {
             step_angle: 1e-6,
             step_rate: 1e-6,
             max_trim_residual: 1e-7,
+            coloured: true,
         }
     }
 }

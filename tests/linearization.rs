@@ -136,3 +136,25 @@ fn finite_difference_step_study() {
         }
     }
 }
+
+/// Column colouring (MODEL.md section 8) gives the plain central-difference matrix bit for
+/// bit: every row is computed from the same arithmetic, for any n.
+#[test]
+fn coloured_state_matrix_equals_the_plain_one() {
+    use aerostab::linearize::fd::{colours, jacobian, jacobian_coloured, steps};
+    for (n, u) in [(2, 5.0), (3, 0.0), (10, 1.0), (10, 12.0), (23, 7.0)] {
+        let (case, model) = common::baseline(&[&format!("tether.elements={n}")]);
+        let t = aerostab::trim::trim(&model, u, &case.settings.trim).unwrap();
+        let layout = aerostab::model::StateLayout::new(n);
+        let damping = aerostab::model::ElementDamping::at_trim(&model.tether, model.gravity, &vec![3000.0; n]);
+        let h = steps(&layout, &case.settings.linearize, 1.0);
+        let plain = jacobian(&model, &damping, u, &t.state, &h);
+        let coloured = jacobian_coloured(&model, &damping, u, &t.state, &h);
+        assert!(
+            plain == coloured,
+            "n = {n}, U = {u}: max difference {:e}",
+            (&plain - &coloured).abs().max()
+        );
+        assert!(colours(&layout).len() <= 30);
+    }
+}

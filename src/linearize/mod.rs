@@ -54,7 +54,12 @@ pub fn state_matrix(
     }
     let layout = StateLayout::new(model.tether.elements);
     let names = layout.names();
-    let a = fd::jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 1.0));
+    let jacobian = if settings.coloured {
+        fd::jacobian_coloured
+    } else {
+        fd::jacobian
+    };
+    let a = jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 1.0));
     if let Some(k) = a.iter().position(|v| !v.is_finite()) {
         let (i, j) = (k % a.nrows(), k / a.nrows());
         return Err(LinearizeError::NonFinite {
@@ -64,7 +69,7 @@ pub fn state_matrix(
             value: a[(i, j)],
         });
     }
-    let a_half_step = fd::jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 0.5));
+    let a_half_step = jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 0.5));
     let max_change = crate::numeric::max_abs((&a - &a_half_step).iter().copied());
     let a_max = crate::numeric::max_abs(a.iter().copied());
     Ok(StateMatrix {
