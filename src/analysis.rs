@@ -5,7 +5,7 @@ use nalgebra::Complex;
 
 use crate::linearize::{self, split::split, BlockKind, Coupling, LinearizeError, StateMatrix};
 use crate::model::{ElementDamping, Model, StateLayout};
-use crate::modes::{self, eigen, geometry::TrimGeometry, reference, Mode, ModesError};
+use crate::modes::{self, geometry::TrimGeometry, reference, Mode, ModesError};
 use crate::settings::Settings;
 use crate::trim::{self, Trim, TrimError, TrimSummary};
 
@@ -111,13 +111,14 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
     let references = reference::references(model, summary.top_tension, &geometry);
     let modes_error = |source| AnalysisError::Modes { wind_speed: u, source };
     let analyse = |block: &linearize::Block, half: &linearize::Block| -> Result<BlockAnalysis, AnalysisError> {
-        let modes = modes::analyze_block(model, &geometry, block, &half.matrix, &references, &settings.modes)
-            .map_err(modes_error)?;
+        let (modes, eigenvalues) =
+            modes::analyze_block(model, &geometry, block, &half.matrix, &references, &settings.modes)
+                .map_err(modes_error)?;
         Ok(BlockAnalysis {
             kind: block.kind,
             states: block.states.iter().map(|&i| sm.names[i].clone()).collect(),
             indices: block.states.clone(),
-            eigenvalues: eigen::eigenvalues(&block.matrix).map_err(modes_error)?,
+            eigenvalues,
             modes,
         })
     };

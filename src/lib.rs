@@ -11,6 +11,7 @@
 //! whole chain for one wind speed) → [`report`] (text, JSON, `.npy`) → [`cli`].
 
 pub mod analysis;
+pub mod bench;
 pub mod check;
 pub mod cli;
 pub mod compare;

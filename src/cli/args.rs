@@ -29,6 +29,8 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Named-mode periods and damping against the number of tether elements.
     Converge(ConvergeArgs),
+    /// Timings: f, trim, state matrix (plain and coloured), eigen per block, sweeps.
+    Bench(BenchArgs),
 }
 
 /// Options every command that reads a case takes.
@@ -153,4 +155,16 @@ pub struct ConvergeArgs {
     /// Write the table as JSON here.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Element counts to time.
+    #[arg(long, default_value = "10,20,50,100,200")]
+    pub elements: String,
+    /// Time the whole 0…20 m/s sweep for counts up to this.
+    #[arg(long, default_value_t = 100)]
+    pub sweep_up_to: usize,
 }

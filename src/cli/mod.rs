@@ -3,6 +3,7 @@
 
 pub mod analyze;
 pub mod args;
+pub mod bench;
 pub mod check;
 pub mod compare;
 pub mod converge;
@@ -23,6 +24,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         args::Command::Check(a) => check::run(a),
         args::Command::Simulate(a) => simulate::run(a),
         args::Command::Converge(a) => converge::run(a),
+        args::Command::Bench(a) => bench::run(a),
     }
 }
 

@@ -51,7 +51,8 @@ pub struct Mode {
     pub vector: DVector<Complex<f64>>,
 }
 
-/// Eigen-analysis and classification of one block.
+/// Eigen-analysis and classification of one block: its modes (by increasing ω_n) and every
+/// eigenvalue of the block (both members of each conjugate pair).
 pub fn analyze_block(
     model: &Model,
     geometry: &TrimGeometry,
@@ -59,8 +60,9 @@ pub fn analyze_block(
     half_step_matrix: &DMatrix<f64>,
     references: &[Reference],
     settings: &ModeSettings,
-) -> Result<Vec<Mode>, ModesError> {
+) -> Result<(Vec<Mode>, Vec<Complex<f64>>), ModesError> {
     let pairs = eigen::eigen_decomposition(&block.matrix)?;
+    let eigenvalues: Vec<Complex<f64>> = pairs.iter().map(|p| p.value).collect();
     let half: Vec<Complex<f64>> = eigen::eigenvalues(half_step_matrix)?;
     let full_len = crate::model::StateLayout::new(model.tether.elements).len();
     let evidence: Vec<_> = pairs
@@ -116,5 +118,5 @@ pub fn analyze_block(
         })
         .collect();
     modes.sort_by(|a, b| a.metrics.omega_n.total_cmp(&b.metrics.omega_n));
-    Ok(modes)
+    Ok((modes, eigenvalues))
 }

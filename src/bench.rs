@@ -1,0 +1,114 @@
+//! `aerostab bench`: where the time goes, at several tether discretizations. Figures, not
+//! assertions: the targets of issue 6 are read off this output (see BENCHMARKS.md).
+
+use std::time::Instant;
+
+use serde::Serialize;
+
+use crate::analysis::analyze;
+use crate::linearize::fd::{jacobian, jacobian_coloured, steps};
+use crate::linearize::split::split;
+use crate::model::{state_derivative_into, Case, ElementDamping, Model, StateLayout};
+use crate::modes::eigen::eigen_decomposition;
+use crate::report::sweep_files::sweep_files;
+use crate::report::sweep_json::SweepReport;
+use crate::sweep::{default_speeds, run_sweep};
+use crate::trim::trim;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BenchRow {
+    pub elements: usize,
+    pub states: usize,
+    /// One evaluation of f [µs].
+    pub f_eval_us: f64,
+    /// Trim from scratch [ms].
+    pub trim_ms: f64,
+    /// State matrix, one step size, plain and coloured [ms].
+    pub matrix_plain_ms: f64,
+    pub matrix_coloured_ms: f64,
+    /// Coloured matrix time in units of f evaluations.
+    pub matrix_coloured_in_f_evals: f64,
+    /// Eigenpairs of the longitudinal and lateral blocks [ms].
+    pub eigen_longitudinal_ms: f64,
+    pub eigen_lateral_ms: f64,
+    /// A whole analysis at one speed (trim, two matrices, eigen, classification) [ms].
+    pub analysis_ms: f64,
+    /// The 21-speed sweep 0…20 m/s with its report files rendered [s] (when run).
+    pub sweep_s: Option<f64>,
+}
+
+fn ms(t: Instant) -> f64 {
+    t.elapsed().as_secs_f64() * 1e3
+}
+
+/// Time `f` over at least `min` seconds (and 3 runs); mean per run [s].
+fn timed(min: f64, mut f: impl FnMut()) -> f64 {
+    let start = Instant::now();
+    let mut runs = 0;
+    while runs < 3 || start.elapsed().as_secs_f64() < min {
+        f();
+        runs += 1;
+    }
+    start.elapsed().as_secs_f64() / runs as f64
+}
+
+pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<BenchRow>, String> {
+    let u = 10.0;
+    let mut rows = vec![];
+    for &n in elements {
+        let mut c = case.clone();
+        c.tether.elements = n;
+        let model = Model::from_case(&c);
+        let layout = StateLayout::new(n);
+        let t0 = Instant::now();
+        let t = trim(&model, u, &c.settings.trim).map_err(|e| e.to_string())?;
+        let trim_ms = ms(t0);
+        if !t.converged() {
+            return Err(format!("n = {n}: no trim: {:?}", t.message));
+        }
+        let damping = ElementDamping::at_trim(&model.tether, model.gravity, &vec![3000.0; n]);
+        let mut xdot = vec![0.0; layout.len()];
+        let f_eval = timed(0.2, || {
+            state_derivative_into(&model, &damping, u, &t.state, &mut xdot);
+        });
+        let h = steps(&layout, &c.settings.linearize, 1.0);
+        let plain = timed(0.2, || {
+            let _ = jacobian(&model, &damping, u, &t.state, &h);
+        });
+        let coloured = timed(0.2, || {
+            let _ = jacobian_coloured(&model, &damping, u, &t.state, &h);
+        });
+        let a = jacobian_coloured(&model, &damping, u, &t.state, &h);
+        let (blocks, _) = split(&layout, &a, false);
+        let eig = |k: usize| {
+            timed(0.2, || {
+                let _ = eigen_decomposition(&blocks[k].matrix);
+            })
+        };
+        let (eigen_longitudinal, eigen_lateral) = (eig(0), eig(1));
+        let t0 = Instant::now();
+        analyze(&model, u, &c.settings).map_err(|e| e.to_string())?;
+        let analysis_ms = ms(t0);
+        let sweep_s = (n <= sweep_up_to).then(|| {
+            let t0 = Instant::now();
+            let sweep = run_sweep(&model, &default_speeds(), &c.settings);
+            let report = SweepReport::new(&c, &sweep);
+            let _ = sweep_files(&report, false);
+            t0.elapsed().as_secs_f64()
+        });
+        rows.push(BenchRow {
+            elements: n,
+            states: layout.len(),
+            f_eval_us: f_eval * 1e6,
+            trim_ms,
+            matrix_plain_ms: plain * 1e3,
+            matrix_coloured_ms: coloured * 1e3,
+            matrix_coloured_in_f_evals: coloured / f_eval,
+            eigen_longitudinal_ms: eigen_longitudinal * 1e3,
+            eigen_lateral_ms: eigen_lateral * 1e3,
+            analysis_ms,
+            sweep_s,
+        });
+    }
+    Ok(rows)
+}

@@ -1,0 +1,52 @@
+//! `aerostab bench [CASE] [--elements 10,20,50,100,200] [--sweep-up-to 100]`
+
+use super::args::BenchArgs;
+use super::error::CliError;
+use super::out;
+use crate::bench::bench;
+use crate::model::load_case;
+
+pub fn run(args: &BenchArgs) -> Result<(), CliError> {
+    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let counts: Vec<usize> = args
+        .elements
+        .split(',')
+        .map(|s| {
+            s.trim()
+                .parse::<usize>()
+                .map_err(|_| CliError::BadArgument(format!("--elements: `{s}` is not a whole number")))
+        })
+        .collect::<Result<_, _>>()?;
+    if counts
+        .iter()
+        .any(|&n| n == 0 || n > crate::model::validate::MAX_ELEMENTS)
+    {
+        return Err(CliError::BadArgument("--elements: counts must be in 1..=2000".into()));
+    }
+    let rows = bench(&case, &counts, args.sweep_up_to).map_err(CliError::BadArgument)?;
+    let mut text = format!(
+        "case {}, U = 10 m/s (sweeps: 0…20 m/s, 21 speeds, report files rendered)\n{:>5} {:>7} {:>9} {:>9} {:>10} {:>10} {:>8} {:>10} {:>10} {:>11} {:>9}\n",
+        case.name, "n", "states", "f [µs]", "trim [ms]", "A plain", "A colour", "A/f", "eig long", "eig lat", "analysis", "sweep [s]"
+    );
+    for r in &rows {
+        text.push_str(&format!(
+            "{:>5} {:>7} {:>9.2} {:>9.2} {:>8.2}ms {:>8.2}ms {:>8.1} {:>8.2}ms {:>8.2}ms {:>9.1}ms {:>9}\n",
+            r.elements,
+            r.states,
+            r.f_eval_us,
+            r.trim_ms,
+            r.matrix_plain_ms,
+            r.matrix_coloured_ms,
+            r.matrix_coloured_in_f_evals,
+            r.eigen_longitudinal_ms,
+            r.eigen_lateral_ms,
+            r.analysis_ms,
+            r.sweep_s.map(|s| format!("{s:.3}")).unwrap_or_else(|| "–".into())
+        ));
+    }
+    text.push_str(
+        "A/f: the coloured state matrix in units of one f evaluation (30 colours × 2 evaluations + assembly)\n",
+    );
+    out(&text);
+    Ok(())
+}
