@@ -67,30 +67,79 @@ pub fn hungarian(cost: &[Vec<f64>]) -> Vec<usize> {
 }
 
 /// Match rows to columns of an n×m cost matrix, leaving a row or column unmatched when
-/// pairing it would cost more than `unmatched_cost`. Returns, per row, its column or None.
+/// pairing it would cost `unmatched_cost` or more. Returns, per row, its column or None.
+///
+/// Pairs at or above `unmatched_cost` are inadmissible (never chosen, not even where two
+/// unmatched ends would cost more), so the problem splits into the connected components of
+/// the admissible pairs, each solved exactly by [`hungarian`] with a dummy row per column
+/// and a dummy column per row (cost `unmatched_cost`). Components keep large sweeps cheap:
+/// modes far apart in frequency never share one.
 pub fn match_or_leave(cost: &[Vec<f64>], columns: usize, unmatched_cost: f64) -> Vec<Option<usize>> {
     let n = cost.len();
     let m = columns;
-    let size = n + m;
-    // Rows: n real + m dummies; columns: m real + n dummies.
-    let square: Vec<Vec<f64>> = (0..size)
-        .map(|i| {
-            (0..size)
-                .map(|j| match (i < n, j < m) {
-                    (true, true) => cost[i][j],
-                    (false, false) => 0.0,
-                    _ => unmatched_cost,
-                })
-                .collect()
-        })
-        .collect();
-    let assignment = hungarian(&square);
-    (0..n)
-        .map(|i| {
-            let j = assignment[i];
-            (j < m && cost[i][j] < unmatched_cost).then_some(j)
-        })
-        .collect()
+    // Union-find over rows 0..n and columns n..n+m.
+    let mut parent: Vec<usize> = (0..n + m).collect();
+    fn find(parent: &mut [usize], mut x: usize) -> usize {
+        while parent[x] != x {
+            parent[x] = parent[parent[x]];
+            x = parent[x];
+        }
+        x
+    }
+    for (i, row) in cost.iter().enumerate() {
+        for (j, &c) in row.iter().enumerate() {
+            if c < unmatched_cost {
+                let (a, b) = (find(&mut parent, i), find(&mut parent, n + j));
+                parent[a] = b;
+            }
+        }
+    }
+    let mut components: Vec<(Vec<usize>, Vec<usize>)> = vec![];
+    let mut index_of: Vec<Option<usize>> = vec![None; n + m];
+    for k in 0..n + m {
+        let root = find(&mut parent, k);
+        let c = *index_of[root].get_or_insert_with(|| {
+            components.push((vec![], vec![]));
+            components.len() - 1
+        });
+        if k < n {
+            components[c].0.push(k);
+        } else {
+            components[c].1.push(k - n);
+        }
+    }
+    let inadmissible = 2.0 * unmatched_cost.abs() + 1.0;
+    let mut result = vec![None; n];
+    for (rows, cols) in components.iter().filter(|(r, c)| !r.is_empty() && !c.is_empty()) {
+        let (cn, cm) = (rows.len(), cols.len());
+        let size = cn + cm;
+        let square: Vec<Vec<f64>> = (0..size)
+            .map(|a| {
+                (0..size)
+                    .map(|b| match (a < cn, b < cm) {
+                        (true, true) => {
+                            let c = cost[rows[a]][cols[b]];
+                            if c < unmatched_cost {
+                                c
+                            } else {
+                                inadmissible
+                            }
+                        }
+                        (false, false) => 0.0,
+                        _ => unmatched_cost,
+                    })
+                    .collect()
+            })
+            .collect();
+        let assignment = hungarian(&square);
+        for (a, &row) in rows.iter().enumerate() {
+            let b = assignment[a];
+            if b < cm && cost[row][cols[b]] < unmatched_cost {
+                result[row] = Some(cols[b]);
+            }
+        }
+    }
+    result
 }
 
 #[cfg(test)]
@@ -139,6 +188,16 @@ mod tests {
         }
         permute(4, &mut perm, &cost, &mut min);
         assert!((total(&cost, &best) - min).abs() < 1e-12);
+    }
+
+    /// Two unmatched ends cost 2T; an inadmissible pair (cost ≥ T) must still not be taken.
+    #[test]
+    fn never_pairs_inadmissible_modes() {
+        let cost = vec![vec![1.5]];
+        assert_eq!(match_or_leave(&cost, 1, 1.0), vec![None]);
+        // Components are solved independently but still optimally.
+        let cost = vec![vec![0.1, 9.0, 9.0], vec![0.2, 0.3, 9.0], vec![9.0, 9.0, 0.05]];
+        assert_eq!(match_or_leave(&cost, 3, 1.0), vec![Some(0), Some(1), Some(2)]);
     }
 
     #[test]

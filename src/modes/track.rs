@@ -67,11 +67,16 @@ pub fn mac(v: &DVector<Complex<f64>>, w: &DVector<Complex<f64>>) -> f64 {
 
 const OMEGA_FLOOR: f64 = 1e-3;
 
-/// Match score of two modes in [0, 1].
+/// Match score of two modes in [0, 1], and their MAC. When the frequencies alone rule the
+/// pair out (closeness below the minimum score, so score < min_score whatever the MAC),
+/// the MAC is not computed and both are 0.
 pub fn match_score<T: Trackable>(a: &T, b: &T, settings: &TrackSettings) -> (f64, f64) {
-    let m = mac(a.shape(), b.shape());
     let (wa, wb) = (a.eigenvalue().norm() + OMEGA_FLOOR, b.eigenvalue().norm() + OMEGA_FLOOR);
     let closeness = (-(wa / wb).ln().abs() / settings.frequency_scale).exp();
+    if closeness < settings.min_score {
+        return (0.0, 0.0);
+    }
+    let m = mac(a.shape(), b.shape());
     (m * closeness, m)
 }
 
