@@ -20,4 +20,6 @@ $bin simulate cases/baseline.json --wind 2 --perturb y=0.05 --duration 1500 --in
 $bin converge cases/baseline.json --wind 1 > reports/converge-baseline-U1.txt
 $bin converge cases/baseline.json --wind 10 > reports/converge-baseline-U10.txt
 $bin check cases/ > reports/check.txt
+$bin scan cases/baseline.json --param aerostat.attachment.pitch_deg=-10:0:1 --wind 0:20:1 --jobs 2 \
+  --out reports/scan-pitch-baseline > reports/scan-pitch-baseline.txt
 echo "reports regenerated"

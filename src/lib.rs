@@ -21,6 +21,7 @@ pub mod model;
 pub mod modes;
 pub mod numeric;
 pub mod report;
+pub mod scan;
 pub mod settings;
 pub mod simulate;
 pub mod sweep;

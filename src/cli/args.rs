@@ -31,6 +31,8 @@ pub enum Command {
     Converge(ConvergeArgs),
     /// Timings: f, trim, state matrix (plain and coloured), eigen per block, sweeps.
     Bench(BenchArgs),
+    /// Stability map over one or two design parameters and the wind speed.
+    Scan(ScanArgs),
 }
 
 /// Options every command that reads a case takes.
@@ -167,4 +169,26 @@ pub struct BenchArgs {
     /// Time the whole 0…20 m/s sweep for counts up to this.
     #[arg(long, default_value_t = 100)]
     pub sweep_up_to: usize,
+}
+
+#[derive(Debug, Args)]
+pub struct ScanArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// A design parameter and its grid: PATH=START:STOP:STEP, e.g.
+    /// aerostat.attachment.pitch_deg=-10:0:1 (one or two).
+    #[arg(long = "param", value_name = "PATH=START:STOP:STEP", allow_hyphen_values = true)]
+    pub params: Vec<String>,
+    /// Wind speeds [m/s]: START:STOP:STEP or a comma list (default as for sweep).
+    #[arg(long, allow_hyphen_values = true)]
+    pub wind: Option<String>,
+    /// Design points analysed in parallel.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Report folder (default: reports/scan-<case name>).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Replace the output folder even if it does not look like an aerostab report.
+    #[arg(long)]
+    pub force: bool,
 }

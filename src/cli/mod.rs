@@ -8,6 +8,7 @@ pub mod check;
 pub mod compare;
 pub mod converge;
 pub mod error;
+pub mod scan;
 pub mod simulate;
 pub mod speeds;
 pub mod sweep;
@@ -25,6 +26,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         args::Command::Simulate(a) => simulate::run(a),
         args::Command::Converge(a) => converge::run(a),
         args::Command::Bench(a) => bench::run(a),
+        args::Command::Scan(a) => scan::run(a),
     }
 }
 

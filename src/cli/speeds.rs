@@ -4,6 +4,35 @@
 /// At most this many speeds in one sweep.
 pub const MAX_SPEEDS: usize = 10_000;
 
+/// `START:STOP:STEP` of any sign (a design parameter's grid), increasing.
+pub fn parse_range(text: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [start, stop, step] = parts.as_slice() else {
+        return Err("expected START:STOP:STEP".into());
+    };
+    let num = |s: &str| -> Result<f64, String> {
+        s.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("`{s}` is not a finite number"))
+    };
+    let (start, stop, step) = (num(start)?, num(stop)?, num(step)?);
+    if step <= 0.0 {
+        return Err(format!("the step must be > 0, got {step}"));
+    }
+    if stop < start {
+        return Err(format!("STOP {stop} is below START {start}"));
+    }
+    let count = ((stop - start) / step + 1e-9).floor() as usize + 1;
+    if count > MAX_SPEEDS {
+        return Err(format!("{count} values exceed the limit of {MAX_SPEEDS}"));
+    }
+    Ok((0..count)
+        .map(|k| ((start + k as f64 * step) * 1e9).round() / 1e9)
+        .collect())
+}
+
 pub fn parse_speeds(text: &str) -> Result<Vec<f64>, String> {
     let bad = |why: String| format!("--wind {text}: {why}");
     let number = |s: &str| -> Result<f64, String> {

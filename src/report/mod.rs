@@ -7,6 +7,7 @@ pub mod html;
 pub mod json;
 pub mod npy;
 pub mod plot;
+pub mod scan_files;
 pub mod simulation_files;
 pub mod sweep_files;
 pub mod sweep_json;

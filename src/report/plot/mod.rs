@@ -6,6 +6,7 @@
 //! - [`curves`]: a quantity (ζ, τ) against wind speed, in panels.
 
 pub mod curves;
+pub mod heatmap;
 pub mod response;
 pub mod root_locus;
 

@@ -1,0 +1,84 @@
+//! `aerostab scan CASE --param PATH=START:STOP:STEP [--param PATH2=…] [--wind 0:20:1]
+//! [--jobs N] [--out DIR] [--force] [--set k=v]…`
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use super::args::ScanArgs;
+use super::error::CliError;
+use super::out;
+use super::speeds::parse_speeds;
+use crate::model::load_case;
+use crate::report::folder::write_folder;
+use crate::report::scan_files::{best_summary, scan_files};
+use crate::scan::{grid, run_scan, ScanParameter};
+use crate::sweep::default_speeds;
+
+fn parse_parameter(text: &str) -> Result<ScanParameter, String> {
+    let (path, range) = text
+        .split_once('=')
+        .ok_or_else(|| format!("--param {text}: expected PATH=START:STOP:STEP"))?;
+    // The value grid uses the wind-speed syntax but may be negative (e.g. a pitch).
+    let values = super::speeds::parse_range(range).map_err(|e| format!("--param {text}: {e}"))?;
+    Ok(ScanParameter {
+        path: path.trim().to_string(),
+        values,
+    })
+}
+
+pub fn run(args: &ScanArgs) -> Result<(), CliError> {
+    let case = load_case(&args.case.case, &args.case.overrides)?;
+    if args.params.is_empty() || args.params.len() > 2 {
+        return Err(CliError::BadArgument(
+            "scan takes one or two --param PATH=START:STOP:STEP".into(),
+        ));
+    }
+    let parameters: Vec<ScanParameter> = args
+        .params
+        .iter()
+        .map(|p| parse_parameter(p))
+        .collect::<Result<_, _>>()
+        .map_err(CliError::BadArgument)?;
+    let speeds = match &args.wind {
+        Some(w) => parse_speeds(w).map_err(CliError::BadArgument)?,
+        None => case
+            .sweep
+            .as_ref()
+            .map(|s| s.wind_speeds.clone())
+            .unwrap_or_else(default_speeds),
+    };
+    if args.jobs == 0 {
+        return Err(CliError::BadArgument("--jobs: must be at least 1".into()));
+    }
+    let total = grid(&parameters).len() as u64;
+    let bar = ProgressBar::with_draw_target(
+        Some(total),
+        if std::io::stderr().is_terminal() {
+            ProgressDrawTarget::stderr()
+        } else {
+            ProgressDrawTarget::hidden()
+        },
+    );
+    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} designs, ETA {eta}").expect("valid template"));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs)
+        .build()
+        .map_err(|e| CliError::BadArgument(format!("--jobs: {e}")))?;
+    let scan = pool.install(|| run_scan(&case, &parameters, &speeds, &|| bar.inc(1)))?;
+    bar.finish_and_clear();
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("reports").join(format!("scan-{}", case.name)));
+    write_folder(&dir, &scan_files(&case, &scan)?, args.force)?;
+    out(&format!(
+        "{} designs × {} wind speeds\n{}\nreport: {}/index.html\n",
+        total,
+        speeds.len(),
+        best_summary(&scan),
+        dir.display()
+    ));
+    Ok(())
+}
