@@ -8,7 +8,7 @@ use serde::Serialize;
 use crate::analysis::{analyze_trim, Analysis};
 use crate::linearize::BlockKind;
 use crate::model::Model;
-use crate::modes::track::{match_score, track, Trackable};
+use crate::modes::track::{match_score, track};
 use crate::modes::{ModeMetrics, Stability};
 use crate::settings::Settings;
 use crate::trim::{trim, trim_from, Trim};
@@ -376,6 +376,5 @@ fn crossing(model: &Model, points: &[SweepPoint], t: &TrackedMode, k: usize, set
             hi = mid;
         }
     }
-    let _ = Trackable::eigenvalue(&lo.2);
     0.5 * (lo.0 + hi)
 }

@@ -9,12 +9,7 @@ use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
 
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     let case = load_case(&args.case.case, &args.case.overrides)?;
-    if !(args.wind.is_finite() && args.wind >= 0.0) {
-        return Err(CliError::BadArgument(format!(
-            "--wind: must be a finite wind speed >= 0 m/s, got {}",
-            args.wind
-        )));
-    }
+    super::check_wind(args.wind)?;
     let model = Model::from_case(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
     out(&text::render_analysis(&case.name, &a));

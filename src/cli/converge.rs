@@ -32,12 +32,7 @@ fn cell(v: Option<f64>, d: usize) -> String {
 
 pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
     let case = load_case(&args.case.case, &args.case.overrides)?;
-    if !(args.wind.is_finite() && args.wind >= 0.0) {
-        return Err(CliError::BadArgument(format!(
-            "--wind: must be a finite wind speed >= 0 m/s, got {}",
-            args.wind
-        )));
-    }
+    super::check_wind(args.wind)?;
     let counts = parse_counts(&args.elements).map_err(CliError::BadArgument)?;
     let c = converge(&case, args.wind, &counts);
     let ns: Vec<usize> = c

@@ -35,3 +35,14 @@ pub(crate) fn out(text: &str) {
     use std::io::Write;
     let _ = std::io::stdout().lock().write_all(text.as_bytes());
 }
+
+/// A single `--wind U`: finite and >= 0 m/s, else bad input.
+pub(crate) fn check_wind(u: f64) -> Result<(), CliError> {
+    if u.is_finite() && u >= 0.0 {
+        Ok(())
+    } else {
+        Err(CliError::BadArgument(format!(
+            "--wind: must be a finite wind speed >= 0 m/s, got {u}"
+        )))
+    }
+}

@@ -47,12 +47,7 @@ pub fn parse_perturbation(text: &str) -> Result<Perturbation, String> {
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let case = load_case(&args.case.case, &args.case.overrides)?;
     let bad = |what: &str, v: f64| CliError::BadArgument(format!("--{what}: must be a finite number > 0, got {v}"));
-    if !(args.wind.is_finite() && args.wind >= 0.0) {
-        return Err(CliError::BadArgument(format!(
-            "--wind: must be a finite wind speed >= 0 m/s, got {}",
-            args.wind
-        )));
-    }
+    super::check_wind(args.wind)?;
     if !(args.duration.is_finite() && args.duration > 0.0) {
         return Err(bad("duration", args.duration));
     }
