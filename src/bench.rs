@@ -8,12 +8,13 @@ use serde::Serialize;
 use crate::analysis::analyze;
 use crate::linearize::fd::{jacobian, jacobian_coloured, steps};
 use crate::linearize::split::split;
+use crate::model::loads::Loads;
 use crate::model::{state_derivative_into, Case, ElementDamping, Model, StateLayout};
-use crate::modes::eigen::eigen_decomposition;
+use crate::modes::eigen::{eigen_decomposition, eigenvalues};
 use crate::report::sweep_files::sweep_files;
 use crate::report::sweep_json::SweepReport;
 use crate::sweep::{default_speeds, run_sweep};
-use crate::trim::trim;
+use crate::trim::{trim, trim_from};
 
 #[derive(Debug, Clone, Serialize)]
 pub struct BenchRow {
@@ -23,6 +24,10 @@ pub struct BenchRow {
     pub f_eval_us: f64,
     /// Trim from scratch [ms].
     pub trim_ms: f64,
+    /// Trim by continuation from U − 1 m/s, reusing its Jacobian factorization, and with
+    /// a fresh Jacobian every Newton iteration [ms].
+    pub trim_continuation_ms: f64,
+    pub trim_continuation_fresh_ms: f64,
     /// State matrix, one step size, plain and coloured [ms].
     pub matrix_plain_ms: f64,
     pub matrix_coloured_ms: f64,
@@ -31,6 +36,9 @@ pub struct BenchRow {
     /// Eigenpairs of the longitudinal and lateral blocks [ms].
     pub eigen_longitudinal_ms: f64,
     pub eigen_lateral_ms: f64,
+    /// Eigenvalues only (no vectors) of the longitudinal and lateral blocks [ms].
+    pub eigenvalues_longitudinal_ms: f64,
+    pub eigenvalues_lateral_ms: f64,
     /// A whole analysis at one speed (trim, two matrices, eigen, classification) [ms].
     pub analysis_ms: f64,
     /// The 21-speed sweep 0…20 m/s with its report files rendered [s] (when run).
@@ -66,10 +74,20 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
         if !t.converged() {
             return Err(format!("n = {n}: no trim: {:?}", t.message));
         }
+        let seed = trim(&model, u - 1.0, &c.settings.trim).map_err(|e| e.to_string())?;
+        let continuation = |reuse: bool| {
+            let mut s = c.settings.trim.clone();
+            s.reuse_jacobian = reuse;
+            timed(0.2, || {
+                let _ = trim_from(&model, u, &s, &seed);
+            })
+        };
+        let (trim_continuation, trim_continuation_fresh) = (continuation(true), continuation(false));
         let damping = ElementDamping::at_trim(&model.tether, model.gravity, &vec![3000.0; n]);
         let mut xdot = vec![0.0; layout.len()];
+        let mut buffer = Loads::default();
         let f_eval = timed(0.2, || {
-            state_derivative_into(&model, &damping, u, &t.state, &mut xdot);
+            state_derivative_into(&model, &damping, u, &t.state, &mut xdot, &mut buffer);
         });
         let h = steps(&layout, &c.settings.linearize, 1.0);
         let plain = timed(0.2, || {
@@ -86,6 +104,12 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
             })
         };
         let (eigen_longitudinal, eigen_lateral) = (eig(0), eig(1));
+        let values = |k: usize| {
+            timed(0.2, || {
+                let _ = eigenvalues(&blocks[k].matrix);
+            })
+        };
+        let (values_longitudinal, values_lateral) = (values(0), values(1));
         let t0 = Instant::now();
         analyze(&model, u, &c.settings).map_err(|e| e.to_string())?;
         let analysis_ms = ms(t0);
@@ -101,11 +125,15 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
             states: layout.len(),
             f_eval_us: f_eval * 1e6,
             trim_ms,
+            trim_continuation_ms: trim_continuation * 1e3,
+            trim_continuation_fresh_ms: trim_continuation_fresh * 1e3,
             matrix_plain_ms: plain * 1e3,
             matrix_coloured_ms: coloured * 1e3,
             matrix_coloured_in_f_evals: coloured / f_eval,
             eigen_longitudinal_ms: eigen_longitudinal * 1e3,
             eigen_lateral_ms: eigen_lateral * 1e3,
+            eigenvalues_longitudinal_ms: values_longitudinal * 1e3,
+            eigenvalues_lateral_ms: values_lateral * 1e3,
             analysis_ms,
             sweep_s,
         });

@@ -29,6 +29,11 @@ pub struct TrimSettings {
     pub residual_tolerance: f64,
     /// Newton iterations at most. Default 50.
     pub max_newton_iterations: usize,
+    /// Newton reuses the last Jacobian factorization — its own previous one, or in a sweep
+    /// the neighbouring speed's — while each such step at least halves the residual, and
+    /// takes a fresh Jacobian otherwise. The trim is the same (same residual test); only
+    /// the path is cheaper. Default true.
+    pub reuse_jacobian: bool,
     /// Convex-stage alternations (tether QP ↔ aerostat loads) at most. Default 30.
     pub max_alternations: usize,
     /// The alternation stops when no node moves more than this [m]. Default 1e-6.
@@ -40,6 +45,7 @@ impl Default for TrimSettings {
         Self {
             residual_tolerance: 1e-10,
             max_newton_iterations: 50,
+            reuse_jacobian: true,
             max_alternations: 30,
             alternation_tolerance: 1e-6,
         }

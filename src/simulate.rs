@@ -17,7 +17,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 use crate::analysis::Analysis;
-use crate::model::loads::loads;
+use crate::model::loads::{loads_into, Loads};
 use crate::model::state::{EULER, POSITION};
 use crate::model::{state_derivative_into, Model, StateLayout};
 
@@ -144,28 +144,30 @@ pub fn simulate(
             warnings.push(w);
         }
     };
+    let mut buffer = Loads::default();
     for step_out in 1..=outputs {
         for _ in 0..substeps {
-            state_derivative_into(model, damping, u, &x, &mut k1);
+            state_derivative_into(model, damping, u, &x, &mut k1, &mut buffer);
             for i in 0..n {
                 tmp[i] = x[i] + 0.5 * h * k1[i];
             }
-            state_derivative_into(model, damping, u, &tmp, &mut k2);
+            state_derivative_into(model, damping, u, &tmp, &mut k2, &mut buffer);
             for i in 0..n {
                 tmp[i] = x[i] + 0.5 * h * k2[i];
             }
-            state_derivative_into(model, damping, u, &tmp, &mut k3);
+            state_derivative_into(model, damping, u, &tmp, &mut k3, &mut buffer);
             for i in 0..n {
                 tmp[i] = x[i] + h * k3[i];
             }
-            state_derivative_into(model, damping, u, &tmp, &mut k4);
+            state_derivative_into(model, damping, u, &tmp, &mut k4, &mut buffer);
             for i in 0..n {
                 x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
             }
         }
         lin = &propagator * lin;
         let t = step_out as f64 * output_interval;
-        let l = loads(model, damping, u, &x);
+        loads_into(model, damping, u, &x, &mut buffer);
+        let l = &buffer;
         for (fin, load) in model.aerostat.fins.iter().zip(&l.aerostat.fins) {
             if load.alpha.abs() > std::f64::consts::FRAC_PI_2 {
                 warn(format!(

@@ -158,3 +158,82 @@ fn coloured_state_matrix_equals_the_plain_one() {
         assert!(colours(&layout).len() <= 30);
     }
 }
+
+/// The per-mode FD uncertainty from first-order perturbation (left eigenvectors,
+/// `modes::sensitivity`) against its definition: the distance to the nearest eigenvalue of
+/// the h/2 block from a second eigenvalue solve. The two agree to 5 % of the uncertainty
+/// plus the eigen-solvers' round-off (4 κε max|A|): the first-order remainder is
+/// ~κ²‖ΔA‖²/gap, negligible at ‖ΔA‖ ~ 1e-9 ‖A‖. (Seen: ≤ 1 % for uncertainties well above
+/// round-off; the U = 0 defective yaw pair, κ ~ 1e6, takes the eigenvalue-solve path.)
+#[test]
+fn first_order_fd_uncertainty_matches_the_half_step_eigenvalues() {
+    let cases: [(f64, &[&str]); 6] = [
+        (0.0, &[]),
+        (1.0, &[]),
+        (10.0, &[]),
+        (20.0, &[]),
+        (10.0, &["tether.elements=23"]),
+        (0.0, &["aerostat.freeze_rotation=true"]),
+    ];
+    for (u, set) in cases {
+        let a = analysis(u, set);
+        for b in &a.blocks {
+            let m = &b.indices;
+            let half = nalgebra::DMatrix::from_fn(m.len(), m.len(), |i, j| a.state_matrix.a_half_step[(m[i], m[j])]);
+            let norm = a.state_matrix.a.amax();
+            let half_values = eigenvalues(&half).unwrap();
+            for mode in &b.modes {
+                let lambda = Complex::new(mode.eigenvalue[0], mode.eigenvalue[1]);
+                let exact = aerostab::modes::sensitivity::nearest_distance(&half_values, lambda);
+                // Each eigenvalue solve is backward stable: ~ε‖A‖ backward error, κε‖A‖ in λ.
+                let roundoff = 4.0 * f64::EPSILON * norm * mode.condition;
+                assert!(
+                    (mode.fd_uncertainty - exact).abs() <= 0.05 * exact + roundoff,
+                    "U = {u} {set:?} {:?} {} (κ {:.3e}): first order {:e}, h/2 eigenvalues {:e}",
+                    b.kind,
+                    mode.name,
+                    mode.condition,
+                    mode.fd_uncertainty,
+                    exact
+                );
+            }
+        }
+    }
+}
+
+/// The crossing bisection's probe (inverse iteration on one block) finds the mode the
+/// whole analysis finds: the same eigenvalue to 1e-10 relative, the same stability and FD
+/// uncertainty, from a predicted eigenvalue 1 % off and the mode's eigenvector at a
+/// neighbouring speed (U − 0.5 m/s).
+#[test]
+fn probe_finds_the_whole_analysis_mode() {
+    use aerostab::analysis::probe::probe_mode;
+    let (case, model) = common::baseline(&[]);
+    for (u, kind, name) in [
+        (2.0, BlockKind::Lateral, "pendulum"),
+        (10.0, BlockKind::Lateral, "roll"),
+        (10.0, BlockKind::Longitudinal, "pitch"),
+    ] {
+        let here = analysis(u, &[]);
+        let before = analysis(u - 0.5, &[]);
+        let (m, prev) = (common::mode(&here, kind, name), common::mode(&before, kind, name));
+        let predicted = Complex::new(m.eigenvalue[0], m.eigenvalue[1]) * 1.01;
+        let p = probe_mode(&model, &here.trim, &case.settings, kind, predicted, &prev.vector)
+            .unwrap()
+            .expect("the probe is sure");
+        let lambda = Complex::new(m.eigenvalue[0], m.eigenvalue[1]);
+        assert!(
+            (p.eigenvalue - lambda).norm() < 1e-10 * lambda.norm(),
+            "U = {u} {name}: {} vs {lambda}",
+            p.eigenvalue
+        );
+        assert_eq!(p.metrics.stability, m.metrics.stability, "U = {u} {name}");
+        assert!(
+            (p.fd_uncertainty - m.fd_uncertainty).abs() <= 0.05 * m.fd_uncertainty + 1e-12,
+            "U = {u} {name}: {:e} vs {:e}",
+            p.fd_uncertainty,
+            m.fd_uncertainty
+        );
+        assert!(p.mac > 0.99, "U = {u} {name}: MAC {}", p.mac);
+    }
+}

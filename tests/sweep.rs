@@ -229,3 +229,41 @@ fn an_interrupted_write_leaves_the_previous_report() {
         .collect();
     assert!(leftovers.is_empty(), "partial files left: {leftovers:?}");
 }
+
+/// Parallel analyses and crossings: the sweep is the same, byte for byte in every report
+/// file, on one thread and on two.
+#[test]
+fn sweep_is_the_same_on_one_thread_and_on_two() {
+    let render = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let (case, sweep) = baseline_sweep();
+            sweep_files(&SweepReport::new(&case, &sweep), false).unwrap()
+        })
+    };
+    let (one, two) = (render(1), render(2));
+    for ((name, x), (_, y)) in one.iter().zip(&two) {
+        assert!(x == y, "{name} differs between one and two threads");
+    }
+}
+
+/// The bisection's probes (inverse iteration on one mode) decide every trial speed as the
+/// whole analysis would: with `low_mac = 1` no probe is ever sure, every trial falls back
+/// to the whole analysis, and the crossings come out identical. Both for the inertial
+/// form's lateral-pendulum range and a shorter tether's.
+#[test]
+fn probed_crossings_equal_those_of_whole_analyses() {
+    for set in [&[][..], &["tether.length=100"][..]] {
+        let ranges = |extra: &[&str]| {
+            let all: Vec<&str> = set.iter().chain(extra).copied().collect();
+            let (case, model) = common::baseline(&all);
+            run_sweep(&model, &default_speeds(), &case.settings).instability_ranges
+        };
+        let (probed, whole) = (ranges(&[]), ranges(&["settings.tracking.low_mac=1"]));
+        assert!(!probed.is_empty(), "{set:?}: expected an instability range");
+        assert_eq!(probed.len(), whole.len(), "{set:?}: {probed:?} vs {whole:?}");
+        for (p, w) in probed.iter().zip(&whole) {
+            assert_eq!((p.from, p.to, &p.mode), (w.from, w.to, &w.mode), "{set:?}");
+        }
+    }
+}

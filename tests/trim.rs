@@ -203,3 +203,44 @@ fn far_pitched_trim_is_found_from_scratch_and_by_continuation() {
         s.validity_warnings
     );
 }
+
+/// Jacobian reuse (settings.trim.reuse_jacobian) changes the Newton path, not the trim:
+/// a continuation 0 … 20 m/s with and without it reaches the same states to well inside
+/// the residual tolerance's position equivalent, with fewer fresh Jacobians.
+#[test]
+fn jacobian_reuse_gives_the_same_trims_with_fewer_jacobians() {
+    let (case, model) = baseline(&[]);
+    let run = |reuse: bool| {
+        let mut settings = case.settings.trim.clone();
+        settings.reuse_jacobian = reuse;
+        let mut seed = trim(&model, 0.0, &settings).unwrap();
+        let mut out = vec![];
+        for u in 1..=20 {
+            let t = aerostab::trim::trim_from(&model, u as f64, &settings, &seed).unwrap();
+            assert!(t.converged(), "U = {u}, reuse {reuse}: {:?}", t.message);
+            assert!(t.residual <= settings.residual_tolerance);
+            seed = t.clone();
+            out.push(t);
+        }
+        out
+    };
+    let (reused, fresh) = (run(true), run(false));
+    let jacobians = |ts: &[aerostab::trim::Trim]| ts.iter().map(|t| t.jacobian_evaluations).sum::<usize>();
+    assert!(
+        jacobians(&reused) < jacobians(&fresh) / 2,
+        "{} vs {} Jacobians",
+        jacobians(&reused),
+        jacobians(&fresh)
+    );
+    // Two trims that each meet the scaled tolerance 1e-10 may differ by what that residual
+    // allows, ~1e-9 m of node position here (seen: ≤ 6e-10 m, with 18 vs 77 Jacobians).
+    for (a, b) in reused.iter().zip(&fresh) {
+        let d = a
+            .state
+            .iter()
+            .zip(&b.state)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(d < 1e-8, "U = {}: states differ by {d:e}", a.wind_speed);
+    }
+}

@@ -25,27 +25,31 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     }
     let rows = bench(&case, &counts, args.sweep_up_to).map_err(CliError::BadArgument)?;
     let mut text = format!(
-        "case {}, U = 10 m/s (sweeps: 0…20 m/s, 21 speeds, report files rendered)\n{:>5} {:>7} {:>9} {:>9} {:>10} {:>10} {:>8} {:>10} {:>10} {:>11} {:>9}\n",
-        case.name, "n", "states", "f [µs]", "trim [ms]", "A plain", "A colour", "A/f", "eig long", "eig lat", "analysis", "sweep [s]"
+        "case {}, U = 10 m/s (sweeps: 0…20 m/s, 21 speeds, report files rendered)\n{:>5} {:>7} {:>9} {:>9} {:>13} {:>10} {:>10} {:>8} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}\n",
+        case.name, "n", "states", "f [µs]", "trim [ms]", "cont. [ms]", "A plain", "A colour", "A/f", "eig long", "eig lat", "λ long", "λ lat", "analysis", "sweep [s]"
     );
     for r in &rows {
         text.push_str(&format!(
-            "{:>5} {:>7} {:>9.2} {:>9.2} {:>8.2}ms {:>8.2}ms {:>8.1} {:>8.2}ms {:>8.2}ms {:>9.1}ms {:>9}\n",
+            "{:>5} {:>7} {:>9.2} {:>9.2} {:>6.2}/{:<6.2} {:>8.2}ms {:>8.2}ms {:>8.1} {:>8.2}ms {:>8.2}ms {:>8.2}ms {:>8.2}ms {:>9.1}ms {:>9}\n",
             r.elements,
             r.states,
             r.f_eval_us,
             r.trim_ms,
+            r.trim_continuation_ms,
+            r.trim_continuation_fresh_ms,
             r.matrix_plain_ms,
             r.matrix_coloured_ms,
             r.matrix_coloured_in_f_evals,
             r.eigen_longitudinal_ms,
             r.eigen_lateral_ms,
+            r.eigenvalues_longitudinal_ms,
+            r.eigenvalues_lateral_ms,
             r.analysis_ms,
             r.sweep_s.map(|s| format!("{s:.3}")).unwrap_or_else(|| "–".into())
         ));
     }
     text.push_str(
-        "A/f: the coloured state matrix in units of one f evaluation (30 colours × 2 evaluations + assembly)\n",
+        "cont.: trim by continuation from U − 1 m/s, reusing its Jacobian / a fresh Jacobian every iteration\neig: eigenvalues and eigenvectors (right and left); λ: eigenvalues only\nA/f: the coloured state matrix in units of one f evaluation (30 colours × 2 evaluations + assembly)\n",
     );
     out(&text);
     Ok(())

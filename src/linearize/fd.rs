@@ -10,6 +10,7 @@
 
 use nalgebra::DMatrix;
 
+use crate::model::loads::Loads;
 use crate::model::state::StateKind;
 use crate::model::{state_derivative_into, ElementDamping, Model, StateLayout};
 use crate::settings::LinearizeSettings;
@@ -36,12 +37,13 @@ pub fn jacobian(model: &Model, damping: &ElementDamping, wind_speed: f64, x0: &[
     let mut x = x0.to_vec();
     let mut fp = vec![0.0; m];
     let mut fm = vec![0.0; m];
+    let mut buffer = Loads::default();
     for j in 0..m {
         let h = steps[j];
         x[j] = x0[j] + h;
-        state_derivative_into(model, damping, wind_speed, &x, &mut fp);
+        state_derivative_into(model, damping, wind_speed, &x, &mut fp, &mut buffer);
         x[j] = x0[j] - h;
-        state_derivative_into(model, damping, wind_speed, &x, &mut fm);
+        state_derivative_into(model, damping, wind_speed, &x, &mut fm, &mut buffer);
         x[j] = x0[j];
         for i in 0..m {
             a[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
@@ -112,15 +114,16 @@ pub fn jacobian_coloured(
     let mut x = x0.to_vec();
     let mut fp = vec![0.0; m];
     let mut fm = vec![0.0; m];
+    let mut buffer = Loads::default();
     for group in colours(&layout) {
         for &j in &group {
             x[j] = x0[j] + steps[j];
         }
-        state_derivative_into(model, damping, wind_speed, &x, &mut fp);
+        state_derivative_into(model, damping, wind_speed, &x, &mut fp, &mut buffer);
         for &j in &group {
             x[j] = x0[j] - steps[j];
         }
-        state_derivative_into(model, damping, wind_speed, &x, &mut fm);
+        state_derivative_into(model, damping, wind_speed, &x, &mut fm, &mut buffer);
         for &j in &group {
             x[j] = x0[j];
             for i in influenced_rows(&layout, j) {

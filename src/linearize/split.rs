@@ -42,6 +42,11 @@ fn max_abs(a: &DMatrix<f64>) -> f64 {
     crate::numeric::max_abs(a.iter().copied())
 }
 
+/// max |a[(i, j)]| over rows × cols, without building the sub-matrix.
+fn max_abs_of(a: &DMatrix<f64>, rows: &[usize], cols: &[usize]) -> f64 {
+    crate::numeric::max_abs(cols.iter().flat_map(|&j| rows.iter().map(move |&i| a[(i, j)])))
+}
+
 /// Split A. With `frozen_rotation` (the point-mass limit) the Euler angles and body rates
 /// are constrained to their trim values, so they are left out of both blocks: their rows
 /// are zero and would only add λ = 0 constraint modes.
@@ -49,8 +54,8 @@ pub fn split(layout: &StateLayout, a: &DMatrix<f64>, frozen_rotation: bool) -> (
     let keep = |i: &usize| !(frozen_rotation && matches!(layout.kind(*i), StateKind::Angle | StateKind::Rate));
     let lon: Vec<usize> = layout.longitudinal_indices().into_iter().filter(keep).collect();
     let lat: Vec<usize> = layout.lateral_indices().into_iter().filter(keep).collect();
-    let lc = max_abs(&sub(a, &lon, &lat));
-    let cl = max_abs(&sub(a, &lat, &lon));
+    let lc = max_abs_of(a, &lon, &lat);
+    let cl = max_abs_of(a, &lat, &lon);
     let matrix_max = max_abs(a);
     let coupling = Coupling {
         longitudinal_from_lateral: lc,

@@ -3,6 +3,10 @@
 //! Tether node forces are inertial; the aerostat's force and moment (about its c.m.) are
 //! in body components. The top element (node n−1 → attachment point) acts on the
 //! aerostat at `r₁` with `−T t̂_n` plus half its drag; its moment is `r₁ × F` (body).
+//!
+//! [`loads_into`] writes into a [`Loads`] it is given and, once that has been used for the
+//! same tether, allocates nothing: the state derivative in the finite-difference state
+//! matrix and the RK4 integrator evaluate f through it.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -64,7 +68,7 @@ impl Pose {
 }
 
 /// Hull, fin, gravity and buoyancy loads on the aerostat: everything but the tether.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct AerostatLoads {
     /// Body-frame force [N].
     pub force: Vector3<f64>,
@@ -76,6 +80,13 @@ pub struct AerostatLoads {
 }
 
 pub fn aerostat_loads(model: &Model, wind_speed: f64, pose: &Pose) -> AerostatLoads {
+    let mut out = AerostatLoads::default();
+    aerostat_loads_into(model, wind_speed, pose, &mut out);
+    out
+}
+
+/// [`aerostat_loads`] into `out` (its fin list reused).
+pub fn aerostat_loads_into(model: &Model, wind_speed: f64, pose: &Pose, out: &mut AerostatLoads) {
     let a = &model.aerostat;
     let wind = model.wind.velocity(wind_speed, pose.position.z);
     let v_air = pose.rotation.transpose() * (pose.velocity - wind);
@@ -83,25 +94,20 @@ pub fn aerostat_loads(model: &Model, wind_speed: f64, pose: &Pose) -> AerostatLo
     let (f_h, m_h) = hull_load(&a.hull, model.rho, &a.nose, &v_air);
     force += f_h;
     moment += m_h;
-    let fins: Vec<FinLoad> = a
-        .fins
-        .iter()
-        .map(|fin| fin_load(fin, model.rho, &v_air, &pose.omega))
-        .collect();
-    for f in &fins {
+    out.fins.clear();
+    out.fins
+        .extend(a.fins.iter().map(|fin| fin_load(fin, model.rho, &v_air, &pose.omega)));
+    for f in &out.fins {
         force += f.force;
         moment += f.moment;
     }
-    AerostatLoads {
-        force,
-        moment,
-        v_air,
-        fins,
-    }
+    out.force = force;
+    out.moment = moment;
+    out.v_air = v_air;
 }
 
 /// Every load of the system at one state.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Loads {
     /// Net force on free nodes 1 … n−1 (entry i−1 for node i), inertial [N].
     pub node_forces: Vec<Vector3<f64>>,
@@ -116,56 +122,70 @@ pub struct Loads {
     pub pose: Pose,
 }
 
+impl Default for Pose {
+    fn default() -> Self {
+        Self::at_rest(Vector3::zeros(), 0.0)
+    }
+}
+
 pub fn loads(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64]) -> Loads {
+    let mut out = Loads::default();
+    loads_into(model, damping, wind_speed, x, &mut out);
+    out
+}
+
+/// [`loads`] into `out`, reusing its storage: no allocation once `out` has held the loads
+/// of a tether with as many elements.
+pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64], out: &mut Loads) {
     let n = model.tether.elements;
     let layout = StateLayout::new(n);
     let pose = Pose::from_state(&layout, x);
     let (r_attach, v_attach) = pose.point(&model.aerostat.attachment);
     // Node 0 (anchor) .. node n (attachment point).
-    let mut r = Vec::with_capacity(n + 1);
-    let mut v = Vec::with_capacity(n + 1);
-    r.push(Vector3::zeros());
-    v.push(Vector3::zeros());
-    for i in 1..n {
-        let k = layout.node(i);
-        r.push(Vector3::new(x[k], x[k + 1], x[k + 2]));
-        v.push(Vector3::new(x[k + 3], x[k + 4], x[k + 5]));
-    }
-    r.push(r_attach);
-    v.push(v_attach);
+    let node = |i: usize| -> (Vector3<f64>, Vector3<f64>) {
+        if i == 0 {
+            (Vector3::zeros(), Vector3::zeros())
+        } else if i == n {
+            (r_attach, v_attach)
+        } else {
+            let k = layout.node(i);
+            (
+                Vector3::new(x[k], x[k + 1], x[k + 2]),
+                Vector3::new(x[k + 3], x[k + 4], x[k + 5]),
+            )
+        }
+    };
 
     let g = model.gravity;
-    let mut node_forces = vec![Vector3::new(0.0, 0.0, -model.tether.node_mass * g); n.saturating_sub(1)];
-    let mut elements = Vec::with_capacity(n);
+    out.node_forces.clear();
+    out.node_forces
+        .resize(n.saturating_sub(1), Vector3::new(0.0, 0.0, -model.tether.node_mass * g));
+    out.elements.clear();
+    let mut bottom = node(0);
     for e in 1..=n {
-        let z_mid = (r[e - 1].z + r[e].z) / 2.0;
+        let top = node(e);
+        let z_mid = (bottom.0.z + top.0.z) / 2.0;
         let wind_mid = model.wind.velocity(wind_speed, z_mid);
         let load = element_load(
             &model.tether,
             damping.0[e - 1],
             model.rho,
-            (&r[e - 1], &r[e]),
-            (&v[e - 1], &v[e]),
+            (&bottom.0, &top.0),
+            (&bottom.1, &top.1),
             &wind_mid,
         );
         if e >= 2 {
-            node_forces[e - 2] += load.force_on_bottom;
+            out.node_forces[e - 2] += load.force_on_bottom;
         }
         if e < n {
-            node_forces[e - 1] += load.force_on_top;
+            out.node_forces[e - 1] += load.force_on_top;
         }
-        elements.push(load);
+        out.elements.push(load);
+        bottom = top;
     }
-    let aerostat = aerostat_loads(model, wind_speed, &pose);
-    let tether_on_aerostat = pose.rotation.transpose() * elements[n - 1].force_on_top;
-    let aerostat_force = aerostat.force + tether_on_aerostat;
-    let aerostat_moment = aerostat.moment + model.aerostat.attachment.cross(&tether_on_aerostat);
-    Loads {
-        node_forces,
-        elements,
-        aerostat,
-        aerostat_force,
-        aerostat_moment,
-        pose,
-    }
+    aerostat_loads_into(model, wind_speed, &pose, &mut out.aerostat);
+    let tether_on_aerostat = pose.rotation.transpose() * out.elements[n - 1].force_on_top;
+    out.aerostat_force = out.aerostat.force + tether_on_aerostat;
+    out.aerostat_moment = out.aerostat.moment + model.aerostat.attachment.cross(&tether_on_aerostat);
+    out.pose = pose;
 }

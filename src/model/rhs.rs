@@ -9,26 +9,32 @@
 //!   then `r̈ = R (Rᵀ r̈)`;
 //! - rotation: `J ω̇ = M_B − ω × (J ω)`; Euler rates from [`euler_rates`];
 //! - `freeze_rotation`: ω̇ = 0 and the Euler angles do not change (point-mass limit).
+//!
+//! [`state_derivative_into`] allocates nothing once its `loads` buffer has been used for
+//! the same tether (tested with a counting allocator in `tests/allocation_free.rs`).
 
 use nalgebra::Vector3;
 
 use super::case::AddedMassForm;
 use super::frames::euler_rates;
-use super::loads::{loads, Loads};
+use super::loads::{loads_into, Loads};
 use super::params::Model;
 use super::state::{StateLayout, EULER, POSITION, RATES, VELOCITY};
 use super::tether::ElementDamping;
 
-/// `f(X)` written into `xdot`; returns the loads it was computed from.
+/// `f(X)` written into `xdot`; `loads` is overwritten with the loads it was computed from
+/// (pass the same buffer to every call: then nothing is allocated).
 pub fn state_derivative_into(
     model: &Model,
     damping: &ElementDamping,
     wind_speed: f64,
     x: &[f64],
     xdot: &mut [f64],
-) -> Loads {
+    loads: &mut Loads,
+) {
     let layout = StateLayout::new(model.tether.elements);
-    let l = loads(model, damping, wind_speed, x);
+    loads_into(model, damping, wind_speed, x, loads);
+    let l = &*loads;
     let node_mass = model.tether.node_mass;
     for i in 1..model.tether.elements {
         let k = layout.node(i);
@@ -65,12 +71,11 @@ pub fn state_derivative_into(
         xdot[b + EULER + c] = euler_dot[c];
         xdot[b + RATES + c] = omega_dot[c];
     }
-    l
 }
 
 /// `f(X)` as a new vector.
 pub fn state_derivative(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64]) -> Vec<f64> {
     let mut xdot = vec![0.0; x.len()];
-    state_derivative_into(model, damping, wind_speed, x, &mut xdot);
+    state_derivative_into(model, damping, wind_speed, x, &mut xdot, &mut Loads::default());
     xdot
 }

@@ -14,7 +14,7 @@
 use nalgebra::Complex;
 
 use super::energy::{EnergyShares, ModalDisplacement};
-use super::shape::analyze_shape;
+use super::shape::{analyze_shape, SineBasis};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Family {
@@ -73,6 +73,7 @@ fn family_name(
     total: f64,
     d: &ModalDisplacement,
     node_mass: f64,
+    basis: &SineBasis,
 ) -> (String, f64, Option<usize>) {
     let (component, aerostat_share, line_name, harmonic_prefix) = match family {
         Family::Roll => return ("roll".into(), 1.0, None),
@@ -83,7 +84,7 @@ fn family_name(
         Family::Axial => (0, shares.aerostat_axial, "axial_spring", "axial_harmonic"),
     };
     let u: Vec<Complex<f64>> = d.nodes.iter().map(|node| node[component]).collect();
-    let shape = analyze_shape(&u, node_mass, aerostat_share * total);
+    let shape = analyze_shape(&u, node_mass, aerostat_share * total, basis);
     let line = shape.line_fraction();
     match shape.dominant_harmonic() {
         Some((k, clarity)) if line < 0.5 => (format!("{harmonic_prefix}_{k}"), (1.0 - line) * clarity, Some(k)),
@@ -99,6 +100,8 @@ pub struct ModeEvidence<'a> {
     pub total: f64,
     pub displacement: &'a ModalDisplacement,
     pub node_mass: f64,
+    /// [`SineBasis::new`] for the tether's element count.
+    pub sine_basis: &'a SineBasis,
     pub tether_length: f64,
 }
 
@@ -107,7 +110,7 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
     ranked.sort_by(|a, b| b.1.total_cmp(&a.1));
     let (first, first_share) = ranked[0];
     let (second, second_share) = ranked[1];
-    let name_of = |f| family_name(f, e.shares, e.total, e.displacement, e.node_mass);
+    let name_of = |f| family_name(f, e.shares, e.total, e.displacement, e.node_mass, e.sine_basis);
     let (name, clarity, harmonic) = name_of(first);
     let (runner_up, _, _) = name_of(second);
     let heading = heading_participation(e.displacement, e.tether_length);

@@ -10,6 +10,7 @@ pub mod error;
 pub mod geometry;
 pub mod metrics;
 pub mod reference;
+pub mod sensitivity;
 pub mod shape;
 pub mod track;
 
@@ -38,8 +39,13 @@ pub struct Mode {
     pub energy_shares: EnergyShares,
     pub confidence: f64,
     pub harmonic: Option<usize>,
-    /// |λ(h) − λ(h/2)|: how much the eigenvalue moves when the FD steps are halved.
+    /// |λ(h) − λ(h/2)|: how much the eigenvalue moves when the FD steps are halved
+    /// ([`sensitivity`]).
     pub fd_uncertainty: f64,
+    /// Eigenvalue condition number κ = 1/|wᴴv| (unit left and right eigenvectors): a
+    /// perturbation E of the block moves λ by at most κ‖E‖ to first order. ∞ (null in
+    /// JSON) for a defective eigenvalue.
+    pub condition: f64,
     /// False for a chain harmonic k > n/4: the lumped chain misplaces its frequency by
     /// (kπ/2n)²/6 and, because element drag sees the mean of its two end velocities, damps
     /// it by only cos²(kπ/2n) of the continuum value (50 % at k = n/2).
@@ -61,13 +67,13 @@ pub fn analyze_block(
     references: &[Reference],
     settings: &ModeSettings,
 ) -> Result<(Vec<Mode>, Vec<Complex<f64>>), ModesError> {
-    let pairs = eigen::eigen_decomposition(&block.matrix)?;
-    let eigenvalues: Vec<Complex<f64>> = pairs.iter().map(|p| p.value).collect();
-    let half: Vec<Complex<f64>> = eigen::eigenvalues(half_step_matrix)?;
+    let (eigenvalues, pairs) = eigen::modal_decomposition(&block.matrix)?;
+    let fd_uncertainties =
+        sensitivity::fd_uncertainties(&block.matrix, half_step_matrix, &pairs.iter().collect::<Vec<_>>())?;
     let full_len = crate::model::StateLayout::new(model.tether.elements).len();
+    let sine_basis = shape::SineBasis::new(model.tether.elements);
     let evidence: Vec<_> = pairs
         .into_iter()
-        .filter(|p| p.value.im >= 0.0)
         .map(|p| {
             let mut full = DVector::from_element(full_len, Complex::new(0.0, 0.0));
             for (k, &i) in block.states.iter().enumerate() {
@@ -82,6 +88,7 @@ pub fn analyze_block(
                     total,
                     displacement: &d,
                     node_mass: model.tether.node_mass,
+                    sine_basis: &sine_basis,
                     tether_length: model.tether.length,
                 },
                 settings.dominance,
@@ -94,8 +101,8 @@ pub fn analyze_block(
     let mut modes: Vec<Mode> = evidence
         .into_iter()
         .zip(classes)
-        .map(|((p, shares, _), c)| {
-            let fd_uncertainty = half.iter().map(|h| (h - p.value).norm()).fold(f64::INFINITY, f64::min);
+        .zip(fd_uncertainties)
+        .map(|(((p, shares, _), c), fd_uncertainty)| {
             let band = settings.neutral_rate.max(10.0 * fd_uncertainty);
             let metrics = ModeMetrics::of(p.value, band);
             let reference = references
@@ -111,6 +118,7 @@ pub fn analyze_block(
                 confidence: c.confidence,
                 harmonic: c.harmonic,
                 fd_uncertainty,
+                condition: p.condition,
                 resolved: c.harmonic.is_none_or(|k| 4 * k <= model.tether.elements),
                 reference,
                 vector: p.vector,

@@ -48,10 +48,30 @@ impl ShapeAnalysis {
     }
 }
 
+/// The discrete sine modes of an n-element chain, `sin(kπi/n)` for k, i = 1 … n−1, computed
+/// once per block and shared by every mode's shape analysis.
+pub struct SineBasis {
+    n: usize,
+    /// Row k − 1 holds `sin(kπi/n)`, i = 1 … n−1.
+    rows: Vec<f64>,
+}
+
+impl SineBasis {
+    pub fn new(n: usize) -> Self {
+        let m = n.saturating_sub(1);
+        let rows = (1..=m)
+            .flat_map(|k| (1..=m).map(move |i| (std::f64::consts::PI * ((k * i) % (2 * n)) as f64 / n as f64).sin()))
+            .collect();
+        Self { n, rows }
+    }
+}
+
 /// Shape of component values `u` at nodes 1 … n (`u[n−1]` at the attachment point), node
-/// mass `node_mass`, and `aerostat_energy` (the aerostat's energy in this direction).
-pub fn analyze_shape(u: &[C], node_mass: f64, aerostat_energy: f64) -> ShapeAnalysis {
+/// mass `node_mass`, and `aerostat_energy` (the aerostat's energy in this direction);
+/// `basis` is [`SineBasis::new`]`(n)`.
+pub fn analyze_shape(u: &[C], node_mass: f64, aerostat_energy: f64, basis: &SineBasis) -> ShapeAnalysis {
     let n = u.len();
+    assert_eq!(basis.n, n, "sine basis for {} elements, shape of {n}", basis.n);
     let top = u[n - 1];
     let mut line_energy = aerostat_energy.max(0.0);
     let mut remainder_energy = 0.0;
@@ -64,15 +84,14 @@ pub fn analyze_shape(u: &[C], node_mass: f64, aerostat_energy: f64) -> ShapeAnal
             r
         })
         .collect();
-    let sine_powers = (1..n)
-        .map(|k| {
-            let c: C = remainder
-                .iter()
-                .enumerate()
-                .map(|(j, r)| r * (k as f64 * std::f64::consts::PI * (j + 1) as f64 / n as f64).sin())
-                .sum::<C>()
-                * (2.0 / n as f64);
-            c.norm_sqr()
+    let (re, im): (Vec<f64>, Vec<f64>) = remainder.iter().map(|r| (r.re, r.im)).unzip();
+    let sine_powers = basis
+        .rows
+        .chunks_exact(n.saturating_sub(1).max(1))
+        .take(n.saturating_sub(1))
+        .map(|row| {
+            let dot = |x: &[f64]| row.iter().zip(x).map(|(s, v)| s * v).sum::<f64>();
+            C::new(dot(&re), dot(&im)).norm_sqr() * (2.0 / n as f64).powi(2)
         })
         .collect();
     ShapeAnalysis {
@@ -94,7 +113,7 @@ mod tests {
     fn straight_line_is_a_pendulum() {
         let n = 10;
         let u = real((1..=n).map(|i| i as f64 / n as f64).collect());
-        let s = analyze_shape(&u, 1.0, 0.0);
+        let s = analyze_shape(&u, 1.0, 0.0, &SineBasis::new(n));
         assert!(s.remainder_energy < 1e-24);
         assert!(s.line_fraction() > 0.999_999);
     }
@@ -107,7 +126,7 @@ mod tests {
                 .map(|i| (k as f64 * std::f64::consts::PI * i as f64 / n as f64).sin())
                 .collect();
             u[n - 1] = 0.0;
-            let s = analyze_shape(&real(u), 1.0, 0.0);
+            let s = analyze_shape(&real(u), 1.0, 0.0, &SineBasis::new(n));
             let (found, share) = s.dominant_harmonic().unwrap();
             assert_eq!(found, k);
             assert!(share > 0.999_999);

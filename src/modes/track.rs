@@ -9,6 +9,7 @@
 //! two real eigenvalues, or the neutral yaw at U = 0).
 
 use nalgebra::{Complex, DVector};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::assignment::match_or_leave;
@@ -55,9 +56,13 @@ impl Default for TrackSettings {
 
 /// MAC of two complex vectors (0 when either is zero).
 pub fn mac(v: &DVector<Complex<f64>>, w: &DVector<Complex<f64>>) -> f64 {
-    let vw = v.dotc(w).norm_sqr();
-    let vv = v.norm_squared();
-    let ww = w.norm_squared();
+    mac_with_norms(v, v.norm_squared(), w, w.norm_squared())
+}
+
+/// MAC with the squared norms `vv = |v|²`, `ww = |w|²` already known (the tracker computes
+/// them once per mode instead of once per pair).
+fn mac_with_norms(v: &DVector<Complex<f64>>, vv: f64, w: &DVector<Complex<f64>>, ww: f64) -> f64 {
+    let vw = dotc(v.as_slice(), w.as_slice()).norm_sqr();
     if vv == 0.0 || ww == 0.0 {
         0.0
     } else {
@@ -65,19 +70,123 @@ pub fn mac(v: &DVector<Complex<f64>>, w: &DVector<Complex<f64>>) -> f64 {
     }
 }
 
+/// `vᴴw`, summed in eight independent lanes so that the compiler vectorizes it (the
+/// tracker's inner loop: one per admissible pair of modes).
+fn dotc(v: &[Complex<f64>], w: &[Complex<f64>]) -> Complex<f64> {
+    const LANES: usize = 8;
+    let (mut re, mut im) = ([0.0; LANES], [0.0; LANES]);
+    let (vc, wc) = (v.chunks_exact(LANES), w.chunks_exact(LANES));
+    let tail: Complex<f64> = vc
+        .remainder()
+        .iter()
+        .zip(wc.remainder())
+        .map(|(a, b)| a.conj() * b)
+        .sum();
+    for (a, b) in vc.zip(wc) {
+        for k in 0..LANES {
+            re[k] += a[k].re * b[k].re + a[k].im * b[k].im;
+            im[k] += a[k].re * b[k].im - a[k].im * b[k].re;
+        }
+    }
+    Complex::new(re.iter().sum::<f64>(), im.iter().sum::<f64>()) + tail
+}
+
 const OMEGA_FLOOR: f64 = 1e-3;
 
 /// Match score of two modes in [0, 1], and their MAC. When the frequencies alone rule the
 /// pair out (closeness below the minimum score, so score < min_score whatever the MAC),
 /// the MAC is not computed and both are 0.
-pub fn match_score<T: Trackable>(a: &T, b: &T, settings: &TrackSettings) -> (f64, f64) {
-    let (wa, wb) = (a.eigenvalue().norm() + OMEGA_FLOOR, b.eigenvalue().norm() + OMEGA_FLOOR);
-    let closeness = (-(wa / wb).ln().abs() / settings.frequency_scale).exp();
-    if closeness < settings.min_score {
-        return (0.0, 0.0);
+pub fn match_score<A: Trackable, B: Trackable>(a: &A, b: &B, settings: &TrackSettings) -> (f64, f64) {
+    let scorer = Scorer::new(settings);
+    scorer.score(a, &Prepared::of(a), b, &Prepared::of(b))
+}
+
+/// (score, MAC) of every pair of two neighbouring steps' modes, row = previous step.
+type ScoreMatrix = Vec<Vec<(f64, f64)>>;
+
+/// What the score needs of one mode, computed once per mode rather than once per pair.
+struct Prepared {
+    /// |λ| + ω₀.
+    omega: f64,
+    /// |v|².
+    norm_sqr: f64,
+}
+
+impl Prepared {
+    fn of<T: Trackable>(m: &T) -> Self {
+        Self {
+            omega: m.eigenvalue().norm() + OMEGA_FLOOR,
+            norm_sqr: m.shape().norm_squared(),
+        }
     }
-    let m = mac(a.shape(), b.shape());
-    (m * closeness, m)
+}
+
+/// The score without a logarithm or exponential per pair: with r = min(ω_a, ω_b)/max(…),
+/// closeness = exp(−|ln r|/s) = r^(1/s), below min_score exactly when r < min_score^s.
+struct Scorer {
+    inverse_scale: f64,
+    ratio_floor: f64,
+}
+
+impl Scorer {
+    fn new(settings: &TrackSettings) -> Self {
+        Self {
+            inverse_scale: 1.0 / settings.frequency_scale,
+            ratio_floor: settings.min_score.powf(settings.frequency_scale),
+        }
+    }
+
+    /// The frequency closeness, None when it alone rules the pair out.
+    fn closeness(&self, pa: &Prepared, pb: &Prepared) -> Option<f64> {
+        let ratio = pa.omega.min(pb.omega) / pa.omega.max(pb.omega);
+        if ratio < self.ratio_floor {
+            return None;
+        }
+        Some(if self.inverse_scale == 1.0 {
+            ratio
+        } else {
+            ratio.powf(self.inverse_scale)
+        })
+    }
+
+    fn score<A: Trackable, B: Trackable>(&self, a: &A, pa: &Prepared, b: &B, pb: &Prepared) -> (f64, f64) {
+        match self.closeness(pa, pb) {
+            None => (0.0, 0.0),
+            Some(c) => {
+                let m = mac_with_norms(a.shape(), pa.norm_sqr, b.shape(), pb.norm_sqr);
+                (m * c, m)
+            }
+        }
+    }
+
+    /// (score, MAC) of every pair of two neighbouring steps, the MAC numerators from one
+    /// matrix product.
+    fn matrix<T: Trackable>(&self, prev: &[T], pp: &[Prepared], now: &[T], pn: &[Prepared]) -> ScoreMatrix {
+        fn shapes<T: Trackable>(m: &[T]) -> Vec<&DVector<Complex<f64>>> {
+            m.iter().map(|x| x.shape()).collect()
+        }
+        let gram = super::eigen::inner_products(&shapes(prev), &shapes(now));
+        pp.iter()
+            .enumerate()
+            .map(|(i, pa)| {
+                pn.iter()
+                    .enumerate()
+                    .map(|(j, pb)| match self.closeness(pa, pb) {
+                        None => (0.0, 0.0),
+                        Some(c) => {
+                            let (vv, ww) = (pa.norm_sqr, pb.norm_sqr);
+                            let m = if vv == 0.0 || ww == 0.0 {
+                                0.0
+                            } else {
+                                gram[(i, j)].norm_sqr() / (vv * ww)
+                            };
+                            (m * c, m)
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    }
 }
 
 /// One point of a branch: mode `mode` of step `step`.
@@ -96,19 +205,28 @@ pub struct Branch {
     pub points: Vec<BranchPoint>,
 }
 
-/// Track the modes of consecutive steps (one block, increasing wind speed).
-pub fn track<T: Trackable>(steps: &[&[T]], settings: &TrackSettings) -> Vec<Branch> {
+/// Track the modes of consecutive steps (one block, increasing wind speed). The score
+/// rows are computed in parallel (rayon); the result does not depend on the thread count.
+pub fn track<T: Trackable + Sync>(steps: &[&[T]], settings: &TrackSettings) -> Vec<Branch> {
+    let prepared: Vec<Vec<Prepared>> = steps
+        .iter()
+        .map(|modes| modes.iter().map(Prepared::of).collect())
+        .collect();
+    let scorer = Scorer::new(settings);
+    // Score matrices of every pair of neighbouring steps, in parallel over the steps.
+    let mut all_scores: Vec<Option<ScoreMatrix>> = (0..steps.len())
+        .into_par_iter()
+        .map(|s| {
+            (s > 0 && !steps[s - 1].is_empty() && !steps[s].is_empty())
+                .then(|| scorer.matrix(steps[s - 1], &prepared[s - 1], steps[s], &prepared[s]))
+        })
+        .collect();
     let mut branches: Vec<Branch> = vec![];
     // For the previous step: mode index → branch index.
     let mut open: Vec<usize> = vec![];
     for (s, modes) in steps.iter().enumerate() {
         let mut now = vec![usize::MAX; modes.len()];
-        if s > 0 && !steps[s - 1].is_empty() && !modes.is_empty() {
-            let prev = steps[s - 1];
-            let scores: Vec<Vec<(f64, f64)>> = prev
-                .iter()
-                .map(|a| modes.iter().map(|b| match_score(a, b, settings)).collect())
-                .collect();
+        if let Some(scores) = all_scores[s].take() {
             let cost: Vec<Vec<f64>> = scores
                 .iter()
                 .map(|r| r.iter().map(|(sc, _)| 1.0 - sc).collect())
@@ -221,6 +339,19 @@ mod tests {
         assert_eq!(branches.len(), 2);
         assert_eq!(branches[0].points.len(), 2);
         assert_eq!(branches[1].points[0].step, 1);
+    }
+
+    #[test]
+    fn lane_dot_product_equals_nalgebra_dotc() {
+        for n in [1, 7, 8, 9, 30, 402] {
+            let v = DVector::from_fn(n, |i, _| Complex::new((i as f64 * 0.7).sin(), (i as f64 * 1.3).cos()));
+            let w = DVector::from_fn(n, |i, _| Complex::new((i as f64 * 0.4).cos(), -(i as f64 * 0.9).sin()));
+            let (ours, reference) = (dotc(v.as_slice(), w.as_slice()), v.dotc(&w));
+            assert!(
+                (ours - reference).norm() < 1e-13 * n as f64,
+                "n = {n}: {ours} vs {reference}"
+            );
+        }
     }
 
     #[test]

@@ -11,6 +11,7 @@
 //!     "status": "converged" | "no_equilibrium" | …, "message": null | "…",
 //!     "residual": scaled static residual, "state_residual": ‖f(X*)‖∞,
 //!     "lateral_residual": ‖f_lat(X*)‖∞, "newton_iterations": k,
+//!     "jacobian_evaluations": fresh Newton Jacobians among the k steps,
 //!     "convex_stage": { "alternations", "qp_iterations", "qp_status", "last_change" } | null,
 //!     "pitch_deg", "aerostat_position": [x, y, z], "attachment_position": [x, y, z],
 //!     "top_tension", "max_tension", "element_tensions": [anchor … top], "safety_factor",
@@ -25,7 +26,9 @@
 //!   "modes": [{ "block", "name", "eigenvalue": [re, im], "sigma", "omega_d", "omega_n",
 //!               "zeta", "period_n", "period_d", "time_to_half", "time_to_double",
 //!               "stability": "stable" | "neutral" | "unstable", "energy_shares": {…},
-//!               "confidence", "harmonic", "fd_uncertainty", "reference": {…} | null }],
+//!               "confidence", "harmonic", "fd_uncertainty": |λ(h/2) − λ(h)|,
+//!               "condition": κ = 1/|wᴴv| | null (defective), "resolved": bool,
+//!               "reference": {…} | null }],
 //!   "stable": bool,
 //!   "references": [{ "block", "mode", "point_mass", "lumped_chain", "heavy_spring",
 //!                    "continuum", "formula" }]                           periods in s
@@ -65,6 +68,7 @@ pub struct TrimReport<'a> {
     pub state_residual: f64,
     pub lateral_residual: f64,
     pub newton_iterations: usize,
+    pub jacobian_evaluations: usize,
     pub convex_stage: Option<&'a ConvexStageRecord>,
     #[serde(flatten)]
     pub summary: Option<&'a TrimSummary>,
@@ -79,6 +83,7 @@ impl<'a> TrimReport<'a> {
             state_residual: trim.state_residual,
             lateral_residual: trim.lateral_residual,
             newton_iterations: trim.newton_iterations,
+            jacobian_evaluations: trim.jacobian_evaluations,
             convex_stage: trim.convex_stage.as_ref(),
             summary,
         }

@@ -62,7 +62,14 @@ pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<T
     check_wind(wind_speed)?;
     let layout = StateLayout::new(model.tether.elements);
     match convex_stage::convex_stage(model, wind_speed, settings, &ClarabelBackend) {
-        Ok(stage) => Ok(polish(model, wind_speed, settings, stage.unknowns, Some(stage.record))),
+        Ok(stage) => Ok(polish(
+            model,
+            wind_speed,
+            settings,
+            stage.unknowns,
+            Some(stage.record),
+            None,
+        )),
         Err(failure) => {
             let u = vec![0.0; residual::unknowns(layout.elements)];
             let mut t = finish(model, wind_speed, u, failure.status, 0, None);
@@ -83,6 +90,7 @@ pub fn trim_from(model: &Model, wind_speed: f64, settings: &TrimSettings, seed: 
             settings,
             unknowns_from_state(&layout, &seed.state),
             None,
+            seed.jacobian.clone(),
         );
         if t.converged() {
             return Ok(t);
@@ -97,16 +105,29 @@ fn polish(
     settings: &TrimSettings,
     u0: Vec<f64>,
     record: Option<outcome::ConvexStageRecord>,
+    jacobian: Option<std::sync::Arc<newton::JacobianFactor>>,
 ) -> Trim {
     let scale = ResidualScale::of(model);
     let r = |u: &[f64]| static_residual(model, wind_speed, &scale, u);
-    let out = newton::solve(&r, u0, settings.residual_tolerance, settings.max_newton_iterations);
+    let reuse = newton::Reuse {
+        enabled: settings.reuse_jacobian,
+        initial: jacobian,
+    };
+    let out = newton::solve(
+        &r,
+        u0,
+        settings.residual_tolerance,
+        settings.max_newton_iterations,
+        reuse,
+    );
     let status = match out.status {
         NewtonStatus::Converged => TrimStatus::Converged,
         NewtonStatus::LineSearchFailed => TrimStatus::LineSearchFailed,
         _ => TrimStatus::NewtonStalled,
     };
     let mut t = finish(model, wind_speed, out.u, status, out.iterations, record);
+    t.jacobian_evaluations = out.jacobian_evaluations;
+    t.jacobian = out.factor;
     if status != TrimStatus::Converged {
         t.message = Some(format!(
             "Newton ended {:?} after {} iterations with scaled residual {:.3e} (tolerance {:.1e})",
@@ -158,6 +179,8 @@ fn finish(
         state_residual,
         lateral_residual,
         newton_iterations,
+        jacobian_evaluations: 0,
+        jacobian: None,
         convex_stage,
     }
 }

@@ -4,8 +4,43 @@
 //! residual is smooth away from slack elements and fin stall), the step solved by LU,
 //! and the step length halved until `½‖r‖²` decreases by the Armijo fraction 1e-4.
 //! The outcome is returned whatever happens; it is never an error.
+//!
+//! Jacobian reuse (when given a factorization, or from the second iteration on): each
+//! iteration first tries the full step with the last LU factorization — this solve's
+//! previous Jacobian or a neighbouring trim's — and keeps it only when it at least
+//! multiplies ‖r‖∞ by [`REUSE_CONTRACTION`]; otherwise it takes a fresh Jacobian at the
+//! current point and a line-searched Newton step. A stale Jacobian only changes the path,
+//! never the answer: convergence is the same residual test.
 
-use nalgebra::{DMatrix, DVector};
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, DVector, Dyn, LU};
+
+/// A step with a reused Jacobian is accepted when `‖r_new‖∞ ≤ REUSE_CONTRACTION · ‖r‖∞`.
+pub const REUSE_CONTRACTION: f64 = 0.5;
+
+/// An LU factorization of a residual Jacobian, kept for reuse.
+#[derive(Debug)]
+pub struct JacobianFactor {
+    lu: LU<f64, Dyn, Dyn>,
+}
+
+impl JacobianFactor {
+    fn of(j: DMatrix<f64>) -> Self {
+        Self { lu: j.lu() }
+    }
+
+    pub fn size(&self) -> usize {
+        self.lu.l().nrows()
+    }
+
+    /// The Newton step `−J⁻¹r` (None when J is singular).
+    fn step(&self, r: &[f64]) -> Option<DVector<f64>> {
+        self.lu
+            .solve(&-DVector::from_column_slice(r))
+            .filter(|s| s.iter().all(|v| v.is_finite()))
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -26,7 +61,12 @@ pub struct NewtonOutcome {
     pub u: Vec<f64>,
     /// ‖r‖∞ at `u`.
     pub residual: f64,
+    /// Steps taken (with a fresh or a reused Jacobian).
     pub iterations: usize,
+    /// Fresh Jacobians computed.
+    pub jacobian_evaluations: usize,
+    /// The last factorization used, for the next solve to reuse.
+    pub factor: Option<Arc<JacobianFactor>>,
 }
 
 fn max_abs(r: &[f64]) -> f64 {
@@ -56,31 +96,65 @@ pub fn jacobian(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64]) -> DMatrix<f64
     j
 }
 
+/// How a solve may reuse Jacobians.
+#[derive(Debug, Clone, Default)]
+pub struct Reuse {
+    /// Try stale factorizations at all (off: a fresh Jacobian every iteration).
+    pub enabled: bool,
+    /// A factorization to start from (a neighbouring trim's).
+    pub initial: Option<Arc<JacobianFactor>>,
+}
+
 /// Solve `residual(u) = 0` from `u0` to `‖r‖∞ ≤ tolerance`.
 pub fn solve(
     residual: &dyn Fn(&[f64]) -> Vec<f64>,
     u0: Vec<f64>,
     tolerance: f64,
     max_iterations: usize,
+    reuse: Reuse,
 ) -> NewtonOutcome {
     let mut u = u0;
     let mut r = residual(&u);
-    let outcome = |status, u: Vec<f64>, r: &[f64], iterations| NewtonOutcome {
+    let mut factor = reuse.initial.filter(|f| reuse.enabled && f.size() == u.len());
+    let mut jacobian_evaluations = 0;
+    let outcome = |status, u: Vec<f64>, r: &[f64], iterations, evaluations, factor| NewtonOutcome {
         status,
         residual: max_abs(r),
         u,
         iterations,
+        jacobian_evaluations: evaluations,
+        factor,
     };
     if !finite(&r) {
-        return outcome(NewtonStatus::NonFinite, u, &r, 0);
+        return outcome(NewtonStatus::NonFinite, u, &r, 0, jacobian_evaluations, factor);
     }
     for iteration in 0..max_iterations {
         if max_abs(&r) <= tolerance {
-            return outcome(NewtonStatus::Converged, u, &r, iteration);
+            return outcome(NewtonStatus::Converged, u, &r, iteration, jacobian_evaluations, factor);
         }
-        let j = jacobian(residual, &u);
-        let Some(step) = j.lu().solve(&-DVector::from_column_slice(&r)) else {
-            return outcome(NewtonStatus::SingularJacobian, u, &r, iteration);
+        if let Some(f) = factor.as_ref().filter(|_| reuse.enabled) {
+            if let Some(step) = f.step(&r) {
+                let trial: Vec<f64> = u.iter().zip(step.iter()).map(|(a, d)| a + d).collect();
+                let rt = residual(&trial);
+                if finite(&rt) && max_abs(&rt) <= REUSE_CONTRACTION * max_abs(&r) {
+                    u = trial;
+                    r = rt;
+                    continue;
+                }
+            }
+        }
+        let fresh = Arc::new(JacobianFactor::of(jacobian(residual, &u)));
+        jacobian_evaluations += 1;
+        factor = Some(fresh.clone());
+        let Some(step) = fresh.step(&r) else {
+            return outcome(
+                NewtonStatus::SingularJacobian,
+                u,
+                &r,
+                iteration,
+                jacobian_evaluations,
+                factor,
+            );
         };
         let merit = 0.5 * r.iter().map(|v| v * v).sum::<f64>();
         let mut length = 1.0;
@@ -103,7 +177,16 @@ pub fn solve(
                 u = trial;
                 r = rt;
             }
-            None => return outcome(NewtonStatus::LineSearchFailed, u, &r, iteration + 1),
+            None => {
+                return outcome(
+                    NewtonStatus::LineSearchFailed,
+                    u,
+                    &r,
+                    iteration + 1,
+                    jacobian_evaluations,
+                    factor,
+                )
+            }
         }
     }
     let status = if max_abs(&r) <= tolerance {
@@ -111,7 +194,7 @@ pub fn solve(
     } else {
         NewtonStatus::MaxIterations
     };
-    outcome(status, u, &r, max_iterations)
+    outcome(status, u, &r, max_iterations, jacobian_evaluations, factor)
 }
 
 #[cfg(test)]
@@ -122,16 +205,47 @@ mod tests {
     fn solves_a_nonlinear_system() {
         // x² + y² = 4, x y = 1 near (1.9, 0.5).
         let r = |u: &[f64]| vec![u[0] * u[0] + u[1] * u[1] - 4.0, u[0] * u[1] - 1.0];
-        let out = solve(&r, vec![2.0, 0.3], 1e-12, 30);
+        let out = solve(&r, vec![2.0, 0.3], 1e-12, 30, Reuse::default());
         assert_eq!(out.status, NewtonStatus::Converged);
         assert!(out.residual <= 1e-12);
+        assert_eq!(out.jacobian_evaluations, out.iterations);
+    }
+
+    /// With reuse, a neighbouring problem's factorization solves the next one to the same
+    /// tolerance with fewer Jacobians; the root is the same.
+    #[test]
+    fn reused_jacobian_reaches_the_same_root_with_fewer_jacobians() {
+        let family = |c: f64| move |u: &[f64]| vec![u[0] * u[0] + u[1] * u[1] - c, u[0] * u[1] - 1.0];
+        let on = |initial| Reuse { enabled: true, initial };
+        let first = solve(&family(4.0), vec![2.0, 0.3], 1e-12, 30, on(None));
+        assert_eq!(first.status, NewtonStatus::Converged);
+        let plain = solve(&family(4.1), first.u.clone(), 1e-12, 30, Reuse::default());
+        let reused = solve(&family(4.1), first.u.clone(), 1e-12, 30, on(first.factor.clone()));
+        assert_eq!(reused.status, NewtonStatus::Converged);
+        assert!(reused.residual <= 1e-12);
+        assert!(
+            reused.jacobian_evaluations < plain.jacobian_evaluations,
+            "{reused:?} vs {plain:?}"
+        );
+        for (a, b) in reused.u.iter().zip(&plain.u) {
+            assert!((a - b).abs() < 1e-10, "{:?} vs {:?}", reused.u, plain.u);
+        }
     }
 
     #[test]
     fn reports_failure_without_a_root() {
         // x² + 1 = 0 has no real root: Newton must stall, not claim convergence.
         let r = |u: &[f64]| vec![u[0] * u[0] + 1.0];
-        let out = solve(&r, vec![0.5], 1e-12, 30);
+        let out = solve(
+            &r,
+            vec![0.5],
+            1e-12,
+            30,
+            Reuse {
+                enabled: true,
+                initial: None,
+            },
+        );
         assert_ne!(out.status, NewtonStatus::Converged);
     }
 }

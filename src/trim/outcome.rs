@@ -1,9 +1,12 @@
 //! What a trim returns: an outcome with its status, residuals and iteration counts — a
 //! failed trim is a result to report, not an error (the Clarabel `SolverStatus` idea).
 
+use std::sync::Arc;
+
 use serde::Serialize;
 
 use super::conic::ConicStatus;
+use super::newton::JacobianFactor;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -48,6 +51,11 @@ pub struct Trim {
     /// ‖f(X)‖∞ over the lateral states only (zero by symmetry).
     pub lateral_residual: f64,
     pub newton_iterations: usize,
+    /// Fresh Jacobians among them (the others reused a factorization).
+    pub jacobian_evaluations: usize,
+    /// The last Newton factorization, for a neighbouring trim to reuse.
+    #[serde(skip)]
+    pub jacobian: Option<Arc<JacobianFactor>>,
     /// Present when the convex stage ran (not on a continuation from a previous trim).
     pub convex_stage: Option<ConvexStageRecord>,
 }

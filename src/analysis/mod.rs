@@ -1,5 +1,8 @@
 //! The whole chain at one wind speed: trim → element damping at the trim → state matrix
 //! → long/lat split → eigen-analysis and classification of each block → references.
+//! [`probe`] is the cheap version for one mode (the bisection of a stability crossing).
+
+pub mod probe;
 
 use nalgebra::Complex;
 

@@ -1,0 +1,189 @@
+//! A wind-speed sweep: trims by continuation from the lowest speed, the analysis at every
+//! speed (a failed point is recorded with its reason and the sweep goes on), mode tracking
+//! per block, the least-damped mode per speed and the wind-speed ranges where a mode is
+//! unstable, each end bisected to the stability crossing ([`crossing`]).
+//!
+//! The trims run in speed order (continuation: each is seeded by the last converged one);
+//! the analysis at each trim is independent of the others and starts on the rayon pool as
+//! soon as its trim is found, while the next trim runs. The crossings run in parallel too;
+//! nothing depends on the scheduling, so the sweep is the same for any number of threads.
+
+mod crossing;
+mod tracks;
+
+use serde::Serialize;
+
+use crate::analysis::{analyze_trim, Analysis};
+use crate::linearize::BlockKind;
+use crate::model::Model;
+use crate::modes::{ModeMetrics, Stability};
+use crate::settings::Settings;
+use crate::trim::{trim, trim_from, Trim};
+use crossing::instability_ranges;
+use tracks::track_block;
+
+/// Bisection stops when the bracket is narrower than this [m/s].
+pub const CROSSING_RESOLUTION: f64 = 0.01;
+
+#[derive(Debug, Clone)]
+pub enum PointOutcome {
+    Analyzed(Box<Analysis>),
+    Failed { reason: String },
+}
+
+#[derive(Debug, Clone)]
+pub struct SweepPoint {
+    pub wind_speed: f64,
+    pub outcome: PointOutcome,
+}
+
+impl SweepPoint {
+    pub fn analysis(&self) -> Option<&Analysis> {
+        match &self.outcome {
+            PointOutcome::Analyzed(a) => Some(a),
+            PointOutcome::Failed { .. } => None,
+        }
+    }
+}
+
+/// A mode at one speed of its branch.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrackedPoint {
+    /// Index into the sweep's points.
+    pub point: usize,
+    pub wind_speed: f64,
+    /// Index of the mode in that point's block.
+    #[serde(skip)]
+    pub mode: usize,
+    /// The classifier's name at this speed.
+    pub name: String,
+    pub eigenvalue: [f64; 2],
+    #[serde(flatten)]
+    pub metrics: ModeMetrics,
+    pub confidence: f64,
+    /// MAC with the previous point of the branch.
+    pub mac: Option<f64>,
+}
+
+/// One mode followed across the sweep.
+#[derive(Debug, Clone, Serialize)]
+pub struct TrackedMode {
+    pub id: usize,
+    pub block: BlockKind,
+    /// The name given most often along the branch.
+    pub name: String,
+    pub points: Vec<TrackedPoint>,
+    /// Low-confidence matches, name changes and crossings, in words.
+    pub flags: Vec<String>,
+}
+
+impl TrackedMode {
+    /// Median natural frequency (to pick the low modes that matter for plots).
+    pub fn median_omega(&self) -> f64 {
+        let mut w: Vec<f64> = self.points.iter().map(|p| p.metrics.omega_n).collect();
+        w.sort_by(f64::total_cmp);
+        w[w.len() / 2]
+    }
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct InstabilityRange {
+    pub block: BlockKind,
+    pub mode: String,
+    pub id: usize,
+    /// [m/s]; bisected to [`CROSSING_RESOLUTION`] where the range starts inside the sweep.
+    pub from: f64,
+    pub to: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct LeastDamped {
+    pub wind_speed: f64,
+    pub block: BlockKind,
+    pub mode: String,
+    pub zeta: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    pub points: Vec<SweepPoint>,
+    pub tracks: Vec<TrackedMode>,
+    pub instability_ranges: Vec<InstabilityRange>,
+    pub least_damped: Vec<LeastDamped>,
+}
+
+/// Default speeds: 0, 1, …, 20 m/s.
+pub fn default_speeds() -> Vec<f64> {
+    (0..=20).map(f64::from).collect()
+}
+
+/// Every speed's point: trims by continuation, in order (each from the last converged
+/// trim, from scratch until there is one), each trim's analysis spawned as soon as it is
+/// found.
+fn analyze_speeds(model: &Model, speeds: &[f64], settings: &Settings) -> Vec<SweepPoint> {
+    let mut outcomes: Vec<Option<PointOutcome>> = vec![None; speeds.len()];
+    rayon::scope(|scope| {
+        let mut seed: Option<Trim> = None;
+        for (&u, slot) in speeds.iter().zip(outcomes.iter_mut()) {
+            let t = match &seed {
+                Some(s) => trim_from(model, u, &settings.trim, s),
+                None => trim(model, u, &settings.trim),
+            };
+            match t {
+                Ok(t) => {
+                    if t.converged() {
+                        seed = Some(t.clone());
+                    }
+                    scope.spawn(move |_| {
+                        *slot = Some(match analyze_trim(model, t, settings) {
+                            Ok(a) => PointOutcome::Analyzed(Box::new(a)),
+                            Err(e) => PointOutcome::Failed { reason: e.to_string() },
+                        });
+                    });
+                }
+                Err(e) => *slot = Some(PointOutcome::Failed { reason: e.to_string() }),
+            }
+        }
+    });
+    speeds
+        .iter()
+        .zip(outcomes)
+        .map(|(&u, outcome)| SweepPoint {
+            wind_speed: u,
+            outcome: outcome.expect("every speed's analysis has finished when the scope ends"),
+        })
+        .collect()
+}
+
+pub fn run_sweep(model: &Model, speeds: &[f64], settings: &Settings) -> Sweep {
+    let points = analyze_speeds(model, speeds, settings);
+    let mut tracks = vec![];
+    for kind in [BlockKind::Longitudinal, BlockKind::Lateral] {
+        tracks.extend(track_block(&points, kind, settings, tracks.len()));
+    }
+    let instability_ranges = instability_ranges(model, &points, &tracks, settings);
+    let least_damped = points
+        .iter()
+        .filter_map(|p| p.analysis())
+        .filter_map(|a| {
+            a.blocks
+                .iter()
+                .flat_map(|b| b.modes.iter())
+                .filter(|m| m.metrics.stability != Stability::Neutral && m.resolved)
+                .filter_map(|m| m.metrics.zeta.map(|z| (m, z)))
+                .min_by(|x, y| x.1.total_cmp(&y.1))
+                .map(|(m, z)| LeastDamped {
+                    wind_speed: a.wind_speed,
+                    block: m.block,
+                    mode: m.name.clone(),
+                    zeta: z,
+                })
+        })
+        .collect();
+    Sweep {
+        points,
+        tracks,
+        instability_ranges,
+        least_damped,
+    }
+}
