@@ -205,8 +205,8 @@ fn far_pitched_trim_is_found_from_scratch_and_by_continuation() {
 }
 
 /// Jacobian reuse (settings.trim.reuse_jacobian) changes the Newton path, not the trim:
-/// a continuation 0 … 20 m/s with and without it reaches the same states to well inside
-/// the residual tolerance's position equivalent, with fewer fresh Jacobians.
+/// a continuation 0 … 20 m/s with and without it reaches the same states, both polished
+/// to round-off (not just under the tolerance), with half the fresh Jacobians or fewer.
 #[test]
 fn jacobian_reuse_gives_the_same_trims_with_fewer_jacobians() {
     let (case, model) = baseline(&[]);
@@ -225,22 +225,29 @@ fn jacobian_reuse_gives_the_same_trims_with_fewer_jacobians() {
         out
     };
     let (reused, fresh) = (run(true), run(false));
-    let jacobians = |ts: &[aerostab::trim::Trim]| ts.iter().map(|t| t.jacobian_evaluations).sum::<usize>();
+    let jacobians = |ts: &[aerostab::trim::Trim]| ts.iter().map(|t| t.newton_iterations).sum::<usize>();
     assert!(
-        jacobians(&reused) < jacobians(&fresh) / 2,
+        2 * jacobians(&reused) <= jacobians(&fresh),
         "{} vs {} Jacobians",
         jacobians(&reused),
         jacobians(&fresh)
     );
-    // Two trims that each meet the scaled tolerance 1e-10 may differ by what that residual
-    // allows, ~1e-9 m of node position here (seen: ≤ 6e-10 m, with 18 vs 77 Jacobians).
+    // Round-off of the scaled residual is ~1e-12 (settings.rs); seen with reuse ≤ 2.1e-12,
+    // without ≤ 1.5e-11. The states then agree to round-off of the positions (seen ≤ 7e-11 m,
+    // with 33 vs 77 Jacobians).
     for (a, b) in reused.iter().zip(&fresh) {
+        assert!(
+            a.residual < 1e-11,
+            "U = {}: residual {:e} not polished",
+            a.wind_speed,
+            a.residual
+        );
         let d = a
             .state
             .iter()
             .zip(&b.state)
             .map(|(x, y)| (x - y).abs())
             .fold(0.0, f64::max);
-        assert!(d < 1e-8, "U = {}: states differ by {d:e}", a.wind_speed);
+        assert!(d < 1e-9, "U = {}: states differ by {d:e}", a.wind_speed);
     }
 }

@@ -77,6 +77,10 @@ pub struct SweepArgs {
     /// Plot every tracked mode, not only the six lowest of each block.
     #[arg(long)]
     pub all_modes: bool,
+    /// Threads for the speeds' analyses and the crossings (0: one per core); the report
+    /// is the same for any number.
+    #[arg(long, default_value_t = 0)]
+    pub jobs: usize,
     /// Replace the output folder even if it does not look like an aerostab report.
     #[arg(long)]
     pub force: bool,
@@ -99,6 +103,10 @@ pub struct CompareArgs {
     /// Wind speeds of the comparison table (default: 1, 5, 10, 20 where swept).
     #[arg(long)]
     pub at: Option<String>,
+    /// Threads for the sweeps' analyses (0: one per core); the report is the same for any
+    /// number.
+    #[arg(long, default_value_t = 0)]
+    pub jobs: usize,
     /// Report folder (default: reports/compare-<first case name>).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -182,7 +190,8 @@ pub struct ScanArgs {
     /// Wind speeds [m/s]: START:STOP:STEP or a comma list (default as for sweep).
     #[arg(long, allow_hyphen_values = true)]
     pub wind: Option<String>,
-    /// Design points analysed in parallel.
+    /// Threads: design points in parallel, and within each the speeds of its sweep (0: one
+    /// per core); the scan is the same for any number.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
     /// Report folder (default: reports/scan-<case name>).

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use super::args::CompareArgs;
 use super::error::CliError;
-use super::out;
 use super::speeds::parse_speeds;
+use super::{out, with_jobs};
 use crate::compare::{configuration, parse_variant, sweep_all};
 use crate::report::compare_files::{compare_files, CompareReport};
 use crate::report::folder::write_folder;
@@ -57,7 +57,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             "--at {u}: not one of the sweep's wind speeds"
         )));
     }
-    let sweeps = sweep_all(configs, &speeds);
+    let sweeps = with_jobs(args.jobs, || sweep_all(configs, &speeds))?;
     let report = CompareReport::new(&sweeps, &at);
     let dir = args
         .out

@@ -36,6 +36,24 @@ pub(crate) fn out(text: &str) {
     let _ = std::io::stdout().lock().write_all(text.as_bytes());
 }
 
+/// More threads than this is a typo, not a machine.
+pub(crate) const MAX_JOBS: usize = 256;
+
+/// Run `f` on a rayon pool of `jobs` threads (0: one per core). Results do not depend on
+/// it: every parallel step computes each item the same way on any thread.
+pub(crate) fn with_jobs<T: Send>(jobs: usize, f: impl FnOnce() -> T + Send) -> Result<T, CliError> {
+    if jobs > MAX_JOBS {
+        return Err(CliError::BadArgument(format!(
+            "--jobs: at most {MAX_JOBS} threads (0: one per core), got {jobs}"
+        )));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| CliError::BadArgument(format!("--jobs: {e}")))?;
+    Ok(pool.install(f))
+}
+
 /// A single `--wind U`: finite and >= 0 m/s, else bad input.
 pub(crate) fn check_wind(u: f64) -> Result<(), CliError> {
     if u.is_finite() && u >= 0.0 {

@@ -8,8 +8,8 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::args::ScanArgs;
 use super::error::CliError;
-use super::out;
 use super::speeds::parse_speeds;
+use super::{out, with_jobs};
 use crate::model::load_case;
 use crate::report::folder::write_folder;
 use crate::report::scan_files::{best_summary, scan_files};
@@ -62,11 +62,7 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
         },
     );
     bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} designs, ETA {eta}").expect("valid template"));
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs)
-        .build()
-        .map_err(|e| CliError::BadArgument(format!("--jobs: {e}")))?;
-    let scan = pool.install(|| run_scan(&case, &parameters, &speeds, &|| bar.inc(1)))?;
+    let scan = with_jobs(args.jobs, || run_scan(&case, &parameters, &speeds, &|| bar.inc(1)))??;
     bar.finish_and_clear();
     let dir = args
         .out

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use super::args::SweepArgs;
 use super::error::CliError;
-use super::out;
 use super::speeds::parse_speeds;
+use super::{out, with_jobs};
 use crate::model::{load_case, Model};
 use crate::report::folder::write_folder;
 use crate::report::sweep_files::{stability_summary, sweep_files};
@@ -23,7 +23,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             .unwrap_or_else(default_speeds),
     };
     let model = Model::from_case(&case);
-    let sweep = run_sweep(&model, &speeds, &case.settings);
+    let sweep = with_jobs(args.jobs, || run_sweep(&model, &speeds, &case.settings))?;
     let report = SweepReport::new(&case, &sweep);
     let dir = args
         .out

@@ -192,7 +192,7 @@ pub const INVERSE_ITERATION_TOLERANCE: f64 = 1e-12;
 pub const INVERSE_ITERATION_MAX_SOLVES: usize = 40;
 
 /// The eigenpair of `a` nearest the shift `sigma`, by inverse iteration from `start`
-/// (its length must be `a`'s size). `None` when the iteration does not reach
+/// (its length must be `a`'s size, not zero). `None` when the start is zero, or the iteration does not reach
 /// [`INVERSE_ITERATION_TOLERANCE`] in [`INVERSE_ITERATION_MAX_SOLVES`] solves or the
 /// shifted matrix is singular to working precision (σ on an eigenvalue).
 pub fn nearest_eigenpair(
@@ -218,6 +218,9 @@ pub fn nearest_eigenpair(
         let im = a * x.map(|c| c.im);
         DVector::from_fn(n, |i, _| Complex::new(re[i], im[i]))
     };
+    if start.norm() == 0.0 {
+        return Ok(None);
+    }
     let mut x = start.clone();
     normalize(&mut x);
     let mut best: Option<(f64, EigenPair)> = None;

@@ -11,7 +11,7 @@
 //!     "status": "converged" | "no_equilibrium" | …, "message": null | "…",
 //!     "residual": scaled static residual, "state_residual": ‖f(X*)‖∞,
 //!     "lateral_residual": ‖f_lat(X*)‖∞, "newton_iterations": k,
-//!     "jacobian_evaluations": fresh Newton Jacobians among the k steps,
+//!     "reused_jacobian_steps": chord steps with a reused factorization,
 //!     "convex_stage": { "alternations", "qp_iterations", "qp_status", "last_change" } | null,
 //!     "pitch_deg", "aerostat_position": [x, y, z], "attachment_position": [x, y, z],
 //!     "top_tension", "max_tension", "element_tensions": [anchor … top], "safety_factor",
@@ -68,7 +68,7 @@ pub struct TrimReport<'a> {
     pub state_residual: f64,
     pub lateral_residual: f64,
     pub newton_iterations: usize,
-    pub jacobian_evaluations: usize,
+    pub reused_jacobian_steps: usize,
     pub convex_stage: Option<&'a ConvexStageRecord>,
     #[serde(flatten)]
     pub summary: Option<&'a TrimSummary>,
@@ -83,7 +83,7 @@ impl<'a> TrimReport<'a> {
             state_residual: trim.state_residual,
             lateral_residual: trim.lateral_residual,
             newton_iterations: trim.newton_iterations,
-            jacobian_evaluations: trim.jacobian_evaluations,
+            reused_jacobian_steps: trim.reused_jacobian_steps,
             convex_stage: trim.convex_stage.as_ref(),
             summary,
         }

@@ -126,7 +126,7 @@ fn polish(
         _ => TrimStatus::NewtonStalled,
     };
     let mut t = finish(model, wind_speed, out.u, status, out.iterations, record);
-    t.jacobian_evaluations = out.jacobian_evaluations;
+    t.reused_jacobian_steps = out.reused_steps;
     t.jacobian = out.factor;
     if status != TrimStatus::Converged {
         t.message = Some(format!(
@@ -179,7 +179,7 @@ fn finish(
         state_residual,
         lateral_residual,
         newton_iterations,
-        jacobian_evaluations: 0,
+        reused_jacobian_steps: 0,
         jacobian: None,
         convex_stage,
     }

@@ -6,18 +6,25 @@
 //! The outcome is returned whatever happens; it is never an error.
 //!
 //! Jacobian reuse (when given a factorization, or from the second iteration on): each
-//! iteration first tries the full step with the last LU factorization — this solve's
-//! previous Jacobian or a neighbouring trim's — and keeps it only when it at least
-//! multiplies ‖r‖∞ by [`REUSE_CONTRACTION`]; otherwise it takes a fresh Jacobian at the
-//! current point and a line-searched Newton step. A stale Jacobian only changes the path,
-//! never the answer: convergence is the same residual test.
+//! step first tries the full step with the last LU factorization — this solve's previous
+//! Jacobian or a neighbouring trim's — and keeps it only when it at least multiplies ‖r‖∞
+//! by [`REUSE_CONTRACTION`] (a chord step: one residual and a back-substitution instead of
+//! 2m residuals and an LU); otherwise it takes a fresh Jacobian at the current point and a
+//! line-searched Newton step. Reused steps go on below the tolerance while they contract,
+//! so the root ends at round-off like plain Newton's, not just under the tolerance: the
+//! trim, and the state matrix taken at it, are the same to round-off. Convergence is the
+//! same residual test; the iteration limit counts fresh Jacobians, as without reuse.
 
 use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector, Dyn, LU};
 
-/// A step with a reused Jacobian is accepted when `‖r_new‖∞ ≤ REUSE_CONTRACTION · ‖r‖∞`.
-pub const REUSE_CONTRACTION: f64 = 0.5;
+/// A step with a reused Jacobian is accepted when `‖r_new‖∞ ≤ REUSE_CONTRACTION · ‖r‖∞`:
+/// a chord rate of 1/4 or better reaches round-off from a neighbouring speed's trim in a
+/// handful of steps; a slower one is not worth keeping.
+pub const REUSE_CONTRACTION: f64 = 0.25;
+/// Reused-Jacobian steps per solve at most (each contracts 4×: 30 cover 18 decades).
+pub const MAX_REUSED_STEPS: usize = 30;
 
 /// An LU factorization of a residual Jacobian, kept for reuse.
 #[derive(Debug)]
@@ -61,10 +68,10 @@ pub struct NewtonOutcome {
     pub u: Vec<f64>,
     /// ‖r‖∞ at `u`.
     pub residual: f64,
-    /// Steps taken (with a fresh or a reused Jacobian).
+    /// Newton iterations: fresh Jacobians computed.
     pub iterations: usize,
-    /// Fresh Jacobians computed.
-    pub jacobian_evaluations: usize,
+    /// Steps taken with a reused factorization.
+    pub reused_steps: usize,
     /// The last factorization used, for the next solve to reuse.
     pub factor: Option<Arc<JacobianFactor>>,
 }
@@ -105,7 +112,8 @@ pub struct Reuse {
     pub initial: Option<Arc<JacobianFactor>>,
 }
 
-/// Solve `residual(u) = 0` from `u0` to `‖r‖∞ ≤ tolerance`.
+/// Solve `residual(u) = 0` from `u0` to `‖r‖∞ ≤ tolerance`; at most `max_iterations`
+/// fresh Jacobians (Newton iterations) and [`MAX_REUSED_STEPS`] steps with a reused one.
 pub fn solve(
     residual: &dyn Fn(&[f64]) -> Vec<f64>,
     u0: Vec<f64>,
@@ -116,45 +124,49 @@ pub fn solve(
     let mut u = u0;
     let mut r = residual(&u);
     let mut factor = reuse.initial.filter(|f| reuse.enabled && f.size() == u.len());
-    let mut jacobian_evaluations = 0;
-    let outcome = |status, u: Vec<f64>, r: &[f64], iterations, evaluations, factor| NewtonOutcome {
+    let (mut iterations, mut reused_steps) = (0, 0);
+    let outcome = |status, u: Vec<f64>, r: &[f64], iterations, reused_steps, factor| NewtonOutcome {
         status,
         residual: max_abs(r),
         u,
         iterations,
-        jacobian_evaluations: evaluations,
+        reused_steps,
         factor,
     };
     if !finite(&r) {
-        return outcome(NewtonStatus::NonFinite, u, &r, 0, jacobian_evaluations, factor);
+        return outcome(NewtonStatus::NonFinite, u, &r, 0, 0, factor);
     }
-    for iteration in 0..max_iterations {
-        if max_abs(&r) <= tolerance {
-            return outcome(NewtonStatus::Converged, u, &r, iteration, jacobian_evaluations, factor);
-        }
-        if let Some(f) = factor.as_ref().filter(|_| reuse.enabled) {
+    loop {
+        let norm = max_abs(&r);
+        // A reused factorization first, also below the tolerance: the chord steps polish
+        // the root to round-off (where they stop contracting), as the last quadratic
+        // step of plain Newton does.
+        if let Some(f) = factor
+            .as_ref()
+            .filter(|_| reuse.enabled && reused_steps < MAX_REUSED_STEPS)
+        {
             if let Some(step) = f.step(&r) {
                 let trial: Vec<f64> = u.iter().zip(step.iter()).map(|(a, d)| a + d).collect();
                 let rt = residual(&trial);
-                if finite(&rt) && max_abs(&rt) <= REUSE_CONTRACTION * max_abs(&r) {
+                if finite(&rt) && max_abs(&rt) <= REUSE_CONTRACTION * norm {
                     u = trial;
                     r = rt;
+                    reused_steps += 1;
                     continue;
                 }
             }
         }
+        if norm <= tolerance {
+            return outcome(NewtonStatus::Converged, u, &r, iterations, reused_steps, factor);
+        }
+        if iterations == max_iterations {
+            return outcome(NewtonStatus::MaxIterations, u, &r, iterations, reused_steps, factor);
+        }
         let fresh = Arc::new(JacobianFactor::of(jacobian(residual, &u)));
-        jacobian_evaluations += 1;
+        iterations += 1;
         factor = Some(fresh.clone());
         let Some(step) = fresh.step(&r) else {
-            return outcome(
-                NewtonStatus::SingularJacobian,
-                u,
-                &r,
-                iteration,
-                jacobian_evaluations,
-                factor,
-            );
+            return outcome(NewtonStatus::SingularJacobian, u, &r, iterations, reused_steps, factor);
         };
         let merit = 0.5 * r.iter().map(|v| v * v).sum::<f64>();
         let mut length = 1.0;
@@ -177,24 +189,9 @@ pub fn solve(
                 u = trial;
                 r = rt;
             }
-            None => {
-                return outcome(
-                    NewtonStatus::LineSearchFailed,
-                    u,
-                    &r,
-                    iteration + 1,
-                    jacobian_evaluations,
-                    factor,
-                )
-            }
+            None => return outcome(NewtonStatus::LineSearchFailed, u, &r, iterations, reused_steps, factor),
         }
     }
-    let status = if max_abs(&r) <= tolerance {
-        NewtonStatus::Converged
-    } else {
-        NewtonStatus::MaxIterations
-    };
-    outcome(status, u, &r, max_iterations, jacobian_evaluations, factor)
 }
 
 #[cfg(test)]
@@ -208,7 +205,7 @@ mod tests {
         let out = solve(&r, vec![2.0, 0.3], 1e-12, 30, Reuse::default());
         assert_eq!(out.status, NewtonStatus::Converged);
         assert!(out.residual <= 1e-12);
-        assert_eq!(out.jacobian_evaluations, out.iterations);
+        assert_eq!(out.reused_steps, 0);
     }
 
     /// With reuse, a neighbouring problem's factorization solves the next one to the same
@@ -223,10 +220,7 @@ mod tests {
         let reused = solve(&family(4.1), first.u.clone(), 1e-12, 30, on(first.factor.clone()));
         assert_eq!(reused.status, NewtonStatus::Converged);
         assert!(reused.residual <= 1e-12);
-        assert!(
-            reused.jacobian_evaluations < plain.jacobian_evaluations,
-            "{reused:?} vs {plain:?}"
-        );
+        assert!(reused.iterations < plain.iterations, "{reused:?} vs {plain:?}");
         for (a, b) in reused.u.iter().zip(&plain.u) {
             assert!((a - b).abs() < 1e-10, "{:?} vs {:?}", reused.u, plain.u);
         }
@@ -247,5 +241,21 @@ mod tests {
             },
         );
         assert_ne!(out.status, NewtonStatus::Converged);
+    }
+
+    /// A stale factorization that contracts too slowly (J₀ = 2J: rate exactly 1/2) is
+    /// dropped for a fresh one: the solve converges in as few Newton iterations as plain
+    /// Newton, not linearly against the iteration budget.
+    #[test]
+    fn a_slowly_contracting_factorization_is_replaced() {
+        let r = |u: &[f64]| vec![3.0 * u[0] - 1.0];
+        let stale = Arc::new(JacobianFactor::of(DMatrix::from_element(1, 1, 6.0)));
+        let reuse = Reuse {
+            enabled: true,
+            initial: Some(stale),
+        };
+        let out = solve(&r, vec![0.3], 1e-14, 2, reuse);
+        assert_eq!(out.status, NewtonStatus::Converged, "{out:?}");
+        assert_eq!(out.iterations, 1, "{out:?}");
     }
 }

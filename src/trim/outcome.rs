@@ -50,9 +50,10 @@ pub struct Trim {
     pub state_residual: f64,
     /// ‖f(X)‖∞ over the lateral states only (zero by symmetry).
     pub lateral_residual: f64,
+    /// Newton iterations (fresh Jacobians).
     pub newton_iterations: usize,
-    /// Fresh Jacobians among them (the others reused a factorization).
-    pub jacobian_evaluations: usize,
+    /// Chord steps with a reused Jacobian factorization (`settings.trim.reuse_jacobian`).
+    pub reused_jacobian_steps: usize,
     /// The last Newton factorization, for a neighbouring trim to reuse.
     #[serde(skip)]
     pub jacobian: Option<Arc<JacobianFactor>>,
