@@ -154,6 +154,21 @@ fn bad_input_exits_2_naming_the_field() {
     assert_eq!(code, 2, "{err}");
     let (code, _, _) = aerostab(&["analyze", "cases/none.json", "--wind", "1"]);
     assert_eq!(code, 2);
+    // A thread count that is a typo is refused before any thread is made.
+    for args in [
+        &["sweep", "cases/baseline.json", "--jobs", "100000000"][..],
+        &[
+            "compare",
+            "cases/baseline.json",
+            "cases/pitch-7deg.json",
+            "--jobs",
+            "100000000",
+        ][..],
+    ] {
+        let (code, _, err) = aerostab(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains("--jobs"), "{args:?}: {err}");
+    }
 }
 
 #[test]

@@ -251,3 +251,52 @@ fn jacobian_reuse_gives_the_same_trims_with_fewer_jacobians() {
         assert!(d < 1e-9, "U = {}: states differ by {d:e}", a.wind_speed);
     }
 }
+
+/// The trim Jacobian's column colouring (`trim::residual::residual_colouring`: 9 colours)
+/// gives the plain central-difference Jacobian bit for bit, and claims no entry the plain
+/// one has as non-zero outside its influence lists: n = 1, 2, 3, 4, 10, 23, uniform and
+/// sheared wind, at rest and in wind, at a trim and away from one.
+#[test]
+fn coloured_trim_jacobian_equals_the_plain_one() {
+    use aerostab::trim::newton::{jacobian, jacobian_coloured};
+    use aerostab::trim::residual::{residual_colouring, static_residual, unknowns_from_state, ResidualScale};
+    let sheared: &[&str] = &[
+        "environment.wind.profile=power_law",
+        "environment.wind.reference_height=10",
+        "environment.wind.exponent=0.14",
+    ];
+    for n in [1usize, 2, 3, 4, 10, 23] {
+        for wind in [&[][..], sheared] {
+            let elements = format!("tether.elements={n}");
+            let set: Vec<&str> = wind.iter().copied().chain([elements.as_str()]).collect();
+            let (case, model) = baseline(&set);
+            for u in [0.0, 7.0] {
+                let t = trim(&model, u, &case.settings.trim).unwrap();
+                assert!(t.converged(), "n = {n} U = {u}: {:?}", t.message);
+                let layout = aerostab::model::StateLayout::new(n);
+                let scale = ResidualScale::of(&model);
+                let r = |x: &[f64]| static_residual(&model, u, &scale, x);
+                let mut x0 = unknowns_from_state(&layout, &t.state);
+                for shifted in [false, true] {
+                    if shifted {
+                        // Away from the trim: every entry differs from its value there.
+                        for (k, v) in x0.iter_mut().enumerate() {
+                            *v += 0.01 * ((k % 7) as f64 - 3.0);
+                        }
+                    }
+                    let plain = jacobian(&r, &x0);
+                    let coloured = jacobian_coloured(&r, &x0, &residual_colouring(n));
+                    assert_eq!(plain.shape(), coloured.shape());
+                    for (k, (a, b)) in plain.iter().zip(coloured.iter()).enumerate() {
+                        assert!(
+                            a.to_bits() == b.to_bits(),
+                            "n = {n} U = {u} {wind:?}: entry ({}, {}) plain {a:e} coloured {b:e}",
+                            k % plain.nrows(),
+                            k / plain.nrows()
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

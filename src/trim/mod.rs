@@ -113,12 +113,14 @@ fn polish(
         enabled: settings.reuse_jacobian,
         initial: jacobian,
     };
+    let colouring = residual::residual_colouring(model.tether.elements);
     let out = newton::solve(
         &r,
         u0,
         settings.residual_tolerance,
         settings.max_newton_iterations,
         reuse,
+        newton::JacobianMethod::Coloured(&colouring),
     );
     let status = match out.status {
         NewtonStatus::Converged => TrimStatus::Converged,

@@ -84,6 +84,44 @@ fn finite(r: &[f64]) -> bool {
     r.iter().all(|v| v.is_finite())
 }
 
+/// Columns of a Jacobian that may be perturbed together: no two columns of a group
+/// influence the same residual row. `rows[j]` lists the rows column j influences (every
+/// other entry of the column is structurally zero).
+#[derive(Debug, Clone)]
+pub struct Colouring {
+    pub groups: Vec<Vec<usize>>,
+    pub rows: Vec<Vec<usize>>,
+}
+
+/// [`jacobian`] with the columns of each group of `colouring` perturbed together: two
+/// residual evaluations per group instead of per column. Each entry comes from the same
+/// arithmetic on the same residual values as in the plain version (the other columns of
+/// the group do not reach its row), so the matrix is bit-for-bit the plain one.
+pub fn jacobian_coloured(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64], colouring: &Colouring) -> DMatrix<f64> {
+    let m = u.len();
+    let mut j = DMatrix::zeros(m, m);
+    let mut up = u.to_vec();
+    let step = |c: usize| 1e-6 * u[c].abs().max(1.0);
+    for group in &colouring.groups {
+        for &c in group {
+            up[c] = u[c] + step(c);
+        }
+        let rp = residual(&up);
+        for &c in group {
+            up[c] = u[c] - step(c);
+        }
+        let rm = residual(&up);
+        for &c in group {
+            up[c] = u[c];
+            let h = step(c);
+            for &row in &colouring.rows[c] {
+                j[(row, c)] = (rp[row] - rm[row]) / (2.0 * h);
+            }
+        }
+    }
+    j
+}
+
 /// Central-difference Jacobian of `residual` at `u`.
 pub fn jacobian(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64]) -> DMatrix<f64> {
     let m = u.len();
@@ -112,6 +150,16 @@ pub struct Reuse {
     pub initial: Option<Arc<JacobianFactor>>,
 }
 
+/// How fresh Jacobians are taken.
+#[derive(Debug, Clone, Copy, Default)]
+pub enum JacobianMethod<'a> {
+    /// Column by column.
+    #[default]
+    Plain,
+    /// Grouped columns ([`jacobian_coloured`]): the same matrix, fewer residuals.
+    Coloured(&'a Colouring),
+}
+
 /// Solve `residual(u) = 0` from `u0` to `‖r‖∞ ≤ tolerance`; at most `max_iterations`
 /// fresh Jacobians (Newton iterations) and [`MAX_REUSED_STEPS`] steps with a reused one.
 pub fn solve(
@@ -120,6 +168,7 @@ pub fn solve(
     tolerance: f64,
     max_iterations: usize,
     reuse: Reuse,
+    method: JacobianMethod,
 ) -> NewtonOutcome {
     let mut u = u0;
     let mut r = residual(&u);
@@ -162,7 +211,11 @@ pub fn solve(
         if iterations == max_iterations {
             return outcome(NewtonStatus::MaxIterations, u, &r, iterations, reused_steps, factor);
         }
-        let fresh = Arc::new(JacobianFactor::of(jacobian(residual, &u)));
+        let j = match method {
+            JacobianMethod::Plain => jacobian(residual, &u),
+            JacobianMethod::Coloured(c) => jacobian_coloured(residual, &u, c),
+        };
+        let fresh = Arc::new(JacobianFactor::of(j));
         iterations += 1;
         factor = Some(fresh.clone());
         let Some(step) = fresh.step(&r) else {
@@ -202,7 +255,7 @@ mod tests {
     fn solves_a_nonlinear_system() {
         // x² + y² = 4, x y = 1 near (1.9, 0.5).
         let r = |u: &[f64]| vec![u[0] * u[0] + u[1] * u[1] - 4.0, u[0] * u[1] - 1.0];
-        let out = solve(&r, vec![2.0, 0.3], 1e-12, 30, Reuse::default());
+        let out = solve(&r, vec![2.0, 0.3], 1e-12, 30, Reuse::default(), JacobianMethod::Plain);
         assert_eq!(out.status, NewtonStatus::Converged);
         assert!(out.residual <= 1e-12);
         assert_eq!(out.reused_steps, 0);
@@ -214,10 +267,24 @@ mod tests {
     fn reused_jacobian_reaches_the_same_root_with_fewer_jacobians() {
         let family = |c: f64| move |u: &[f64]| vec![u[0] * u[0] + u[1] * u[1] - c, u[0] * u[1] - 1.0];
         let on = |initial| Reuse { enabled: true, initial };
-        let first = solve(&family(4.0), vec![2.0, 0.3], 1e-12, 30, on(None));
+        let first = solve(&family(4.0), vec![2.0, 0.3], 1e-12, 30, on(None), JacobianMethod::Plain);
         assert_eq!(first.status, NewtonStatus::Converged);
-        let plain = solve(&family(4.1), first.u.clone(), 1e-12, 30, Reuse::default());
-        let reused = solve(&family(4.1), first.u.clone(), 1e-12, 30, on(first.factor.clone()));
+        let plain = solve(
+            &family(4.1),
+            first.u.clone(),
+            1e-12,
+            30,
+            Reuse::default(),
+            JacobianMethod::Plain,
+        );
+        let reused = solve(
+            &family(4.1),
+            first.u.clone(),
+            1e-12,
+            30,
+            on(first.factor.clone()),
+            JacobianMethod::Plain,
+        );
         assert_eq!(reused.status, NewtonStatus::Converged);
         assert!(reused.residual <= 1e-12);
         assert!(reused.iterations < plain.iterations, "{reused:?} vs {plain:?}");
@@ -239,6 +306,7 @@ mod tests {
                 enabled: true,
                 initial: None,
             },
+            JacobianMethod::Plain,
         );
         assert_ne!(out.status, NewtonStatus::Converged);
     }
@@ -254,7 +322,7 @@ mod tests {
             enabled: true,
             initial: Some(stale),
         };
-        let out = solve(&r, vec![0.3], 1e-14, 2, reuse);
+        let out = solve(&r, vec![0.3], 1e-14, 2, reuse, JacobianMethod::Plain);
         assert_eq!(out.status, NewtonStatus::Converged, "{out:?}");
         assert_eq!(out.iterations, 1, "{out:?}");
     }

@@ -5,6 +5,7 @@
 //! x and z net force on the aerostat, and its pitch moment, scaled to be dimensionless:
 //! forces by the net lift F_b − m_a g, the moment by net lift × |r₁| (at least 1 m).
 
+use super::newton::Colouring;
 use crate::model::state::{StateLayout, EULER, POSITION};
 use crate::model::{loads::loads, ElementDamping, Model};
 
@@ -30,6 +31,52 @@ impl ResidualScale {
 /// Number of symmetric-plane unknowns for n elements.
 pub fn unknowns(elements: usize) -> usize {
     2 * elements + 1
+}
+
+/// Which unknowns reach which residual rows, and a colouring of the Jacobian's columns.
+///
+/// Node i's force is the sum of its two elements' loads, and an element's load depends on
+/// its two end nodes only (its drag on the wind at its own midpoint). So node i's unknowns
+/// reach the rows of nodes i − 1, i, i + 1, and the aerostat's rows when i = n − 1 (the top
+/// element pulls on the aerostat); the aerostat's unknowns (position and θ move the
+/// attachment point) reach the rows of node n − 1 and its own. Nodes three apart reach
+/// disjoint rows: colours x and z of nodes i mod 3, and one colour per aerostat unknown,
+/// 9 colours (18 residuals for a Jacobian at any n, instead of 2(2n + 1)).
+pub fn residual_colouring(elements: usize) -> Colouring {
+    let free = elements.saturating_sub(1);
+    let m = 2 * free;
+    let node_rows = |i: usize| (2 * (i - 1)..2 * i).collect::<Vec<usize>>();
+    let aerostat_rows: Vec<usize> = (m..m + 3).collect();
+    let mut rows = vec![vec![]; m + 3];
+    for i in 1..=free {
+        let mut r: Vec<usize> = vec![];
+        for k in [i.wrapping_sub(1), i, i + 1] {
+            if (1..=free).contains(&k) {
+                r.extend(node_rows(k));
+            }
+        }
+        if i == free {
+            r.extend(&aerostat_rows);
+        }
+        rows[2 * (i - 1)] = r.clone();
+        rows[2 * (i - 1) + 1] = r;
+    }
+    let mut top: Vec<usize> = if free > 0 { node_rows(free) } else { vec![] };
+    top.extend(&aerostat_rows);
+    for row in rows.iter_mut().skip(m) {
+        *row = top.clone();
+    }
+    let mut groups: Vec<Vec<usize>> = (0..6)
+        .map(|colour| {
+            (1..=free)
+                .filter(|i| i % 3 == colour / 2)
+                .map(|i| 2 * (i - 1) + colour % 2)
+                .collect::<Vec<usize>>()
+        })
+        .filter(|g| !g.is_empty())
+        .collect();
+    groups.extend((m..m + 3).map(|c| vec![c]));
+    Colouring { groups, rows }
 }
 
 /// Full state (velocities zero) from the symmetric-plane unknowns.
