@@ -41,8 +41,10 @@ pub struct BenchRow {
     pub eigenvalues_lateral_ms: f64,
     /// A whole analysis at one speed (trim, two matrices, eigen, classification) [ms].
     pub analysis_ms: f64,
-    /// The 21-speed sweep 0…20 m/s with its report files rendered [s] (when run).
+    /// The 21-speed sweep 0…20 m/s with its report files rendered [s] (when run), and
+    /// the part of it that renders the files.
     pub sweep_s: Option<f64>,
+    pub sweep_reports_s: Option<f64>,
 }
 
 fn ms(t: Instant) -> f64 {
@@ -113,13 +115,15 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
         let t0 = Instant::now();
         analyze(&model, u, &c.settings).map_err(|e| e.to_string())?;
         let analysis_ms = ms(t0);
-        let sweep_s = (n <= sweep_up_to).then(|| {
+        let timings = (n <= sweep_up_to).then(|| {
             let t0 = Instant::now();
             let sweep = run_sweep(&model, &default_speeds(), &c.settings);
+            let t1 = Instant::now();
             let report = SweepReport::new(&c, &sweep);
             let _ = sweep_files(&report, false);
-            t0.elapsed().as_secs_f64()
+            (t0.elapsed().as_secs_f64(), t1.elapsed().as_secs_f64())
         });
+        let (sweep_s, sweep_reports_s) = (timings.map(|t| t.0), timings.map(|t| t.1));
         rows.push(BenchRow {
             elements: n,
             states: layout.len(),
@@ -136,6 +140,7 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
             eigenvalues_lateral_ms: values_lateral * 1e3,
             analysis_ms,
             sweep_s,
+            sweep_reports_s,
         });
     }
     Ok(rows)

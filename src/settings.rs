@@ -30,9 +30,10 @@ pub struct TrimSettings {
     /// Newton iterations at most. Default 50.
     pub max_newton_iterations: usize,
     /// Newton reuses the last Jacobian factorization — its own previous one, or in a sweep
-    /// the neighbouring speed's — while each such step at least halves the residual, and
-    /// takes a fresh Jacobian otherwise. The trim is the same (same residual test); only
-    /// the path is cheaper. Default true.
+    /// the neighbouring speed's — while each such step cuts the residual at least 4×, and
+    /// takes a fresh Jacobian otherwise; the reused steps polish the root to round-off, so
+    /// the trim is the same to round-off and only the path is cheaper
+    /// (`max_newton_iterations` counts fresh Jacobians). Default true.
     pub reuse_jacobian: bool,
     /// Convex-stage alternations (tether QP ↔ aerostat loads) at most. Default 30.
     pub max_alternations: usize,

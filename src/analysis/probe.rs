@@ -9,7 +9,7 @@
 //! MAC with that eigenvector is at least the tracker's `low_mac`. Its finite-difference
 //! uncertainty is the distance to the nearest eigenvalue of the h/2 block (the eigenpair
 //! nearest λ, by inverse iteration from the same vector), so its neutral band and its
-//! [`Stability`] are the full analysis's. `None` means "not sure": the caller falls back to
+//! [`Stability`](crate::modes::Stability) are the full analysis's. `None` means "not sure": the caller falls back to
 //! the full analysis.
 
 use nalgebra::{Complex, DVector};

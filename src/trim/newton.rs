@@ -3,7 +3,9 @@
 //! The Jacobian is taken by central differences (step `1e-6 · max(|u_i|, 1)`; the
 //! residual is smooth away from slack elements and fin stall), the step solved by LU,
 //! and the step length halved until `½‖r‖²` decreases by the Armijo fraction 1e-4.
-//! The outcome is returned whatever happens; it is never an error.
+//! The outcome is returned whatever happens; it is never an error. With a [`Colouring`]
+//! the Jacobian's columns are perturbed in groups that reach disjoint rows (the trim's:
+//! 9 groups at any n, `residual::residual_colouring`), the same matrix bit for bit.
 //!
 //! Jacobian reuse (when given a factorization, or from the second iteration on): each
 //! step first tries the full step with the last LU factorization — this solve's previous
