@@ -1,6 +1,6 @@
 //! One mode at a trim without the whole eigen-analysis. The bisection of a stability
 //! crossing needs only whether one branch is unstable at a trial speed; the full analysis
-//! (every eigenvector of both blocks, the h/2 eigenvalues, the classification) costs
+//! (every eigenvector of both blocks, their left eigenvectors, the classification) costs
 //! ~40 times more at n = 100 than following that one eigenpair by inverse iteration.
 //!
 //! The probe builds the same state matrices as [`super::analyze_trim`] (steps h and h/2),
@@ -9,8 +9,9 @@
 //! MAC with that eigenvector is at least the tracker's `low_mac`. Its finite-difference
 //! uncertainty is the distance to the nearest eigenvalue of the h/2 block (the eigenpair
 //! nearest λ, by inverse iteration from the same vector), so its neutral band and its
-//! [`Stability`](crate::modes::Stability) are the full analysis's. `None` means "not sure": the caller falls back to
-//! the full analysis.
+//! [`Stability`](crate::modes::Stability) are the full analysis's (tested against it in
+//! `tests/linearization.rs` and `tests/sweep.rs`). `None` means "not sure": the caller
+//! falls back to the full analysis.
 
 use nalgebra::{Complex, DVector};
 
