@@ -8,9 +8,11 @@
 //! mode's previous eigenvector ([`eigen::nearest_eigenpair`]) and accepts it only when its
 //! MAC with that eigenvector is at least the tracker's `low_mac`. Its finite-difference
 //! uncertainty is the distance to the nearest eigenvalue of the h/2 block (the eigenpair
-//! nearest λ, by inverse iteration from the same vector), so its neutral band and its
-//! [`Stability`](crate::modes::Stability) are the full analysis's (tested against it in
-//! `tests/linearization.rs` and `tests/sweep.rs`). `None` means "not sure": the caller
+//! nearest λ, by inverse iteration from the same vector): the full analysis's first-order
+//! value to within the FD noise (seen ≤ 15 %), so its neutral band — where the default
+//! neutral rate 1e-6 1/s dominates anyway — and its [`Stability`](crate::modes::Stability)
+//! are the full analysis's (tested in `tests/linearization.rs`; `tests/sweep.rs` checks
+//! the crossings equal those of whole analyses). `None` means "not sure": the caller
 //! falls back to the full analysis.
 
 use nalgebra::{Complex, DVector};
