@@ -88,20 +88,32 @@ pub fn compared_modes(sweeps: &[ConfigurationSweep]) -> Vec<(BlockKind, String)>
     out
 }
 
-/// A configuration's branch for a named mode: the longest branch with that name.
+/// A configuration's branch for a named mode: the longest branch with that name. When no
+/// branch carries the name — the classifier of that configuration names the branch
+/// otherwise at most speeds, e.g. the relative added-mass form's pitch branch is
+/// `mixed:axial_spring+pitch` above 13 m/s — the branch with the most points named so
+/// (then the longest); none when no point of the block has the name.
 pub fn branch<'a>(report: &'a SweepReport, block: BlockKind, name: &str) -> Option<&'a TrackRecord> {
-    report
-        .tracked_modes
-        .iter()
-        .filter(|t| t.block == block && t.name == name)
+    let in_block = || report.tracked_modes.iter().filter(move |t| t.block == block);
+    in_block()
+        .filter(|t| t.name == name)
         .max_by_key(|t| t.points.len())
+        .or_else(|| {
+            in_block()
+                .map(|t| (t.points.iter().filter(|p| p.name == name).count(), t))
+                .filter(|(named, _)| *named > 0)
+                .max_by_key(|(named, t)| (*named, t.points.len()))
+                .map(|(_, t)| t)
+        })
 }
 
-/// Smallest damping ratio of a branch over the sweep (worst case), neutral points (zero
-/// wind: no damping at all) left out.
+/// Smallest damping ratio of a branch over the sweep's speeds above zero (worst case in
+/// wind, as `scan` takes it: at U = 0 nothing is damped aerodynamically, and a setting that
+/// acts through the air would tie there), neutral points left out.
 pub fn worst_zeta(t: &TrackRecord) -> Option<f64> {
     t.points
         .iter()
+        .filter(|p| p.wind_speed > 0.0)
         .filter(|p| p.stability != crate::modes::Stability::Neutral)
         .filter_map(|p| p.zeta)
         .min_by(f64::total_cmp)

@@ -86,8 +86,8 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             "{:<12} {:<20} most damped: {:<20} least damped: {}\n",
             m.block.as_str(),
             m.name,
-            m.most_damped.as_deref().unwrap_or("–"),
-            m.least_damped.as_deref().unwrap_or("–")
+            m.most_damped.as_deref().unwrap_or("– (equal)"),
+            m.least_damped.as_deref().unwrap_or("– (equal)")
         ));
     }
     text.push_str(&format!("report: {}/index.html\n", dir.display()));

@@ -9,10 +9,12 @@
 //!                        "instability_ranges": [{ "block", "mode", "id", "from", "to" }],
 //!                        "tracked_modes": [{ id, block, name, flags, points: […] }] }],
 //!   "modes": [{ "block", "name",
-//!               "rows": [{ "label", "worst_zeta",
+//!               "rows": [{ "label", "branch_name": null | the configuration's branch
+//!                          when it is named otherwise (crate::compare::branch), "worst_zeta",
 //!                          "at": [{ "wind_speed", "zeta", "period_n",
 //!                                   "zeta_difference", "period_difference_pct" }] }],
-//!               "most_damped": label | null, "least_damped": label | null }] }
+//!               "most_damped": label | null, "least_damped": label | null
+//!               (null when the configurations' worst ζ are equal, or none has the mode) }] }
 //! ```
 //! Differences are against the first configuration; `tracked_modes` holds the compared
 //! modes' branches only.
@@ -51,6 +53,9 @@ pub struct AtSpeed {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModeRow {
     pub label: String,
+    /// The configuration's branch when it is not named like the compared mode (see
+    /// [`branch`]); null when it is, or when the configuration has no such mode.
+    pub branch_name: Option<String>,
     pub worst_zeta: Option<f64>,
     pub at: Vec<AtSpeed>,
 }
@@ -91,6 +96,7 @@ impl CompareReport {
                         let t = branch(&s.report, *block, name);
                         ModeRow {
                             label: s.configuration.label.clone(),
+                            branch_name: t.filter(|t| t.name != *name).map(|t| t.name.clone()),
                             worst_zeta: t.and_then(worst_zeta),
                             at: at
                                 .iter()
@@ -109,9 +115,14 @@ impl CompareReport {
                         }
                     })
                     .collect();
+                let zetas: Vec<(&ModeRow, f64)> = rows.iter().filter_map(|r| r.worst_zeta.map(|z| (r, z))).collect();
+                // A tie (the worst ζ of every configuration equal, e.g. all at U = 0 where the
+                // setting compared does not act) has no most or least damped configuration.
+                let tied = zetas.windows(2).all(|w| w[0].1 == w[1].1);
                 let ranked = |best: bool| {
-                    rows.iter()
-                        .filter_map(|r| r.worst_zeta.map(|z| (r, z)))
+                    zetas
+                        .iter()
+                        .filter(|_| zetas.len() < 2 || !tied)
                         .max_by(|a, b| if best { a.1.total_cmp(&b.1) } else { b.1.total_cmp(&a.1) })
                         .map(|(r, _)| r.label.clone())
                 };
@@ -172,10 +183,16 @@ pub fn compare_files(r: &CompareReport) -> Result<Files, ReportError> {
                 .iter()
                 .enumerate()
                 .filter_map(|(k, c)| {
+                    let substitute = m.rows.get(k).and_then(|r| r.branch_name.as_deref());
+                    let wanted = substitute.unwrap_or(&m.name);
+                    let label = match substitute {
+                        Some(b) => format!("{} ({b})", c.label),
+                        None => c.label.clone(),
+                    };
                     c.tracked_modes
                         .iter()
-                        .find(|t| t.block == m.block && t.name == m.name)
-                        .map(|t| series_of(t, k, c.label.clone()))
+                        .find(|t| t.block == m.block && t.name == wanted)
+                        .map(|t| series_of(t, k, label))
                 })
                 .collect();
             (format!("{} {}", m.block.as_str(), m.name), series)
@@ -243,14 +260,14 @@ fn html(r: &CompareReport) -> String {
     page.image(COMPARE_PLOTS[0], "damping ratio per mode and configuration");
     page.image(COMPARE_PLOTS[1], "natural period per mode and configuration");
     page.h2("At selected wind speeds");
-    page.p("Δ against the first configuration; worst ζ is the smallest damping ratio over the sweep.");
+    page.p("Δ against the first configuration; worst ζ is the smallest damping ratio over the sweep's speeds above zero (as in a scan). A configuration whose branch is named otherwise (its classifier names the mode differently at most speeds) shows that branch's name.");
     for m in &r.modes {
         page.raw(&format!(
             "<h3>{} {}</h3><p class=\"note\">most damped: {} · least damped: {}</p>",
             esc(m.block.as_str()),
             esc(&m.name),
-            esc(m.most_damped.as_deref().unwrap_or("–")),
-            esc(m.least_damped.as_deref().unwrap_or("–"))
+            esc(m.most_damped.as_deref().unwrap_or("– (equal)")),
+            esc(m.least_damped.as_deref().unwrap_or("– (equal)"))
         ));
         let mut header: Vec<String> = vec!["configuration".into(), "worst ζ".into()];
         for u in &r.at {
@@ -265,7 +282,11 @@ fn html(r: &CompareReport) -> String {
             .rows
             .iter()
             .map(|row| {
-                let mut cells = vec![row.label.clone(), num(row.worst_zeta, 4)];
+                let label = match &row.branch_name {
+                    Some(b) => format!("{} (branch `{b}`)", row.label),
+                    None => row.label.clone(),
+                };
+                let mut cells = vec![label, num(row.worst_zeta, 4)];
                 for a in &row.at {
                     cells.extend([
                         num(a.zeta, 4),
