@@ -21,7 +21,7 @@ use super::AnalysisError;
 use crate::linearize::{self, split::split, BlockKind};
 use crate::model::{ElementDamping, Model, StateLayout};
 use crate::modes::track::{mac, Trackable};
-use crate::modes::{eigen, ModeMetrics};
+use crate::modes::{eigen, Mode, ModeMetrics};
 use crate::settings::Settings;
 use crate::trim::{Trim, TrimSummary};
 
@@ -36,6 +36,19 @@ pub struct ProbedMode {
     pub metrics: ModeMetrics,
     /// MAC with the vector the probe started from.
     pub mac: f64,
+}
+
+impl ProbedMode {
+    /// A mode of a whole analysis, as a probe result (`mac` against the vector followed).
+    pub fn of_mode(m: &Mode, mac: f64) -> Self {
+        Self {
+            eigenvalue: Complex::new(m.eigenvalue[0], m.eigenvalue[1]),
+            vector: m.vector.clone(),
+            fd_uncertainty: m.fd_uncertainty,
+            metrics: m.metrics,
+            mac,
+        }
+    }
 }
 
 impl Trackable for ProbedMode {

@@ -56,39 +56,17 @@ impl Default for TrackSettings {
 
 /// MAC of two complex vectors (0 when either is zero).
 pub fn mac(v: &DVector<Complex<f64>>, w: &DVector<Complex<f64>>) -> f64 {
-    mac_with_norms(v, v.norm_squared(), w, w.norm_squared())
+    mac_from(v.dotc(w), v.norm_squared(), w.norm_squared())
 }
 
-/// MAC with the squared norms `vv = |v|²`, `ww = |w|²` already known (the tracker computes
-/// them once per mode instead of once per pair).
-fn mac_with_norms(v: &DVector<Complex<f64>>, vv: f64, w: &DVector<Complex<f64>>, ww: f64) -> f64 {
-    let vw = dotc(v.as_slice(), w.as_slice()).norm_sqr();
+/// MAC from the inner product `vᴴw` and the squared norms `|v|²`, `|w|²` (the tracker has
+/// the norms once per mode and the inner products from one matrix product per step).
+fn mac_from(vw: Complex<f64>, vv: f64, ww: f64) -> f64 {
     if vv == 0.0 || ww == 0.0 {
         0.0
     } else {
-        vw / (vv * ww)
+        vw.norm_sqr() / (vv * ww)
     }
-}
-
-/// `vᴴw`, summed in eight independent lanes so that the compiler vectorizes it (the
-/// tracker's inner loop: one per admissible pair of modes).
-fn dotc(v: &[Complex<f64>], w: &[Complex<f64>]) -> Complex<f64> {
-    const LANES: usize = 8;
-    let (mut re, mut im) = ([0.0; LANES], [0.0; LANES]);
-    let (vc, wc) = (v.chunks_exact(LANES), w.chunks_exact(LANES));
-    let tail: Complex<f64> = vc
-        .remainder()
-        .iter()
-        .zip(wc.remainder())
-        .map(|(a, b)| a.conj() * b)
-        .sum();
-    for (a, b) in vc.zip(wc) {
-        for k in 0..LANES {
-            re[k] += a[k].re * b[k].re + a[k].im * b[k].im;
-            im[k] += a[k].re * b[k].im - a[k].im * b[k].re;
-        }
-    }
-    Complex::new(re.iter().sum::<f64>(), im.iter().sum::<f64>()) + tail
 }
 
 const OMEGA_FLOOR: f64 = 1e-3;
@@ -153,7 +131,7 @@ impl Scorer {
         match self.closeness(pa, pb) {
             None => (0.0, 0.0),
             Some(c) => {
-                let m = mac_with_norms(a.shape(), pa.norm_sqr, b.shape(), pb.norm_sqr);
+                let m = mac_from(a.shape().dotc(b.shape()), pa.norm_sqr, pb.norm_sqr);
                 (m * c, m)
             }
         }
@@ -174,12 +152,7 @@ impl Scorer {
                     .map(|(j, pb)| match self.closeness(pa, pb) {
                         None => (0.0, 0.0),
                         Some(c) => {
-                            let (vv, ww) = (pa.norm_sqr, pb.norm_sqr);
-                            let m = if vv == 0.0 || ww == 0.0 {
-                                0.0
-                            } else {
-                                gram[(i, j)].norm_sqr() / (vv * ww)
-                            };
+                            let m = mac_from(gram[(i, j)], pa.norm_sqr, pb.norm_sqr);
                             (m * c, m)
                         }
                     })
@@ -339,19 +312,6 @@ mod tests {
         assert_eq!(branches.len(), 2);
         assert_eq!(branches[0].points.len(), 2);
         assert_eq!(branches[1].points[0].step, 1);
-    }
-
-    #[test]
-    fn lane_dot_product_equals_nalgebra_dotc() {
-        for n in [1, 7, 8, 9, 30, 402] {
-            let v = DVector::from_fn(n, |i, _| Complex::new((i as f64 * 0.7).sin(), (i as f64 * 1.3).cos()));
-            let w = DVector::from_fn(n, |i, _| Complex::new((i as f64 * 0.4).cos(), -(i as f64 * 0.9).sin()));
-            let (ours, reference) = (dotc(v.as_slice(), w.as_slice()), v.dotc(&w));
-            assert!(
-                (ours - reference).norm() < 1e-13 * n as f64,
-                "n = {n}: {ours} vs {reference}"
-            );
-        }
     }
 
     #[test]

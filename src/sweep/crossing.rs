@@ -8,7 +8,7 @@
 //! analysis and takes the mode that best matches the bracket's end. The crossings are
 //! independent and run in parallel; each is computed the same way on any thread.
 
-use nalgebra::{Complex, DVector};
+use nalgebra::Complex;
 use rayon::prelude::*;
 
 use super::{InstabilityRange, SweepPoint, TrackedMode, CROSSING_RESOLUTION};
@@ -109,13 +109,7 @@ fn crossing(model: &Model, points: &[SweepPoint], t: &TrackedMode, k: usize, set
     let mut lo = Anchor {
         speed: lo_p.wind_speed,
         trim: lo_a.trim.clone(),
-        mode: ProbedMode {
-            eigenvalue: Complex::new(m.eigenvalue[0], m.eigenvalue[1]),
-            vector: m.vector.clone(),
-            fd_uncertainty: m.fd_uncertainty,
-            metrics: m.metrics,
-            mac: 1.0,
-        },
+        mode: ProbedMode::of_mode(m, 1.0),
     };
     let lo_unstable = unstable(lo_p.metrics.stability);
     let mut hi = (hi_p.wind_speed, Complex::new(hi_p.eigenvalue[0], hi_p.eigenvalue[1]));
@@ -161,13 +155,6 @@ fn trial(
         .iter()
         .map(|m| (match_score(&lo.mode, m, &settings.tracking), m))
         .max_by(|x, y| x.0 .0.total_cmp(&y.0 .0))?;
-    let m = best.1;
-    let mode = ProbedMode {
-        eigenvalue: Complex::new(m.eigenvalue[0], m.eigenvalue[1]),
-        vector: DVector::clone(&m.vector),
-        fd_uncertainty: m.fd_uncertainty,
-        metrics: m.metrics,
-        mac: best.0 .1,
-    };
+    let mode = ProbedMode::of_mode(best.1, best.0 .1);
     Some((a.trim, mode))
 }

@@ -86,6 +86,11 @@ fn finite(r: &[f64]) -> bool {
     r.iter().all(|v| v.is_finite())
 }
 
+/// The central-difference step of unknown value `x`.
+fn fd_step(x: f64) -> f64 {
+    1e-6 * x.abs().max(1.0)
+}
+
 /// Columns of a Jacobian that may be perturbed together: no two columns of a group
 /// influence the same residual row. `rows[j]` lists the rows column j influences (every
 /// other entry of the column is structurally zero).
@@ -103,7 +108,7 @@ pub fn jacobian_coloured(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64], colou
     let m = u.len();
     let mut j = DMatrix::zeros(m, m);
     let mut up = u.to_vec();
-    let step = |c: usize| 1e-6 * u[c].abs().max(1.0);
+    let step = |c: usize| fd_step(u[c]);
     for group in &colouring.groups {
         for &c in group {
             up[c] = u[c] + step(c);
@@ -130,7 +135,7 @@ pub fn jacobian(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64]) -> DMatrix<f64
     let mut j = DMatrix::zeros(m, m);
     let mut up = u.to_vec();
     for c in 0..m {
-        let h = 1e-6 * u[c].abs().max(1.0);
+        let h = fd_step(u[c]);
         up[c] = u[c] + h;
         let rp = residual(&up);
         up[c] = u[c] - h;
