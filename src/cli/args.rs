@@ -190,9 +190,9 @@ pub struct ScanArgs {
     /// Wind speeds [m/s]: START:STOP:STEP or a comma list (default as for sweep).
     #[arg(long, allow_hyphen_values = true)]
     pub wind: Option<String>,
-    /// Threads: design points in parallel, and within each the speeds of its sweep (0: one
-    /// per core); the scan is the same for any number.
-    #[arg(long, default_value_t = 1)]
+    /// Threads: design points in parallel, and within each the speeds of its sweep (0, the
+    /// default: one per core); the scan is the same for any number.
+    #[arg(long, default_value_t = 0)]
     pub jobs: usize,
     /// Report folder (default: reports/scan-<case name>).
     #[arg(long, value_name = "DIR")]

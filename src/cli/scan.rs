@@ -49,9 +49,6 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
             .map(|s| s.wind_speeds.clone())
             .unwrap_or_else(default_speeds),
     };
-    if args.jobs == 0 {
-        return Err(CliError::BadArgument("--jobs: must be at least 1".into()));
-    }
     let total = grid(&parameters).len() as u64;
     let bar = ProgressBar::with_draw_target(
         Some(total),
