@@ -41,11 +41,14 @@ pub struct BenchRow {
     pub eigenvalues_lateral_ms: f64,
     /// A whole analysis at one speed (trim, two matrices, eigen, classification) [ms].
     pub analysis_ms: f64,
-    /// The 21-speed sweep 0…20 m/s with its report files rendered [s] (when run), and
-    /// the part of it that renders the files.
+    /// The 21-speed sweep 0…20 m/s with its report files rendered [s] (when run; the
+    /// median of [`SWEEP_RUNS`] runs), and the part of it that renders the files.
     pub sweep_s: Option<f64>,
     pub sweep_reports_s: Option<f64>,
 }
+
+/// Sweeps are timed this many times; the median is reported.
+pub const SWEEP_RUNS: usize = 3;
 
 fn ms(t: Instant) -> f64 {
     t.elapsed().as_secs_f64() * 1e3
@@ -115,13 +118,20 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
         let t0 = Instant::now();
         analyze(&model, u, &c.settings).map_err(|e| e.to_string())?;
         let analysis_ms = ms(t0);
+        // The median of three runs: this shared machine's noise is ±30 % on one.
         let timings = (n <= sweep_up_to).then(|| {
-            let t0 = Instant::now();
-            let sweep = run_sweep(&model, &default_speeds(), &c.settings);
-            let t1 = Instant::now();
-            let report = SweepReport::new(&c, &sweep);
-            let _ = sweep_files(&report, false);
-            (t0.elapsed().as_secs_f64(), t1.elapsed().as_secs_f64())
+            let mut runs: Vec<(f64, f64)> = (0..SWEEP_RUNS)
+                .map(|_| {
+                    let t0 = Instant::now();
+                    let sweep = run_sweep(&model, &default_speeds(), &c.settings);
+                    let t1 = Instant::now();
+                    let report = SweepReport::new(&c, &sweep);
+                    let _ = sweep_files(&report, false);
+                    (t0.elapsed().as_secs_f64(), t1.elapsed().as_secs_f64())
+                })
+                .collect();
+            runs.sort_by(|a, b| a.0.total_cmp(&b.0));
+            runs[SWEEP_RUNS / 2]
         });
         let (sweep_s, sweep_reports_s) = (timings.map(|t| t.0), timings.map(|t| t.1));
         rows.push(BenchRow {
