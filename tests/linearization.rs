@@ -167,6 +167,8 @@ fn coloured_state_matrix_equals_the_plain_one() {
 /// round-off; the U = 0 defective yaw pair, κ ~ 1e6, takes the eigenvalue-solve path.)
 #[test]
 fn first_order_fd_uncertainty_matches_the_half_step_eigenvalues() {
+    // Not n = 100: there max |A| ~ 1e7 (short stiff elements) puts the round-off allowance
+    // above every uncertainty, so the check could not fail (seen: median 0.3 %, max 9 %).
     let cases: [(f64, &[&str]); 6] = [
         (0.0, &[]),
         (1.0, &[]),

@@ -16,10 +16,12 @@ use nalgebra::{Complex, DMatrix};
 use super::eigen::{self, EigenTriple};
 use super::ModesError;
 
-/// Above this eigenvalue condition number the first-order shift is not trusted.
-/// With ‖ΔA‖ ≲ 1e-6 ‖A‖ the remainder κ²‖ΔA‖²/gap stays below 1e-3 of the shift up to
-/// κ ~ 1e3 even for a gap of 1e-3 ‖A‖; 1e4 leaves room while catching the defective pairs
-/// (κ ≳ 1e7 here).
+/// Above this eigenvalue condition number the first-order shift is not trusted. The
+/// remainder relative to the shift is ~κ‖ΔA‖/gap; with ‖ΔA‖ ~ 1e-8 max |A| (the step
+/// study) that stays small for the tether modes, whose κ stays below ~9e3 up to n = 100,
+/// while the defective pairs (the U = 0 yaw pair, κ ~ 6e5–9e5) take the eigenvalue solve.
+/// Checked against the h/2 eigenvalues in `tests/linearization.rs` (and, by the reviewer,
+/// against A + 1000ΔA: agreement 1e-5…3e-4).
 pub const CONDITION_LIMIT: f64 = 1e4;
 
 /// The non-zero entries of `b − a`.
