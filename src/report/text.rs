@@ -36,8 +36,8 @@ pub fn render_analysis(case_name: &str, a: &Analysis) -> String {
         .unwrap_or_default();
     let _ = writeln!(
         s,
-        "Trim: {:?} (Newton {} iterations{stage})",
-        t.status, t.newton_iterations
+        "Trim: {:?} (Newton {} iterations + {} with a reused Jacobian{stage})",
+        t.status, t.newton_iterations, t.reused_jacobian_steps
     );
     let p = m.aerostat_position;
     let _ = writeln!(
