@@ -9,7 +9,9 @@
 //! dominant family the mode is `mixed:<a>+<b>`, the names of the two largest families.
 //!
 //! Confidence: the family's share × the shape's clarity (line fraction, or the dominant
-//! sine's share of the sine power); for a mixed mode, the two families' combined share.
+//! sine's share of the sine power); for a mixed mode, the two families' combined share;
+//! either divided by 1 + the shares' translation–rotation coupling (energy.rs), so a mode
+//! whose energy does not split cleanly into families is never named with confidence near 1.
 
 use nalgebra::Complex;
 
@@ -117,7 +119,7 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
     if first_share >= dominance {
         return Classification {
             name,
-            confidence: (first_share * clarity).clamp(0.0, 1.0),
+            confidence: (first_share * clarity).clamp(0.0, 1.0) / (1.0 + e.shares.coupling),
             harmonic,
             runner_up,
             heading_participation: heading,
@@ -126,7 +128,7 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
     }
     Classification {
         name: format!("mixed:{name}+{runner_up}"),
-        confidence: (first_share + second_share).clamp(0.0, 1.0),
+        confidence: (first_share + second_share).clamp(0.0, 1.0) / (1.0 + e.shares.coupling),
         harmonic: None,
         runner_up,
         heading_participation: heading,
@@ -151,16 +153,21 @@ pub const WEATHERVANE_HEADING_RATIO: f64 = 2.0;
 /// becomes `mixed:<name>+<runner-up>`.
 pub fn resolve_duplicates(classes: &mut [Classification], lateral: bool) {
     let is_swing = |c: &Classification| lateral && c.name == "pendulum";
+    // Claimants of different names never interact, so the order is by name first; within
+    // a name, swing claimants by (oscillatory first, smallest heading participation), the
+    // others by decreasing confidence; the index breaks ties. Each key is a total order
+    // (`total_cmp`), so the whole order is one.
     let mut order: Vec<usize> = (0..classes.len()).collect();
     order.sort_by(|&a, &b| {
         let (ca, cb) = (&classes[a], &classes[b]);
-        match (is_swing(ca), is_swing(cb)) {
-            (true, true) => cb
-                .oscillatory
+        let within = if is_swing(ca) {
+            cb.oscillatory
                 .cmp(&ca.oscillatory)
-                .then(ca.heading_participation.total_cmp(&cb.heading_participation)),
-            _ => cb.confidence.total_cmp(&ca.confidence),
-        }
+                .then(ca.heading_participation.total_cmp(&cb.heading_participation))
+        } else {
+            cb.confidence.total_cmp(&ca.confidence)
+        };
+        ca.name.cmp(&cb.name).then(within).then(a.cmp(&b))
     });
     let mut kept: Vec<(String, f64, bool)> = vec![];
     for i in order {

@@ -16,8 +16,17 @@
 //!   at the pivot is what separates the pitch and roll modes (the aerostat rocking about
 //!   its confluence point) from the pendulum (the confluence point swinging).
 //!
-//! The share of coordinate k is `Re(q̄_k (M q)_k) / (qᴴ M q)`: exact in sum, with the
-//! cross terms split evenly (so a share can dip slightly below zero).
+//! The share of coordinate k is `Re(q̄_k (M q)_k) / (qᴴ M q)`: exact in sum (the shares
+//! add up to 1 and their total is the kinetic energy), with each cross term of the
+//! aerostat's 6×6 pivot mass matrix split evenly between its two coordinates. The tether
+//! nodes' mass matrix is diagonal, so their shares are their own energies, in [0, 1]. The
+//! aerostat's are not: translation at the pivot couples to rotation through ρ, and when
+//! the attachment point sways against a rotation the cross terms are negative, so the
+//! split can put a share below 0 and another above 1 (the baseline's roll mode at 20 m/s:
+//! roll 1.33, attachment lateral −0.43). The size of those terms is reported as
+//! `coupling` = Σ_{j<k} 2|Re(q̄_j M_jk q_k)| / (qᴴ M q), which bounds every share:
+//! −coupling ≤ share ≤ 1 + coupling; the classifier divides its confidence by
+//! 1 + coupling, so a split like that is never named with confidence near 1.
 
 use nalgebra::{Complex, DMatrix, DVector, Matrix3, Vector3};
 use serde::Serialize;
@@ -28,7 +37,7 @@ use crate::model::{Model, StateLayout};
 
 type C = Complex<f64>;
 
-/// Energy shares by group; they sum to 1.
+/// Energy shares by group, summing to 1, each within [−coupling, 1 + coupling].
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct EnergyShares {
     pub tether_axial: f64,
@@ -40,6 +49,9 @@ pub struct EnergyShares {
     pub roll: f64,
     pub pitch: f64,
     pub yaw: f64,
+    /// Σ |cross terms| of the aerostat's pivot mass matrix / total (≥ 0; 0 when its
+    /// translation and rotation are energetically separate).
+    pub coupling: f64,
 }
 
 /// Displacements of a mode in tether-aligned components.
@@ -121,9 +133,14 @@ pub fn energy_shares(model: &Model, geometry: &TrimGeometry, d: &ModalDisplaceme
     let mq = &m * &q;
     let body: Vec<f64> = (0..6).map(|k| (q[k].conj() * mq[k]).re).collect();
     let total = tether.iter().sum::<f64>() + body.iter().sum::<f64>();
-    if total <= 0.0 {
+    if !(total > 0.0) {
         return (EnergyShares::default(), 0.0);
     }
+    let cross: f64 = (0..6)
+        .flat_map(|j| (j + 1..6).map(move |k| (j, k)))
+        .map(|(j, k)| 2.0 * (q[j].conj() * m[(j, k)] * q[k]).re.abs())
+        .sum();
+    let coupling = cross / total;
     let shares = EnergyShares {
         tether_axial: tether[0] / total,
         tether_normal: tether[1] / total,
@@ -134,6 +151,7 @@ pub fn energy_shares(model: &Model, geometry: &TrimGeometry, d: &ModalDisplaceme
         roll: body[3] / total,
         pitch: body[4] / total,
         yaw: body[5] / total,
+        coupling,
     };
     (shares, total)
 }

@@ -1,0 +1,93 @@
+//! The duplicate-name resolution of the mode classifier on random claimant sets
+//! (issue 10, item 1): its sort must be a total order for any values (NaN, ∞, ties), so
+//! it never panics, leaves every kept name unique, and does not depend on the order the
+//! modes arrive in when no two claimants tie.
+
+use aerostab::modes::classify::{resolve_duplicates, Classification};
+use proptest::prelude::*;
+
+const NAMES: [&str; 6] = ["pendulum", "roll", "yaw", "pitch", "tether_harmonic_1", "axial_spring"];
+
+fn value() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        4 => 0.0f64..1.0,
+        1 => Just(f64::NAN),
+        1 => Just(f64::INFINITY),
+        1 => Just(0.5),
+        1 => Just(0.0),
+    ]
+}
+
+fn claimant() -> impl Strategy<Value = Classification> {
+    (0..NAMES.len(), value(), value(), any::<bool>(), 0..NAMES.len()).prop_map(
+        |(n, confidence, heading, oscillatory, r)| Classification {
+            name: NAMES[n].to_string(),
+            confidence,
+            harmonic: None,
+            runner_up: NAMES[r].to_string(),
+            heading_participation: heading,
+            oscillatory,
+        },
+    )
+}
+
+/// Names that must be unique after resolution: all but the renamed `mixed:` and the
+/// weathervane `yaw` (a yaw renamed from a pendulum claimant may meet a genuine yaw).
+fn kept(names: &[String]) -> Vec<&String> {
+    let mut v: Vec<&String> = names
+        .iter()
+        .filter(|n| !n.starts_with("mixed:") && *n != "yaw")
+        .collect();
+    v.sort();
+    v
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, .. ProptestConfig::default() })]
+
+    #[test]
+    fn any_claimants_resolve_without_panic_to_unique_names(
+        classes in prop::collection::vec(claimant(), 0..24),
+        lateral in any::<bool>(),
+    ) {
+        let mut c = classes.clone();
+        resolve_duplicates(&mut c, lateral);
+        let names: Vec<String> = c.iter().map(|c| c.name.clone()).collect();
+        let k = kept(&names);
+        let mut dedup = k.clone();
+        dedup.dedup();
+        prop_assert_eq!(k.len(), dedup.len(), "duplicate kept names: {:?}", names);
+    }
+
+    #[test]
+    fn resolution_does_not_depend_on_arrival_order(
+        classes in prop::collection::vec(claimant(), 1..16),
+        lateral in any::<bool>(),
+        seed in any::<u64>(),
+    ) {
+        // Distinct, finite keys: no ties for the index tie-break to settle.
+        let classes: Vec<Classification> = classes
+            .into_iter()
+            .enumerate()
+            .map(|(i, mut c)| {
+                c.confidence = (i as f64 + 1.0) / 100.0;
+                c.heading_participation = (i as f64 + 1.0) * 0.37;
+                c
+            })
+            .collect();
+        let mut forward = classes.clone();
+        resolve_duplicates(&mut forward, lateral);
+        // A seeded permutation (Fisher–Yates with a small LCG).
+        let mut perm: Vec<usize> = (0..classes.len()).collect();
+        let mut s = seed | 1;
+        for i in (1..perm.len()).rev() {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            perm.swap(i, (s >> 33) as usize % (i + 1));
+        }
+        let mut shuffled: Vec<Classification> = perm.iter().map(|&i| classes[i].clone()).collect();
+        resolve_duplicates(&mut shuffled, lateral);
+        for (k, &i) in perm.iter().enumerate() {
+            prop_assert_eq!(&shuffled[k].name, &forward[i].name);
+        }
+    }
+}
