@@ -194,7 +194,54 @@ pub fn run_checks(case: &Case) -> Vec<CheckResult> {
             results.push(analytic(&case.name, free, block, mode, "free aerostat"));
         }
     }
+    let analysed = cache
+        .iter()
+        .map(|(u, a)| (*u, a, ""))
+        .chain(free.iter().map(|a| (0.0, a, ", free aerostat")))
+        .chain(std::iter::once((0.0, &frozen, ", rotation frozen")));
+    for (u, a, variant) in analysed {
+        if let Some(r) = undetermined(&case.name, u, a, variant) {
+            results.push(r);
+        }
+    }
     results
+}
+
+/// A failed check for an analysis whose verdict is undetermined: the finite differences
+/// cannot decide the sign of some real part, so nothing about its stability may pass.
+fn undetermined(case: &str, u: f64, a: &Result<Analysis, String>, variant: &str) -> Option<CheckResult> {
+    let a = a.as_ref().ok()?;
+    if a.verdict() != crate::modes::Verdict::Undetermined {
+        return None;
+    }
+    let modes: Vec<String> = a
+        .modes()
+        .filter(|m| m.metrics.stability == crate::modes::Stability::Undetermined)
+        .map(|m| {
+            format!(
+                "{} {} (σ = {:.3e} ± {:.1e} 1/s)",
+                m.block.as_str(),
+                m.name,
+                m.metrics.sigma,
+                m.fd_uncertainty
+            )
+        })
+        .collect();
+    Some(CheckResult {
+        case: case.to_string(),
+        check: format!("stability decided at U = {u} m/s{variant}"),
+        expected: 0.0,
+        got: None,
+        deviation: None,
+        tolerance: "–".into(),
+        passed: false,
+        reason: Some(format!(
+            "undetermined: the finite-difference uncertainty cannot decide the sign of σ for {}",
+            modes.join(", ")
+        )),
+        source: "modes/metrics.rs (stability rule)".into(),
+        note: "change settings.linearize steps, or the case".into(),
+    })
 }
 
 fn user_expectations(c: &CheckSpec) -> Vec<Expectation<'_>> {

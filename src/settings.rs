@@ -94,9 +94,14 @@ pub struct ModeSettings {
     /// `mixed:<a>+<b>`. Default 0.5 (a majority).
     pub dominance: f64,
     /// A real part with |σ| below this [1/s] is neutral, not stable or unstable: doubling
-    /// in more than ln2/1e-6 s ≈ 8 days. Raised per mode to 10× its finite-difference
-    /// uncertainty. Default 1e-6.
+    /// in more than ln2/1e-6 s ≈ 8 days. Default 1e-6.
     pub neutral_rate: f64,
+    /// A real part within 10× its finite-difference uncertainty has an undecided sign: it
+    /// is neutral while that band is at most this [1/s] (growth, if any, doubles in more
+    /// than ln2/1e-4 s ≈ 1.9 h, far slower than any mode the reports rank), and
+    /// `undetermined` otherwise — never stable or unstable (`modes/metrics.rs`).
+    /// Default 1e-4.
+    pub max_neutral_uncertainty: f64,
 }
 
 impl Default for ModeSettings {
@@ -104,6 +109,7 @@ impl Default for ModeSettings {
         Self {
             dominance: 0.5,
             neutral_rate: 1e-6,
+            max_neutral_uncertainty: 1e-4,
         }
     }
 }

@@ -37,6 +37,11 @@ impl BlockAnalysis {
             .min_by(|a, b| a.metrics.zeta.unwrap().total_cmp(&b.metrics.zeta.unwrap()))
     }
 
+    /// The block's verdict ([`modes::Verdict`]).
+    pub fn verdict(&self) -> modes::Verdict {
+        modes::Verdict::of(self.modes.iter().map(|m| m.metrics.stability))
+    }
+
     /// Modes with a given name.
     pub fn named<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a Mode> + 'a {
         self.modes.iter().filter(move |m| m.name == name)
@@ -69,9 +74,14 @@ impl Analysis {
         self.blocks.iter().flat_map(|b| b.modes.iter())
     }
 
-    /// True when no mode is unstable.
+    /// The verdict over both blocks ([`modes::Verdict`]).
+    pub fn verdict(&self) -> modes::Verdict {
+        modes::Verdict::of(self.modes().map(|m| m.metrics.stability))
+    }
+
+    /// True when no mode is unstable or undetermined.
     pub fn stable(&self) -> bool {
-        self.modes().all(|m| m.metrics.stability != modes::Stability::Unstable)
+        self.verdict().is_stable()
     }
 }
 

@@ -21,7 +21,7 @@ use super::AnalysisError;
 use crate::linearize::{self, split::split, BlockKind};
 use crate::model::{ElementDamping, Model, StateLayout};
 use crate::modes::track::{mac, Trackable};
-use crate::modes::{eigen, Mode, ModeMetrics};
+use crate::modes::{eigen, Mode, ModeMetrics, StabilityRule};
 use crate::settings::Settings;
 use crate::trim::{Trim, TrimSummary};
 
@@ -104,12 +104,16 @@ pub fn probe_mode(
         return Ok(None);
     };
     let fd_uncertainty = (half_pair.value - pair.value).norm();
-    let band = settings.modes.neutral_rate.max(10.0 * fd_uncertainty);
+    let rule = StabilityRule::new(
+        settings.modes.neutral_rate,
+        fd_uncertainty,
+        settings.modes.max_neutral_uncertainty,
+    );
     Ok(Some(ProbedMode {
         eigenvalue: pair.value,
         vector: pair.vector,
         fd_uncertainty,
-        metrics: ModeMetrics::of(pair.value, band),
+        metrics: ModeMetrics::of(pair.value, &rule),
         mac,
     }))
 }

@@ -44,6 +44,12 @@ impl Checker {
 }
 
 /// All problems of a case; empty when it is valid.
+/// Finite-difference steps for positions [m] and velocities [m/s] that give a usable
+/// state matrix.
+pub const FD_STEP_RANGE_TRANSLATION: (f64, f64) = (1e-8, 1e-2);
+/// … for Euler angles [rad] and body rates [rad/s].
+pub const FD_STEP_RANGE_ROTATION: (f64, f64) = (1e-9, 1e-3);
+
 pub fn problems(case: &Case) -> Vec<Problem> {
     let mut c = Checker { problems: vec![] };
     if case.name.trim().is_empty() {
@@ -240,16 +246,48 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         }
     }
     c.positive("settings.trim.alternation_tolerance", s.trim.alternation_tolerance);
-    c.positive("settings.linearize.step_position", s.linearize.step_position);
-    c.positive("settings.linearize.step_velocity", s.linearize.step_velocity);
-    c.positive("settings.linearize.step_angle", s.linearize.step_angle);
-    c.positive("settings.linearize.step_rate", s.linearize.step_rate);
+    // Central differences lose ε|f|/h to round-off and h²|f'''| to truncation: outside
+    // these ranges one of the two swamps the state matrix (1e-16 rad gives σ = +0.008 1/s
+    // at U = 1 m/s where the true value is −0.0009).
+    for (field, value, (lo, hi)) in [
+        (
+            "settings.linearize.step_position",
+            s.linearize.step_position,
+            FD_STEP_RANGE_TRANSLATION,
+        ),
+        (
+            "settings.linearize.step_velocity",
+            s.linearize.step_velocity,
+            FD_STEP_RANGE_TRANSLATION,
+        ),
+        (
+            "settings.linearize.step_angle",
+            s.linearize.step_angle,
+            FD_STEP_RANGE_ROTATION,
+        ),
+        (
+            "settings.linearize.step_rate",
+            s.linearize.step_rate,
+            FD_STEP_RANGE_ROTATION,
+        ),
+    ] {
+        if c.finite(field, value) && !(lo..=hi).contains(&value) {
+            c.fail(
+                field,
+                format!("must be in [{lo:e}, {hi:e}] (a usable central-difference step), got {value:e}"),
+            );
+        }
+    }
     c.positive("settings.linearize.max_trim_residual", s.linearize.max_trim_residual);
     let d = s.modes.dominance;
     if c.finite("settings.modes.dominance", d) && !(d > 0.0 && d <= 1.0) {
         c.fail("settings.modes.dominance", format!("must be in (0, 1], got {d}"));
     }
     c.non_negative("settings.modes.neutral_rate", s.modes.neutral_rate);
+    c.non_negative(
+        "settings.modes.max_neutral_uncertainty",
+        s.modes.max_neutral_uncertainty,
+    );
     c.positive("settings.tracking.frequency_scale", s.tracking.frequency_scale);
     for (field, v) in [
         ("settings.tracking.min_score", s.tracking.min_score),

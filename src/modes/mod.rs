@@ -15,7 +15,7 @@ pub mod shape;
 pub mod track;
 
 pub use error::ModesError;
-pub use metrics::{ModeMetrics, Stability};
+pub use metrics::{ModeMetrics, Stability, StabilityRule, Verdict};
 
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
@@ -103,8 +103,8 @@ pub fn analyze_block(
         .zip(classes)
         .zip(fd_uncertainties)
         .map(|(((p, shares, _), c), fd_uncertainty)| {
-            let band = settings.neutral_rate.max(10.0 * fd_uncertainty);
-            let metrics = ModeMetrics::of(p.value, band);
+            let rule = StabilityRule::new(settings.neutral_rate, fd_uncertainty, settings.max_neutral_uncertainty);
+            let metrics = ModeMetrics::of(p.value, &rule);
             let reference = references
                 .iter()
                 .find(|r| r.block == block.kind && r.mode == c.name)

@@ -102,7 +102,9 @@ pub struct BlockReport<'a> {
     pub states: &'a [String],
     pub eigenvalues: Vec<[f64; 2]>,
     pub least_damped: Option<&'a str>,
+    /// No mode unstable or undetermined.
     pub stable: bool,
+    pub verdict: crate::modes::Verdict,
 }
 
 #[derive(Debug, Serialize)]
@@ -123,7 +125,9 @@ pub struct AnalyzeReport<'a> {
     pub coupling: Coupling,
     pub blocks: Blocks<'a>,
     pub modes: Vec<&'a Mode>,
+    /// No mode unstable or undetermined.
     pub stable: bool,
+    pub verdict: crate::modes::Verdict,
     pub references: &'a [Reference],
 }
 
@@ -132,10 +136,8 @@ fn block_report(b: &crate::analysis::BlockAnalysis) -> BlockReport<'_> {
         states: &b.states,
         eigenvalues: b.eigenvalues.iter().map(|c| [c.re, c.im]).collect(),
         least_damped: b.least_damped().map(|m| m.name.as_str()),
-        stable: b
-            .modes
-            .iter()
-            .all(|m| m.metrics.stability != crate::modes::Stability::Unstable),
+        stable: b.verdict().is_stable(),
+        verdict: b.verdict(),
     }
 }
 
@@ -160,6 +162,7 @@ impl<'a> AnalyzeReport<'a> {
             },
             modes: a.modes().collect(),
             stable: a.stable(),
+            verdict: a.verdict(),
             references: &a.references,
         }
     }

@@ -219,7 +219,7 @@ fn least_record(l: &LeastDamped) -> LeastDampedRecord {
 
 /// `modes.csv`: one row per (speed, tracked mode), header
 /// `block,id,name,U,sigma,omega_d,omega_n,zeta,period_n,period_d,stable`; empty cells
-/// where a quantity is undefined; `stable` is `true`, `false` or `neutral`.
+/// where a quantity is undefined; `stable` is `true`, `false`, `neutral` or `undetermined`.
 pub fn modes_csv(report: &SweepReport) -> String {
     format!("{CSV_HEADER}\n{}", csv_rows(&report.tracked_modes, None))
 }
@@ -234,6 +234,7 @@ pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
                 Stability::Stable => "true",
                 Stability::Unstable => "false",
                 Stability::Neutral => "neutral",
+                Stability::Undetermined => "undetermined",
             };
             if let Some(prefix) = prefix {
                 s.push_str(prefix);

@@ -4,7 +4,7 @@
 use std::fmt::Write;
 
 use crate::analysis::{Analysis, BlockAnalysis};
-use crate::modes::Mode;
+use crate::modes::{Mode, Stability, Verdict};
 
 fn opt(v: Option<f64>, width: usize, precision: usize) -> String {
     match v {
@@ -99,22 +99,22 @@ pub fn render_analysis(case_name: &str, a: &Analysis) -> String {
 }
 
 fn render_block(s: &mut String, b: &BlockAnalysis) {
-    let unstable: Vec<&str> = b
-        .modes
-        .iter()
-        .filter(|m| m.metrics.stability == crate::modes::Stability::Unstable)
-        .map(|m| m.name.as_str())
-        .collect();
-    let all_neutral = b
-        .modes
-        .iter()
-        .all(|m| m.metrics.stability == crate::modes::Stability::Neutral);
-    let verdict = if all_neutral {
-        "neutral: no mode is damped (zero wind has no aerodynamic damping)".to_string()
-    } else if unstable.is_empty() {
-        "stable".to_string()
-    } else {
-        format!("UNSTABLE: {}", unstable.join(", "))
+    let named = |stability| {
+        b.modes
+            .iter()
+            .filter(|m| m.metrics.stability == stability)
+            .map(|m| m.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let verdict = match b.verdict() {
+        Verdict::Neutral => "neutral: no mode is damped (zero wind has no aerodynamic damping)".to_string(),
+        Verdict::Stable => "stable".to_string(),
+        Verdict::Unstable => format!("UNSTABLE: {}", named(Stability::Unstable)),
+        Verdict::Undetermined => format!(
+            "UNDETERMINED: the finite-difference uncertainty cannot decide the sign of σ for {}",
+            named(Stability::Undetermined)
+        ),
     };
     let least = b
         .least_damped()
