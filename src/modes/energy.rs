@@ -133,7 +133,7 @@ pub fn energy_shares(model: &Model, geometry: &TrimGeometry, d: &ModalDisplaceme
     let mq = &m * &q;
     let body: Vec<f64> = (0..6).map(|k| (q[k].conj() * mq[k]).re).collect();
     let total = tether.iter().sum::<f64>() + body.iter().sum::<f64>();
-    if !(total > 0.0) {
+    if total.is_nan() || total <= 0.0 {
         return (EnergyShares::default(), 0.0);
     }
     let cross: f64 = (0..6)
