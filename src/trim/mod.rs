@@ -14,6 +14,8 @@
 //! A continuation trim ([`trim_from`]) starts Newton from a neighbouring trim and falls
 //! back to the full path if that fails.
 
+pub mod banded;
+pub mod banded_lu;
 pub mod conic;
 pub mod convex_stage;
 pub mod error;

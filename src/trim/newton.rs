@@ -5,7 +5,12 @@
 //! and the step length halved until `½‖r‖²` decreases by the Armijo fraction 1e-4.
 //! The outcome is returned whatever happens; it is never an error. With a [`Colouring`]
 //! the Jacobian's columns are perturbed in groups that reach disjoint rows (the trim's:
-//! 9 groups at any n, `residual::residual_colouring`), the same matrix bit for bit.
+//! 9 groups at any n, `residual::residual_colouring`), the same matrix bit for bit, and
+//! it is stored and factorized as a band ([`Banded`], [`BandedLu`]: bandwidths from the
+//! colouring's influence lists, 4 and 4 for the trim at any n), so a Newton iteration
+//! costs O(n) at any n instead of a dense O(n³) LU. The band LU chooses the pivots of
+//! dense partial-pivoting LU on the same matrix; without a colouring (the plain Jacobian,
+//! kept as the oracle) the matrix is dense and so is its LU.
 //!
 //! Jacobian reuse (when given a factorization, or from the second iteration on): each
 //! step first tries the full step with the last LU factorization — this solve's previous
@@ -21,6 +26,9 @@ use std::sync::Arc;
 
 use nalgebra::{DMatrix, DVector, Dyn, LU};
 
+use super::banded::Banded;
+use super::banded_lu::BandedLu;
+
 /// A step with a reused Jacobian is accepted when `‖r_new‖∞ ≤ REUSE_CONTRACTION · ‖r‖∞`:
 /// a chord rate of 1/4 or better reaches round-off from a neighbouring speed's trim in a
 /// handful of steps; a slower one is not worth keeping.
@@ -31,23 +39,45 @@ pub const MAX_REUSED_STEPS: usize = 30;
 /// An LU factorization of a residual Jacobian, kept for reuse.
 #[derive(Debug)]
 pub struct JacobianFactor {
-    lu: LU<f64, Dyn, Dyn>,
+    lu: Factorization,
+    size: usize,
+}
+
+#[derive(Debug)]
+enum Factorization {
+    /// Of a plain (dense) Jacobian.
+    Dense(LU<f64, Dyn, Dyn>),
+    /// Of a coloured (banded) one.
+    Banded(BandedLu),
 }
 
 impl JacobianFactor {
     fn of(j: DMatrix<f64>) -> Self {
-        Self { lu: j.lu() }
+        Self {
+            size: j.nrows(),
+            lu: Factorization::Dense(j.lu()),
+        }
+    }
+
+    fn of_banded(j: Banded) -> Self {
+        Self {
+            size: j.size(),
+            lu: Factorization::Banded(BandedLu::new(j)),
+        }
     }
 
     pub fn size(&self) -> usize {
-        self.lu.l().nrows()
+        self.size
     }
 
-    /// The Newton step `−J⁻¹r` (None when J is singular).
-    fn step(&self, r: &[f64]) -> Option<DVector<f64>> {
-        self.lu
-            .solve(&-DVector::from_column_slice(r))
-            .filter(|s| s.iter().all(|v| v.is_finite()))
+    /// The Newton step `−J⁻¹r` (None when J is singular or the step is not finite).
+    fn step(&self, r: &[f64]) -> Option<Vec<f64>> {
+        let minus_r: Vec<f64> = r.iter().map(|v| -v).collect();
+        match &self.lu {
+            Factorization::Dense(lu) => lu.solve(&DVector::from_vec(minus_r)).map(|s| s.as_slice().to_vec()),
+            Factorization::Banded(lu) => lu.solve(&minus_r),
+        }
+        .filter(|s| finite(s))
     }
 }
 
@@ -100,13 +130,27 @@ pub struct Colouring {
     pub rows: Vec<Vec<usize>>,
 }
 
+impl Colouring {
+    /// Lower and upper bandwidth of the Jacobian the influence lists allow: the largest
+    /// `row − column` and `column − row` over every listed entry.
+    pub fn bandwidths(&self) -> (usize, usize) {
+        self.rows
+            .iter()
+            .enumerate()
+            .flat_map(|(c, rows)| rows.iter().map(move |&r| (r.saturating_sub(c), c.saturating_sub(r))))
+            .fold((0, 0), |(kl, ku), (l, u)| (kl.max(l), ku.max(u)))
+    }
+}
+
 /// [`jacobian`] with the columns of each group of `colouring` perturbed together: two
 /// residual evaluations per group instead of per column. Each entry comes from the same
 /// arithmetic on the same residual values as in the plain version (the other columns of
-/// the group do not reach its row), so the matrix is bit-for-bit the plain one.
-pub fn jacobian_coloured(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64], colouring: &Colouring) -> DMatrix<f64> {
+/// the group do not reach its row), so the matrix is bit-for-bit the plain one. Stored as
+/// a band of [`Colouring::bandwidths`]: no m × m storage.
+pub fn jacobian_banded(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64], colouring: &Colouring) -> Banded {
     let m = u.len();
-    let mut j = DMatrix::zeros(m, m);
+    let (kl, ku) = colouring.bandwidths();
+    let mut j = Banded::zeros(m, kl, ku);
     let mut up = u.to_vec();
     let step = |c: usize| fd_step(u[c]);
     for group in &colouring.groups {
@@ -122,11 +166,16 @@ pub fn jacobian_coloured(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64], colou
             up[c] = u[c];
             let h = step(c);
             for &row in &colouring.rows[c] {
-                j[(row, c)] = (rp[row] - rm[row]) / (2.0 * h);
+                j.set(row, c, (rp[row] - rm[row]) / (2.0 * h));
             }
         }
     }
     j
+}
+
+/// [`jacobian_banded`] as a dense matrix, to compare with the plain [`jacobian`].
+pub fn jacobian_coloured(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64], colouring: &Colouring) -> DMatrix<f64> {
+    jacobian_banded(residual, u, colouring).to_dense()
 }
 
 /// Central-difference Jacobian of `residual` at `u`.
@@ -163,7 +212,8 @@ pub enum JacobianMethod<'a> {
     /// Column by column.
     #[default]
     Plain,
-    /// Grouped columns ([`jacobian_coloured`]): the same matrix, fewer residuals.
+    /// Grouped columns ([`jacobian_banded`]): the same matrix, fewer residuals, banded
+    /// storage and LU.
     Coloured(&'a Colouring),
 }
 
@@ -218,11 +268,10 @@ pub fn solve(
         if iterations == max_iterations {
             return outcome(NewtonStatus::MaxIterations, u, &r, iterations, reused_steps, factor);
         }
-        let j = match method {
-            JacobianMethod::Plain => jacobian(residual, &u),
-            JacobianMethod::Coloured(c) => jacobian_coloured(residual, &u, c),
-        };
-        let fresh = Arc::new(JacobianFactor::of(j));
+        let fresh = Arc::new(match method {
+            JacobianMethod::Plain => JacobianFactor::of(jacobian(residual, &u)),
+            JacobianMethod::Coloured(c) => JacobianFactor::of_banded(jacobian_banded(residual, &u, c)),
+        });
         iterations += 1;
         factor = Some(fresh.clone());
         let Some(step) = fresh.step(&r) else {
@@ -298,6 +347,47 @@ mod tests {
         for (a, b) in reused.u.iter().zip(&plain.u) {
             assert!((a - b).abs() < 1e-10, "{:?} vs {:?}", reused.u, plain.u);
         }
+    }
+
+    /// A chain-like system (each residual reaches its neighbours): the colouring's band is
+    /// tridiagonal, and Newton on the banded Jacobian and LU takes the same iterations to
+    /// the same root as on the dense ones.
+    #[test]
+    fn banded_newton_matches_dense_newton_on_a_chain() {
+        let m = 40;
+        let r = move |u: &[f64]| -> Vec<f64> {
+            (0..m)
+                .map(|i| {
+                    let left = if i > 0 { u[i - 1] } else { 0.0 };
+                    let right = if i + 1 < m { u[i + 1] } else { 0.0 };
+                    left - 4.0 * u[i] + right - 0.1 * u[i].powi(3) + 1.0 + 0.1 * i as f64
+                })
+                .collect()
+        };
+        let rows: Vec<Vec<usize>> = (0..m)
+            .map(|c| (c.saturating_sub(1)..(c + 2).min(m)).collect())
+            .collect();
+        let groups: Vec<Vec<usize>> = (0..3).map(|g| (g..m).step_by(3).collect()).collect();
+        let colouring = Colouring { groups, rows };
+        assert_eq!(colouring.bandwidths(), (1, 1));
+        let banded = jacobian_banded(&r, &vec![0.3; m], &colouring);
+        assert_eq!((banded.lower_bandwidth(), banded.upper_bandwidth()), (1, 1));
+        let on = || Reuse {
+            enabled: true,
+            initial: None,
+        };
+        let dense = solve(&r, vec![0.0; m], 1e-13, 30, on(), JacobianMethod::Plain);
+        let band = solve(&r, vec![0.0; m], 1e-13, 30, on(), JacobianMethod::Coloured(&colouring));
+        assert_eq!(dense.status, NewtonStatus::Converged, "dense: {:?}", dense.status);
+        assert_eq!(band.status, NewtonStatus::Converged, "banded: {:?}", band.status);
+        assert_eq!(
+            (band.iterations, band.reused_steps),
+            (dense.iterations, dense.reused_steps)
+        );
+        for (a, b) in band.u.iter().zip(&dense.u) {
+            assert!((a - b).abs() <= 1e-14, "{a} vs {b}");
+        }
+        assert_eq!(band.factor.map(|f| f.size()), Some(m));
     }
 
     #[test]
