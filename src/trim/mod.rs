@@ -5,7 +5,9 @@
 //!    QP (Clarabel, behind [`conic::ConicBackend`]), alternated with the drag loads —
 //!    globally convergent, and the place where "no equilibrium" is detected;
 //! 2. [`newton`]: damped Newton with line search on the 2n + 1 symmetric-plane residuals
-//!    ([`residual`]) to round-off;
+//!    ([`residual`]) to round-off, its Jacobian banded ([`banded`], [`banded_lu`]: O(n)
+//!    per iteration); the tolerance is the configured one or, for a long finely divided
+//!    tether, a few times the residual's round-off floor ([`residual::ResidualScale::tolerance`]);
 //! 3. the full 3-D static residual is evaluated (every force and moment component): a trim
 //!    is `Converged` only when it too is below the tolerance, else `NotSymmetric`; the
 //!    state residual `‖f(X*)‖∞` over all 6n + 6 states is reported, with its lateral part
@@ -110,6 +112,7 @@ fn polish(
     jacobian: Option<std::sync::Arc<newton::JacobianFactor>>,
 ) -> Trim {
     let scale = ResidualScale::of(model);
+    let tolerance = scale.tolerance(settings.residual_tolerance);
     let r = |u: &[f64]| static_residual(model, wind_speed, &scale, u);
     let reuse = newton::Reuse {
         enabled: settings.reuse_jacobian,
@@ -119,7 +122,7 @@ fn polish(
     let out = newton::solve(
         &r,
         u0,
-        settings.residual_tolerance,
+        tolerance,
         settings.max_newton_iterations,
         reuse,
         newton::JacobianMethod::Coloured(&colouring),
@@ -135,16 +138,16 @@ fn polish(
     if status != TrimStatus::Converged {
         t.message = Some(format!(
             "Newton ended {:?} after {} iterations with scaled residual {:.3e} (tolerance {:.1e})",
-            out.status, out.iterations, out.residual, settings.residual_tolerance
+            out.status, out.iterations, out.residual, tolerance
         ));
         return t;
     }
     // The symmetric-plane solution must also be a 3-D equilibrium.
-    if t.residual > settings.residual_tolerance {
+    if t.residual > tolerance {
         t.status = TrimStatus::NotSymmetric;
         t.message = Some(format!(
             "the x-z plane trim leaves a full 3-D scaled residual of {:.3e} (tolerance {:.1e}; lateral ‖f‖∞ = {:.3e}): the aerostat is not mirror-symmetric about its x-z plane (check the y components of centre_of_buoyancy, nose and fin positions, and per-fin overrides); the symmetric trim and the long/lat split do not apply",
-            t.residual, settings.residual_tolerance, t.lateral_residual
+            t.residual, tolerance, t.lateral_residual
         ));
         return t;
     }

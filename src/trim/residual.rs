@@ -4,10 +4,22 @@
 //! velocity is zero. Residual: the x and z net forces on every free node, the inertial
 //! x and z net force on the aerostat, and its pitch moment, scaled to be dimensionless:
 //! forces by the net lift F_b − m_a g, the moment by net lift × |r₁| (at least 1 m).
+//!
+//! Its round-off floor grows with n: a node position of size up to the tether length L
+//! carries an error ε L, which the element stiffness k = EA/ℓ₀ = EA n/L turns into a
+//! force error k ε L = EA n ε. Scaled by the net lift, that is ~1e-12 at n = 10 but 1e-10
+//! at n = 1000 and 2e-10 at n = 2000 for the baseline (measured: 6e-13, 1.2e-11 and
+//! 1.1e-10 at n = 10, 100, 1000). A convergence tolerance below the floor cannot be met,
+//! so the trim's is at least [`ROUND_OFF_MARGIN`] times it ([`ResidualScale::tolerance`]).
 
 use super::newton::Colouring;
 use crate::model::state::{StateLayout, EULER, POSITION};
 use crate::model::{loads::loads, ElementDamping, Model};
+
+/// The trim's tolerance is at least this many times the residual's round-off floor: the
+/// floor estimate is met to within 1.2× at n = 10 … 1000, and 4× leaves the tolerance at
+/// the configured 1e-10 up to n = 200 for the baseline.
+pub const ROUND_OFF_MARGIN: f64 = 4.0;
 
 /// Scales of the residual.
 #[derive(Debug, Clone, Copy)]
@@ -16,15 +28,25 @@ pub struct ResidualScale {
     pub force: f64,
     /// [N·m].
     pub moment: f64,
+    /// Round-off floor of the scaled residual, `ε k L / force` (dimensionless).
+    pub round_off: f64,
 }
 
 impl ResidualScale {
     pub fn of(model: &Model) -> Self {
         let force = model.net_lift().abs().max(1.0);
+        let t = &model.tether;
         Self {
             force,
             moment: force * model.aerostat.attachment.norm().max(1.0),
+            round_off: f64::EPSILON * t.element_stiffness * t.length / force,
         }
+    }
+
+    /// The convergence tolerance: `configured`, or [`ROUND_OFF_MARGIN`] × the round-off
+    /// floor where that is larger (a long, finely discretized tether).
+    pub fn tolerance(&self, configured: f64) -> f64 {
+        configured.max(ROUND_OFF_MARGIN * self.round_off)
     }
 }
 
