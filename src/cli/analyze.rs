@@ -12,10 +12,10 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     super::check_wind(args.wind)?;
     let model = Model::from_case(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
-    out(&text::render_analysis(&case.name, &a));
+    out(&text::render_analysis(&case.name, &a))?;
     if let Some(path) = &args.json {
         write_atomic(path, AnalyzeReport::new(&case, &a).to_json().as_bytes())?;
-        out(&format!("\nJSON report: {}\n", path.display()));
+        out(&format!("\nJSON report: {}\n", path.display()))?;
     }
     if args.fd_study {
         let rows = crate::converge::fd_study(&model, &case, args.wind)
@@ -33,15 +33,14 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
             t.push('\n');
         }
         t.push_str("  a plateau (changes near round-off for s around 1) means the step is neither truncation- nor round-off-limited\n");
-        out(&t);
+        out(&t)?;
     }
     if let Some(path) = &args.export_matrix {
-        npy::export_matrix(path, &a)?;
-        out(&format!(
-            "state matrix: {} (names in {})\n",
-            path.display(),
-            npy::sidecar_path(path).display()
-        ));
+        let names = match npy::export_matrix(path, &a)? {
+            Some(sidecar) => format!("names in {}", sidecar.display()),
+            None => "streamed, no names file".into(),
+        };
+        out(&format!("state matrix: {} ({names})\n", path.display()))?;
     }
     Ok(())
 }

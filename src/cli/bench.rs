@@ -54,6 +54,6 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     text.push_str(
         "cont.: trim by continuation from U − 1 m/s, reusing its Jacobian / a fresh Jacobian every iteration\neig: eigenvalues and eigenvectors (right and left); λ: eigenvalues only\nA/f: the coloured state matrix in units of one f evaluation (30 colours × 2 evaluations + assembly)\n",
     );
-    out(&text);
+    out(&text)?;
     Ok(())
 }

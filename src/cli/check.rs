@@ -96,7 +96,7 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
     }
     let failed = results.iter().filter(|r| !r.passed).count();
     text.push_str(&format!("{} passed, {failed} failed\n", results.len() - failed));
-    out(&text);
+    out(&text)?;
     if let Some(path) = &args.json {
         let json = serde_json::to_string_pretty(&results).expect("check results serialize");
         write_atomic(path, json.as_bytes())?;

@@ -91,6 +91,6 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         ));
     }
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
-    out(&text);
+    out(&text)?;
     Ok(())
 }

@@ -77,7 +77,7 @@ pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
         text.push_str(&format!("n = {n}: no analysis: {why}\n"));
     }
     text.push_str("– : the mode is not found as one mode of that name at that n (mixed, or named twice)\n");
-    out(&text);
+    out(&text)?;
     if let Some(path) = &args.json {
         write_atomic(path, serde_json::to_string_pretty(&c).expect("serializes").as_bytes())?;
     }

@@ -1,6 +1,7 @@
 //! Errors that end a command, with their exit codes: 2 for bad input (case file, --set,
 //! arguments, an output folder that is not a report), 1 for an analysis that could not be
-//! completed (no trim, non-finite matrix) or an output that could not be written.
+//! completed (no trim, non-finite matrix) or an output that could not be written (a file,
+//! a report folder or stdout).
 
 use crate::analysis::AnalysisError;
 use crate::model::CaseError;
@@ -16,6 +17,9 @@ pub enum CliError {
     Analysis(#[from] AnalysisError),
     #[error(transparent)]
     Report(#[from] ReportError),
+    /// Standard output could not be written (full disk, closed pipe): exit 1.
+    #[error("{}", stdout_message(source))]
+    Stdout { source: std::io::Error },
     #[error("{failed} of {total} checks failed")]
     ChecksFailed { failed: usize, total: usize },
 }
@@ -24,9 +28,18 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             Self::Case(_) | Self::BadArgument(_) => 2,
-            Self::Report(ReportError::NotAReport { .. }) => 2,
+            Self::Report(ReportError::NotAReport { .. } | ReportError::NotAFile { .. }) => 2,
             Self::Analysis(AnalysisError::Trim(crate::trim::TrimError::InvalidWindSpeed(_))) => 2,
-            Self::Analysis(_) | Self::Report(_) | Self::ChecksFailed { .. } => 1,
+            Self::Analysis(_) | Self::Report(_) | Self::ChecksFailed { .. } | Self::Stdout { .. } => 1,
         }
+    }
+}
+
+/// A closed pipe gets a short message; any other stdout failure names its cause.
+fn stdout_message(e: &std::io::Error) -> String {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        "stdout was closed before the output was written (broken pipe)".into()
+    } else {
+        format!("cannot write to stdout: {e}")
     }
 }

@@ -30,10 +30,17 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
     }
 }
 
-/// Print to stdout; a closed pipe (`aerostab … | head`) is not an error worth a panic.
-pub(crate) fn out(text: &str) {
+/// Print to stdout and flush. Every write error is an error ([`CliError::Stdout`], exit 1):
+/// a full disk or `> /dev/full` fails the run. A closed pipe (`aerostab … | head`) does not
+/// panic (Rust ignores SIGPIPE, so the write answers EPIPE): it is the same error, with a
+/// one-line message, so a truncated output is never mistaken for a complete one.
+pub(crate) fn out(text: &str) -> Result<(), CliError> {
     use std::io::Write;
-    let _ = std::io::stdout().lock().write_all(text.as_bytes());
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(|source| CliError::Stdout { source })
 }
 
 /// More threads than this is a typo, not a machine.

@@ -72,6 +72,6 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
         speeds.len(),
         best_summary(&scan),
         dir.display()
-    ));
+    ))?;
     Ok(())
 }

@@ -91,6 +91,6 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         text.push_str(&format!("WARNING outside the model's validity: {w}\n"));
     }
     text.push_str(&format!("report: {}/response.svg\n", dir.display()));
-    out(&text);
+    out(&text)?;
     Ok(())
 }

@@ -53,6 +53,6 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         ));
     }
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
-    out(&text);
+    out(&text)?;
     Ok(())
 }

@@ -43,11 +43,37 @@ impl Checker {
     }
 }
 
+/// Longest case name: it becomes a folder name (`reports/<name>`, `compare-<name>`, …).
+pub const MAX_NAME_LEN: usize = 64;
+
+/// A case's `name` is a file name, not a path: 1 to [`MAX_NAME_LEN`] characters from
+/// `A–Z a–z 0–9 . _ + -` and the space, not starting with `.` or a space, not ending with
+/// a space. So it holds no `/` or `\`, is never `.`, `..`, hidden or absolute, and has no
+/// control characters, and the default output folders stay inside `reports/`.
+pub fn name_rule(name: &str) -> Result<(), String> {
+    if name.is_empty() {
+        return Err("must not be empty".into());
+    }
+    if name.chars().count() > MAX_NAME_LEN {
+        return Err(format!("must be at most {MAX_NAME_LEN} characters (it names a folder)"));
+    }
+    let allowed = |ch: char| ch.is_ascii_alphanumeric() || matches!(ch, '.' | '_' | '+' | '-' | ' ');
+    if let Some(bad) = name.chars().find(|&ch| !allowed(ch)) {
+        return Err(format!(
+            "{bad:?} is not allowed: a name (it names a folder) uses only A-Z a-z 0-9 . _ + - and spaces"
+        ));
+    }
+    if name.starts_with('.') || name.starts_with(' ') || name.ends_with(' ') {
+        return Err("must not start with `.` or a space, nor end with a space (it names a folder)".into());
+    }
+    Ok(())
+}
+
 /// All problems of a case; empty when it is valid.
 pub fn problems(case: &Case) -> Vec<Problem> {
     let mut c = Checker { problems: vec![] };
-    if case.name.trim().is_empty() {
-        c.fail("name", "must not be empty");
+    if let Err(rule) = name_rule(&case.name) {
+        c.fail("name", rule);
     }
     let env = &case.environment;
     c.positive("environment.air_density", env.air_density);

@@ -1,11 +1,35 @@
-//! A report folder written as a whole: every file goes into a temporary sibling folder,
-//! which then replaces the target in one rename, so that an interrupted or failed run
-//! leaves the previous report intact and never a half-written one. An existing folder is
-//! replaced only if it looks like an aerostab report (it holds `report.json`) or is empty,
-//! unless forced.
+//! A report folder written as a whole, so that `--out` always holds either the previous
+//! report or the complete new one, never a half-written one, and never replaces a folder
+//! that is not an aerostab report without `--force`.
+//!
+//! Contract, in order:
+//! 1. `--out` is resolved lexically and physically ([`super::resolve`]): `..` through a
+//!    folder that does not exist yet and symbolic links cannot move the write past the
+//!    checks. The resolved parent folder is created if missing.
+//! 2. The writers' lock is taken on that parent ([`super::lock`]: `flock`, no lock file),
+//!    so concurrent runs into one folder serialize; both succeed, the last one wins.
+//! 3. Temporaries of dead runs in the parent are removed ([`super::stale`]: only the tool's
+//!    own names, dead PIDs, carrying the marker).
+//! 4. An existing `--out` is replaced only if it is an empty folder or a marked report
+//!    holding only the files its marker lists ([`super::marker`]); otherwise the run fails
+//!    with [`ReportError::NotAReport`] and its reason (exit 2), unless `force`.
+//! 5. The files go into the sibling `.<name>.tmp-<PID>`: the marker first, then each file,
+//!    each synced to disk, then the folder itself. Report files are plain names; no
+//!    sub-folders are created.
+//! 6. The temporary folder replaces `--out` in one atomic step ([`super::swap`]:
+//!    `renameat2` exchange, or no-replace when `--out` is new; two renames only where that
+//!    is unsupported), then the swapped-out previous folder is deleted.
+//!
+//! Any failure before step 6 deletes the temporary folder and leaves `--out` untouched.
+//! Every I/O failure is an error, including failing to delete the previous folder after
+//! the swap (the new report is then in place and the error names the leftover).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
+use super::lock::ParentLock;
+use super::marker::{check_replaceable, marker_bytes, MARKER};
+use super::resolve::resolve;
+use super::swap::{swap_into_place, Swapped};
 use super::ReportError;
 
 /// The files of a report: (name, content).
@@ -18,47 +42,106 @@ fn io(path: &Path) -> impl Fn(std::io::Error) -> ReportError + '_ {
     }
 }
 
-/// Does `dir` hold an aerostab report (or nothing at all)?
-fn replaceable(dir: &Path) -> bool {
-    dir.join("report.json").is_file() || std::fs::read_dir(dir).map(|mut d| d.next().is_none()).unwrap_or(false)
+/// The resolved target split into its parent folder and its name.
+fn target(dir: &Path) -> Result<(PathBuf, String), ReportError> {
+    let resolved = resolve(dir).map_err(io(dir))?;
+    let not_a_name = || ReportError::NotAReport {
+        path: dir.display().to_string(),
+        reason: "it resolves to a file system root, not a folder with a name".into(),
+    };
+    let name = resolved.file_name().ok_or_else(not_a_name)?;
+    let name = name
+        .to_str()
+        .map(str::to_string)
+        .ok_or_else(|| ReportError::NotAReport {
+            path: dir.display().to_string(),
+            reason: "its name is not valid UTF-8".into(),
+        })?;
+    let parent = resolved.parent().ok_or_else(not_a_name)?.to_path_buf();
+    Ok((parent, name))
 }
 
+/// Write `files` as the report folder `dir` (see the module docs for the contract).
 pub fn write_folder(dir: &Path, files: &Files, force: bool) -> Result<(), ReportError> {
-    if dir.exists() && !force && !replaceable(dir) {
-        return Err(ReportError::NotAReport {
-            path: dir.display().to_string(),
-        });
+    let (parent, name) = target(dir)?;
+    std::fs::create_dir_all(&parent).map_err(io(&parent))?;
+    let lock = ParentLock::acquire(&parent).map_err(io(&parent))?;
+    super::stale::clean(&parent);
+    let out = parent.join(&name);
+    let exists = match std::fs::symlink_metadata(&out) {
+        Ok(m) => {
+            if !force {
+                let verdict = if m.is_dir() {
+                    check_replaceable(&out)
+                } else {
+                    Err("it is not a folder".into())
+                };
+                verdict.map_err(|reason| ReportError::NotAReport {
+                    path: dir.display().to_string(),
+                    reason,
+                })?;
+            }
+            true
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => false,
+        Err(e) => return Err(io(&out)(e)),
+    };
+    let pid = std::process::id();
+    let tmp_name = format!(".{name}.tmp-{pid}");
+    let old_name = format!(".{name}.old-{pid}");
+    let tmp = parent.join(&tmp_name);
+    // Ours from an earlier failure in this process, or a dead run's that had our PID.
+    if tmp.exists() {
+        check_replaceable(&tmp)
+            .map_err(|reason| ReportError::NotAReport {
+                path: tmp.display().to_string(),
+                reason: format!("a leftover temporary that is not the tool's: {reason}"),
+            })
+            .and_then(|()| std::fs::remove_dir_all(&tmp).map_err(io(&tmp)))?;
     }
-    let parent = dir
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).map_err(io(parent))?;
-    let name = dir
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_else(|| "report".into());
-    let tmp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
-    let old = parent.join(format!(".{name}.old-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&tmp);
-    let result = (|| -> Result<(), ReportError> {
-        std::fs::create_dir_all(&tmp).map_err(io(&tmp))?;
-        for (file, bytes) in files {
-            let path = tmp.join(file);
-            std::fs::write(&path, bytes).map_err(io(&path))?;
+    std::fs::create_dir(&tmp).map_err(io(&tmp))?;
+    let written = fill(&tmp, files)
+        .and_then(|()| swap_into_place(lock.folder(), &parent, &tmp_name, &name, &old_name, exists).map_err(io(dir)));
+    let swapped = match written {
+        Ok(s) => s,
+        Err(e) => {
+            let _ = std::fs::remove_dir_all(&tmp);
+            return Err(e);
         }
-        if dir.exists() {
-            std::fs::rename(dir, &old).map_err(io(dir))?;
-        }
-        std::fs::rename(&tmp, dir).map_err(io(dir))?;
-        let _ = std::fs::remove_dir_all(&old);
-        Ok(())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_dir_all(&tmp);
-        if old.exists() && !dir.exists() {
-            let _ = std::fs::rename(&old, dir);
-        }
+    };
+    if let Swapped::Previous(previous) = swapped {
+        let removed = if previous.is_dir() {
+            std::fs::remove_dir_all(&previous)
+        } else {
+            std::fs::remove_file(&previous)
+        };
+        removed.map_err(io(&previous))?;
     }
-    result
+    drop(lock);
+    Ok(())
+}
+
+/// The marker, then every file, each synced, then the folder.
+fn fill(tmp: &Path, files: &Files) -> Result<(), ReportError> {
+    let marker = marker_bytes(files.iter().map(|(n, _)| n.as_str()));
+    write_synced(&tmp.join(MARKER), &marker)?;
+    for (file, bytes) in files {
+        write_synced(&tmp.join(file), bytes)?;
+    }
+    sync_folder(tmp)
+}
+
+fn write_synced(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
+    use std::io::Write;
+    let mut f = std::fs::File::create_new(path).map_err(io(path))?;
+    f.write_all(bytes).map_err(io(path))?;
+    f.sync_all().map_err(io(path))
+}
+
+fn sync_folder(dir: &Path) -> Result<(), ReportError> {
+    #[cfg(unix)]
+    std::fs::File::open(dir).and_then(|d| d.sync_all()).map_err(io(dir))?;
+    #[cfg(not(unix))]
+    let _ = dir;
+    Ok(())
 }

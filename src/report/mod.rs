@@ -1,14 +1,20 @@
 //! Reports: the terminal tables ([`text`]), the JSON report ([`json`]) and the state
-//! matrix export ([`npy`]); every file is written atomically ([`write`]).
+//! matrix export ([`npy`]); every file is written atomically ([`write`]), every report
+//! folder as a whole ([`folder`]: [`resolve`], [`lock`], [`stale`], [`marker`], [`swap`]).
 
 pub mod compare_files;
 pub mod folder;
 pub mod html;
 pub mod json;
+pub mod lock;
+pub mod marker;
 pub mod npy;
 pub mod plot;
+pub mod resolve;
 pub mod scan_files;
 pub mod simulation_files;
+pub mod stale;
+pub mod swap;
 pub mod sweep_files;
 pub mod sweep_json;
 pub mod text;
@@ -22,8 +28,14 @@ pub enum ReportError {
         #[source]
         source: std::io::Error,
     },
-    #[error("{path} exists and does not look like an aerostab report (no report.json): refusing to replace it; use --force or another --out")]
-    NotAReport { path: String },
+    /// An existing output folder that is not (only) an aerostab report: bad input.
+    #[error(
+        "{path} does not look like an aerostab report ({reason}): refusing to replace it; use --force or another --out"
+    )]
+    NotAReport { path: String, reason: String },
+    /// A single-file output that names something a file cannot be written to: bad input.
+    #[error("{path} is {kind}: refusing to write a file there")]
+    NotAFile { path: String, kind: String },
     #[error("cannot draw {plot}: {message}")]
     Plot { plot: String, message: String },
 }

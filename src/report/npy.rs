@@ -4,13 +4,17 @@
 //!
 //! Check in Python: `A = np.load("a.npy"); meta = json.load(open("a.states.json"))`,
 //! `np.linalg.eigvals(A[np.ix_(meta["longitudinal"], meta["longitudinal"])])`.
+//!
+//! Both files are written by [`write_atomic`] (links followed, regular files replaced
+//! atomically). When FILE is a FIFO or a device (the matrix is streamed through), no
+//! sidecar is written: `/dev/null.states.json` beside a device is never what a user wants.
 
 use std::path::{Path, PathBuf};
 
 use npyz::WriterBuilder;
 use serde::Serialize;
 
-use super::write::write_atomic;
+use super::write::{write_atomic, Delivery};
 use super::ReportError;
 use crate::analysis::Analysis;
 
@@ -27,7 +31,9 @@ pub fn sidecar_path(npy: &Path) -> PathBuf {
     npy.with_extension("states.json")
 }
 
-pub fn export_matrix(path: &Path, a: &Analysis) -> Result<(), ReportError> {
+/// Write A to `path` and, when that is a regular file, the sidecar; returns the sidecar's
+/// path if one was written.
+pub fn export_matrix(path: &Path, a: &Analysis) -> Result<Option<PathBuf>, ReportError> {
     let m = &a.state_matrix.a;
     let (rows, cols) = m.shape();
     let mut bytes = vec![];
@@ -49,7 +55,9 @@ pub fn export_matrix(path: &Path, a: &Analysis) -> Result<(), ReportError> {
         }
         w.finish().map_err(npy_error)?;
     }
-    write_atomic(path, &bytes)?;
+    if write_atomic(path, &bytes)? == Delivery::Stream {
+        return Ok(None);
+    }
     let sidecar = Sidecar {
         wind_speed: a.wind_speed,
         states: &a.state_matrix.names,
@@ -57,5 +65,7 @@ pub fn export_matrix(path: &Path, a: &Analysis) -> Result<(), ReportError> {
         lateral: &a.blocks[1].indices,
     };
     let text = serde_json::to_string_pretty(&sidecar).expect("sidecar serializes");
-    write_atomic(&sidecar_path(path), text.as_bytes())
+    let sidecar = sidecar_path(path);
+    write_atomic(&sidecar, text.as_bytes())?;
+    Ok(Some(sidecar))
 }

@@ -1,34 +1,112 @@
-//! Output files are written to a temporary name in the same folder and renamed when
-//! complete, so an interrupted run never leaves a half-written file.
+//! Single output files (`--json FILE`, `--export-matrix FILE`, …), written according to
+//! what is at FILE.
+//!
+//! Contract: FILE is first resolved ([`super::resolve`]): `..` and symbolic links are
+//! followed to the final target, so a link survives and its target gets the content.
+//! Then, by what the target is:
+//! - nothing, or a regular file: replaced atomically. The bytes go to `.<name>.tmp-<PID>`
+//!   beside the target, are synced, take over an existing file's permissions, and the
+//!   temporary is renamed over the target, all under the writers' lock on the target's
+//!   folder ([`super::lock`]); a failed write removes the temporary and leaves the old
+//!   file intact. A missing parent folder is created.
+//! - a FIFO or a character device (`/dev/null`, `/dev/stdout`, a named pipe): written
+//!   straight through, opened for writing without create or truncate, never replaced;
+//!   a write error (e.g. `/dev/full`) is an error.
+//! - a folder, a socket or a block device: refused ([`ReportError::NotAFile`], exit 2).
 
 use std::io::Write;
 use std::path::Path;
 
+use super::lock::ParentLock;
+use super::resolve::resolve;
 use super::ReportError;
 
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
+/// How [`write_atomic`] delivered the bytes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Delivery {
+    /// A regular file was created or atomically replaced.
+    File,
+    /// Written through to a FIFO or character device, which stays what it was.
+    Stream,
+}
+
+/// Write `bytes` to `path` (see the module docs for what happens to each kind of target).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Delivery, ReportError> {
     let io = |source| ReportError::Io {
         path: path.display().to_string(),
         source,
     };
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
+    let target = resolve(path).map_err(io)?;
+    let refuse = |kind: &str| ReportError::NotAFile {
+        path: path.display().to_string(),
+        kind: kind.into(),
+    };
+    let existing = match std::fs::symlink_metadata(&target) {
+        Ok(m) => Some(m),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => None,
+        Err(e) => return Err(io(e)),
+    };
+    if let Some(m) = &existing {
+        let t = m.file_type();
+        if t.is_dir() {
+            return Err(refuse("a folder"));
+        }
+        if !t.is_file() {
+            return match special_kind(&t) {
+                Special::Stream => stream(&target, bytes).map(|()| Delivery::Stream).map_err(io),
+                Special::Refused(kind) => Err(refuse(kind)),
+            };
+        }
+    }
+    let (Some(dir), Some(name)) = (target.parent(), target.file_name()) else {
+        return Err(refuse("a file system root"));
+    };
     std::fs::create_dir_all(dir).map_err(io)?;
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().to_string())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    let _lock = ParentLock::acquire(dir).map_err(io)?;
+    let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
     let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
+        let _ = std::fs::remove_file(&tmp);
+        let mut f = std::fs::File::create_new(&tmp)?;
         f.write_all(bytes)?;
+        if let Some(m) = &existing {
+            f.set_permissions(m.permissions())?;
+        }
         f.sync_all()?;
-        std::fs::rename(&tmp, path)
+        std::fs::rename(&tmp, &target)
     })();
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
-    result.map_err(io)
+    result.map(|()| Delivery::File).map_err(io)
+}
+
+enum Special {
+    Stream,
+    Refused(&'static str),
+}
+
+#[cfg(unix)]
+fn special_kind(t: &std::fs::FileType) -> Special {
+    use std::os::unix::fs::FileTypeExt;
+    if t.is_fifo() || t.is_char_device() {
+        Special::Stream
+    } else if t.is_socket() {
+        Special::Refused("a socket")
+    } else if t.is_block_device() {
+        Special::Refused("a block device")
+    } else {
+        Special::Refused("not a regular file")
+    }
+}
+
+#[cfg(not(unix))]
+fn special_kind(_: &std::fs::FileType) -> Special {
+    Special::Refused("not a regular file")
+}
+
+/// Write through to a FIFO or device: no create, no truncate, every error reported.
+fn stream(target: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let mut f = std::fs::OpenOptions::new().write(true).open(target)?;
+    f.write_all(bytes)?;
+    f.flush()
 }
