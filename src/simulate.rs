@@ -12,6 +12,13 @@
 //! Only the aerostat is perturbed (the tether nodes start at their trim positions), as in
 //! the thesis. The run records whether it leaves the model's validity (a fin past 90°,
 //! i.e. reversed flow, or a slack element).
+//!
+//! Limits, checked before the run ([`SimulateError`], bad input): at most
+//! [`MAX_OUTPUT_SAMPLES`] output samples, and at most [`MAX_WORK`] state-steps (RK4 steps
+//! × states + output samples × states², the linear propagation) — about three minutes
+//! on a 2-core machine. A run whose state stops being finite, or whose aerostat moves
+//! more than [`DIVERGENCE_RADIUS`] tether lengths from its trim, has diverged: it stops there and
+//! says when and how ([`SimulateError::Diverged`]).
 
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -20,6 +27,7 @@ use crate::analysis::Analysis;
 use crate::model::loads::{loads_into, Loads};
 use crate::model::state::{EULER, POSITION};
 use crate::model::{state_derivative_into, Model, StateLayout};
+use crate::trim::{ValidityWarning, WarningKind};
 
 /// The perturbation of the aerostat: c.m. position [m] and Euler angles [rad].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -80,7 +88,42 @@ pub struct Simulation {
     /// Normalized RMS difference per variable (None where the linear response is zero).
     pub agreement: [Option<f64>; 6],
     /// Reasons the nonlinear run left the model's validity (empty when it did not).
-    pub validity_warnings: Vec<String>,
+    pub validity_warnings: Vec<ValidityWarning>,
+}
+
+/// At most this many output samples.
+pub const MAX_OUTPUT_SAMPLES: usize = 1_000_000;
+/// At most this much work: RK4 steps × states + output samples × states².
+pub const MAX_WORK: f64 = 5e9;
+/// The run has diverged when the aerostat is farther than this many tether lengths from
+/// its trim position.
+pub const DIVERGENCE_RADIUS: f64 = 10.0;
+
+#[derive(Debug, thiserror::Error)]
+pub enum SimulateError {
+    #[error(
+        "{samples:.4e} output samples (duration {duration:e} s / interval {interval:e} s); at most {MAX_OUTPUT_SAMPLES}"
+    )]
+    TooManySamples { samples: f64, duration: f64, interval: f64 },
+    #[error(
+        "the run needs {steps:.3e} RK4 steps of h = {step:.3e} s (|λ|max = {fastest:.4e} 1/s) over {states} states: work {work:.3e} state-steps, at most {MAX_WORK:e} (about three minutes); shorten --duration, or use fewer tether elements"
+    )]
+    TooMuchWork {
+        steps: f64,
+        step: f64,
+        fastest: f64,
+        states: usize,
+        work: f64,
+    },
+    #[error("the nonlinear run diverged at t = {time:.4} s: {reason}")]
+    Diverged { time: f64, reason: String },
+}
+
+impl SimulateError {
+    /// A limit of the input (bad input), not a failed run.
+    pub fn is_limit(&self) -> bool {
+        !matches!(self, Self::Diverged { .. })
+    }
 }
 
 fn aerostat_deviation(layout: &StateLayout, x: &[f64], trim: &[f64]) -> [f64; 6] {
@@ -102,7 +145,7 @@ pub fn simulate(
     perturbation: Perturbation,
     duration: f64,
     output_interval: f64,
-) -> Simulation {
+) -> Result<Simulation, SimulateError> {
     let layout = StateLayout::new(model.tether.elements);
     let n = layout.len();
     let u = analysis.wind_speed;
@@ -115,9 +158,30 @@ pub fn simulate(
         .map(|l| l.norm())
         .fold(0.0_f64, f64::max)
         .max(1e-9);
-    let substeps = ((output_interval * fastest).ceil() as usize).max(1);
+    let samples = (duration / output_interval).round();
+    if samples.is_nan() || samples > MAX_OUTPUT_SAMPLES as f64 {
+        return Err(SimulateError::TooManySamples {
+            samples,
+            duration,
+            interval: output_interval,
+        });
+    }
+    let substeps_f = (output_interval * fastest).ceil().max(1.0);
+    let steps = samples * substeps_f;
+    let work = steps * n as f64 + samples * (n * n) as f64;
+    if work.is_nan() || work > MAX_WORK {
+        return Err(SimulateError::TooMuchWork {
+            steps,
+            step: output_interval / substeps_f,
+            fastest,
+            states: n,
+            work,
+        });
+    }
+    let substeps = substeps_f as usize;
     let h = output_interval / substeps as f64;
-    let outputs = (duration / output_interval).round() as usize;
+    let outputs = samples as usize;
+    let divergence_limit = DIVERGENCE_RADIUS * model.tether.length;
 
     let mut dx0 = DVector::zeros(n);
     let base = layout.aerostat();
@@ -138,10 +202,12 @@ pub fn simulate(
     let mut times = vec![0.0];
     let mut nonlinear = vec![aerostat_deviation(&layout, &x, trim)];
     let mut linear = vec![aerostat_deviation(&layout, lin.as_slice(), &vec![0.0; n])];
-    let mut warnings: Vec<String> = vec![];
-    let mut warn = |w: String| {
-        if !warnings.contains(&w) {
-            warnings.push(w);
+    // The trim's own warnings first (overload, strain beyond the limit…), then the run's.
+    let mut warnings: Vec<ValidityWarning> = analysis.summary.validity_warnings.clone();
+    // One warning per kind: the first time it happens.
+    let mut warn = |kind: WarningKind, message: String| {
+        if !warnings.iter().any(|w| w.kind == kind) {
+            warnings.push(ValidityWarning::new(kind, message));
         }
     };
     let mut buffer = Loads::default();
@@ -166,18 +232,38 @@ pub fn simulate(
         }
         lin = &propagator * lin;
         let t = step_out as f64 * output_interval;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(SimulateError::Diverged {
+                time: t,
+                reason: format!("state `{}` is no longer finite{}", layout.name(i), after(&warnings)),
+            });
+        }
+        let a = layout.aerostat() + POSITION;
+        let distance = (0..3).map(|k| (x[a + k] - trim[a + k]).powi(2)).sum::<f64>().sqrt();
+        if distance > divergence_limit {
+            return Err(SimulateError::Diverged {
+                time: t,
+                reason: format!(
+                    "the aerostat is {distance:.4e} m from its trim, more than {DIVERGENCE_RADIUS} tether lengths{}",
+                    after(&warnings)
+                ),
+            });
+        }
         loads_into(model, damping, u, &x, &mut buffer);
         let l = &buffer;
         for (fin, load) in model.aerostat.fins.iter().zip(&l.aerostat.fins) {
             if load.alpha.abs() > std::f64::consts::FRAC_PI_2 {
-                warn(format!(
-                    "fin `{}` in reversed flow (|α| > 90°) from t = {t:.1} s",
-                    fin.name
-                ));
+                warn(
+                    WarningKind::FinReversedFlow,
+                    format!("fin `{}` in reversed flow (|α| > 90°) from t = {t:.1} s", fin.name),
+                );
             }
         }
         if let Some(e) = l.elements.iter().position(|e| e.tension <= 0.0) {
-            warn(format!("element {} slack from t = {t:.1} s", e + 1));
+            warn(
+                WarningKind::SlackElement,
+                format!("element {} slack from t = {t:.1} s", e + 1),
+            );
         }
         times.push(t);
         nonlinear.push(aerostat_deviation(&layout, &x, trim));
@@ -191,7 +277,7 @@ pub fn simulate(
         let diff_rms = rms(&|k| nonlinear[k][v] - linear[k][v]);
         (lin_rms > 1e-12).then(|| diff_rms / lin_rms)
     });
-    Simulation {
+    Ok(Simulation {
         wind_speed: u,
         perturbation,
         duration: outputs as f64 * output_interval,
@@ -203,5 +289,15 @@ pub fn simulate(
         linear,
         agreement,
         validity_warnings: warnings,
+    })
+}
+
+/// ", after the …" naming the validity warnings seen before the divergence.
+fn after(warnings: &[ValidityWarning]) -> String {
+    if warnings.is_empty() {
+        String::new()
+    } else {
+        let w: Vec<&str> = warnings.iter().map(|w| w.message.as_str()).collect();
+        format!(" (before it: {})", w.join("; "))
     }
 }

@@ -17,12 +17,12 @@ fn worst(agreement: &[Option<f64>; 6]) -> f64 {
 fn linear_and_nonlinear_agree_and_the_gap_shrinks_with_the_perturbation() {
     let (case, model) = common::baseline(&[]);
     let a = aerostab::analysis::analyze(&model, 10.0, &case.settings).unwrap();
-    let full = simulate(&model, &a, Perturbation::THESIS, 60.0, 0.1);
+    let full = simulate(&model, &a, Perturbation::THESIS, 60.0, 0.1).unwrap();
     assert!(full.validity_warnings.is_empty(), "{:?}", full.validity_warnings);
     assert!(full.agreement.iter().all(|v| v.is_some()), "every variable is excited");
     let w1 = worst(&full.agreement);
     assert!(w1 < 0.10, "worst normalized RMS difference {w1}");
-    let half = simulate(&model, &a, Perturbation::THESIS.scaled(0.5), 60.0, 0.1);
+    let half = simulate(&model, &a, Perturbation::THESIS.scaled(0.5), 60.0, 0.1).unwrap();
     let w2 = worst(&half.agreement);
     assert!(w2 < 0.6 * w1, "halving the perturbation: {w1} → {w2}");
     // The step keeps RK4 stable on the stiffest mode.
@@ -47,7 +47,7 @@ fn the_linear_instability_grows_in_the_nonlinear_run_too() {
         theta: 0.0,
         psi: 0.0,
     };
-    let s = simulate(&model, &a, p, 1500.0, 0.5);
+    let s = simulate(&model, &a, p, 1500.0, 0.5).unwrap();
     let envelope = |from: f64, to: f64| {
         s.times
             .iter()

@@ -198,7 +198,9 @@ fn far_pitched_trim_is_found_from_scratch_and_by_continuation() {
     assert!((pitch(&scratch) - pitch(&continued)).abs() < 1e-6);
     let s = TrimSummary::of(&model, &scratch);
     assert!(
-        s.validity_warnings.iter().any(|w| w.contains("stall")),
+        s.validity_warnings
+            .iter()
+            .any(|w| w.kind == aerostab::trim::WarningKind::FinStalled && w.message.contains("stall")),
         "{:?}",
         s.validity_warnings
     );

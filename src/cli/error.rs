@@ -17,6 +17,9 @@ pub enum CliError {
     Analysis(#[from] AnalysisError),
     #[error(transparent)]
     Report(#[from] ReportError),
+    /// A simulation past its limits (exit 2) or one that diverged (exit 1).
+    #[error(transparent)]
+    Simulate(#[from] crate::simulate::SimulateError),
     /// Standard output could not be written (full disk, closed pipe): exit 1.
     #[error("{}", stdout_message(source))]
     Stdout { source: std::io::Error },
@@ -30,6 +33,8 @@ impl CliError {
             Self::Case(_) | Self::BadArgument(_) => 2,
             Self::Report(ReportError::NotAReport { .. } | ReportError::NotAFile { .. }) => 2,
             Self::Analysis(AnalysisError::Trim(crate::trim::TrimError::InvalidWindSpeed(_))) => 2,
+            Self::Simulate(e) if e.is_limit() => 2,
+            Self::Simulate(_) => 1,
             Self::Analysis(_) | Self::Report(_) | Self::ChecksFailed { .. } | Self::Stdout { .. } => 1,
         }
     }

@@ -60,7 +60,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     let model = Model::from_case(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
-    let s = simulate(&model, &a, perturbation, args.duration, args.interval);
+    let s = simulate(&model, &a, perturbation, args.duration, args.interval)?;
     let dir = args
         .out
         .clone()
@@ -88,7 +88,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         ));
     }
     for w in &s.validity_warnings {
-        text.push_str(&format!("WARNING outside the model's validity: {w}\n"));
+        text.push_str(&format!(
+            "WARNING outside the model's validity ({}): {w}\n",
+            w.kind.as_str()
+        ));
     }
     text.push_str(&format!("report: {}/response.svg\n", dir.display()));
     out(&text)?;

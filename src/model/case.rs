@@ -265,6 +265,15 @@ pub struct TetherSpec {
     pub tangential_drag: f64,
     /// Minimum break strength [N]; the report gives the safety factor at trim.
     pub break_strength: f64,
+    /// Element strain beyond which the linear elastic law does not hold [-]; a trim past
+    /// it carries a `strain_limit` validity warning. Default 0.04: HMPE fibre ropes like
+    /// Plasma break at about 3.5–4 % elongation.
+    #[serde(default = "default_strain_limit")]
+    pub strain_limit: f64,
+}
+
+fn default_strain_limit() -> f64 {
+    0.04
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]

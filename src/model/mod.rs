@@ -14,6 +14,7 @@ pub mod frames;
 pub mod hull;
 pub mod load;
 pub mod loads;
+pub mod magnitude;
 pub mod overrides;
 pub mod params;
 pub mod rhs;

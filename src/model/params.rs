@@ -107,6 +107,8 @@ pub struct Tether {
     pub normal_drag: f64,
     pub tangential_drag: f64,
     pub break_strength: f64,
+    /// Strain beyond which the linear elastic law does not hold [-].
+    pub strain_limit: f64,
 }
 
 impl Model {
@@ -134,6 +136,7 @@ impl Model {
             normal_drag: t.normal_drag,
             tangential_drag: t.tangential_drag,
             break_strength: t.break_strength,
+            strain_limit: t.strain_limit,
         };
 
         let a = &case.aerostat;

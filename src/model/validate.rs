@@ -76,6 +76,27 @@ pub const FD_STEP_RANGE_TRANSLATION: (f64, f64) = (1e-8, 1e-2);
 /// … for Euler angles [rad] and body rates [rad/s].
 pub const FD_STEP_RANGE_ROTATION: (f64, f64) = (1e-9, 1e-3);
 
+/// The principal moments of every real mass distribution satisfy the triangle inequality
+/// I₁ + I₂ ≥ I₃ (I₁ + I₂ − I₃ = 2∫z² dm ≥ 0 in principal axes). A tensor that breaks it
+/// is no body's, and near the edge (ixz² → ixx·izz) the state matrix reaches 1e12.
+/// `None` when the rule holds (or the entries are not finite: reported elsewhere).
+fn triangle_rule(i: &super::case::InertiaSpec) -> Option<String> {
+    let m = nalgebra::Matrix3::new(i.ixx, 0.0, -i.ixz, 0.0, i.iyy, 0.0, -i.ixz, 0.0, i.izz);
+    if !m.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let mut p: Vec<f64> = nalgebra::SymmetricEigen::new(m).eigenvalues.iter().copied().collect();
+    p.sort_by(f64::total_cmp);
+    // Round-off of the eigenvalues: a few ε of the largest moment.
+    let slack = 1e-12 * p[2].abs();
+    (p[0] + p[1] < p[2] - slack).then(|| {
+        format!(
+            "the principal moments {:.6e}, {:.6e}, {:.6e} kg·m² break the triangle inequality I₁ + I₂ ≥ I₃ that every real body satisfies",
+            p[0], p[1], p[2]
+        )
+    })
+}
+
 pub fn problems(case: &Case) -> Vec<Problem> {
     let mut c = Checker { problems: vec![] };
     if let Err(rule) = name_rule(&case.name) {
@@ -115,6 +136,8 @@ pub fn problems(case: &Case) -> Vec<Problem> {
             "aerostat.inertia.ixz",
             "ixz² must be below ixx·izz (the inertia tensor must be positive definite)",
         );
+    } else if let Some(rule) = triangle_rule(&a.inertia) {
+        c.fail("aerostat.inertia", rule);
     }
     c.non_negative("aerostat.added_mass.k1", a.added_mass.k1);
     c.non_negative("aerostat.added_mass.k3", a.added_mass.k3);
@@ -212,6 +235,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     c.non_negative("tether.normal_drag", t.normal_drag);
     c.non_negative("tether.tangential_drag", t.tangential_drag);
     c.positive("tether.break_strength", t.break_strength);
+    c.positive("tether.strain_limit", t.strain_limit);
 
     for (i, check) in case.checks.iter().enumerate() {
         let at = |k: &str| format!("checks.{i}.{k}");
@@ -323,6 +347,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
             c.fail(field, format!("must be in [0, 1], got {v}"));
         }
     }
+    c.problems.extend(super::magnitude::magnitude_problems(case));
 
     if c.problems.is_empty() {
         lift_rules(case, &mut c);

@@ -8,4 +8,6 @@ pub enum ModesError {
     NoConvergence { size: usize },
     #[error("the eigen-decomposition of the {size}×{size} block returned a non-finite eigenvalue")]
     NonFiniteEigenvalue { size: usize },
+    #[error("the kinetic energy of the mode λ = {re:.6e} {im:+.6e}i is {energy:e}, not a positive finite number: its energy shares are undefined")]
+    NonFiniteEnergy { re: f64, im: f64, energy: f64 },
 }

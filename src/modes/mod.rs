@@ -74,13 +74,20 @@ pub fn analyze_block(
     let sine_basis = shape::SineBasis::new(model.tether.elements);
     let evidence: Vec<_> = pairs
         .into_iter()
-        .map(|p| {
+        .map(|p| -> Result<_, ModesError> {
             let mut full = DVector::from_element(full_len, Complex::new(0.0, 0.0));
             for (k, &i) in block.states.iter().enumerate() {
                 full[i] = p.vector[k];
             }
             let d = energy::modal_displacement(model, geometry, &full);
             let (shares, total) = energy::energy_shares(model, geometry, &d);
+            if !(total.is_finite() && total > 0.0) {
+                return Err(ModesError::NonFiniteEnergy {
+                    re: p.value.re,
+                    im: p.value.im,
+                    energy: total,
+                });
+            }
             let c = classify::classify(
                 &classify::ModeEvidence {
                     eigenvalue: p.value,
@@ -93,9 +100,9 @@ pub fn analyze_block(
                 },
                 settings.dominance,
             );
-            (p, shares, c)
+            Ok((p, shares, c))
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
     let mut classes: Vec<classify::Classification> = evidence.iter().map(|e| e.2.clone()).collect();
     classify::resolve_duplicates(&mut classes, block.kind == BlockKind::Lateral);
     let mut modes: Vec<Mode> = evidence

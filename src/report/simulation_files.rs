@@ -28,7 +28,7 @@ struct SimulationReport<'a> {
     fastest_eigenvalue: f64,
     integrator: &'static str,
     agreement: serde_json::Map<String, serde_json::Value>,
-    validity_warnings: &'a [String],
+    validity_warnings: &'a [crate::trim::ValidityWarning],
 }
 
 pub const INTEGRATOR: &str = "fixed-step RK4, h = Δt_out / ceil(Δt_out·|λ|max) (h|λ|max ≤ 1); linear: exp(A Δt_out)";

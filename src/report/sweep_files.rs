@@ -199,7 +199,11 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
                 format!("{:.1}", t.safety_factor),
                 format!("{:.1}", t.blow_down_deg),
                 format!("{:.1e}", t.residual),
-                t.validity_warnings.join("; "),
+                t.validity_warnings
+                    .iter()
+                    .map(|w| w.message.as_str())
+                    .collect::<Vec<_>>()
+                    .join("; "),
             ],
             None => vec![
                 format!("{}", p.wind_speed),

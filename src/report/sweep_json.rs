@@ -59,7 +59,7 @@ pub struct TrimRecord {
     pub top_tension: f64,
     pub safety_factor: f64,
     pub blow_down_deg: f64,
-    pub validity_warnings: Vec<String>,
+    pub validity_warnings: Vec<crate::trim::ValidityWarning>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

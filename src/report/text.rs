@@ -77,7 +77,11 @@ pub fn render_analysis(case_name: &str, a: &Analysis) -> String {
         t.residual, t.state_residual, t.lateral_residual
     );
     for w in &m.validity_warnings {
-        let _ = writeln!(s, "  WARNING           outside the model's validity: {w}");
+        let _ = writeln!(
+            s,
+            "  WARNING           outside the model's validity ({}): {w}",
+            w.kind.as_str()
+        );
     }
     let c = &a.coupling;
     let _ = writeln!(

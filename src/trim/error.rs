@@ -3,7 +3,7 @@
 
 #[derive(Debug, thiserror::Error)]
 pub enum TrimError {
-    #[error("wind speed must be a finite number >= 0 m/s, got {0}")]
+    #[error("wind speed must be a finite number in [0, 100] m/s (incompressible aerodynamics, Mach < 0.3), got {0:e}")]
     InvalidWindSpeed(f64),
     #[error("the conic solver could not be set up: {0}")]
     ConicSetup(String),

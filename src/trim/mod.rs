@@ -27,10 +27,12 @@ pub mod pitch;
 pub mod residual;
 pub mod static_tether;
 pub mod summary;
+pub mod warning;
 
 pub use error::TrimError;
 pub use outcome::{Trim, TrimStatus};
 pub use summary::TrimSummary;
+pub use warning::{ValidityWarning, WarningKind};
 
 use crate::model::attachment::zero_wind_pitch;
 use crate::model::{state_derivative, ElementDamping, Model, StateLayout};
@@ -53,8 +55,13 @@ pub fn attachment_pitch_seed(model: &Model) -> f64 {
     )
 }
 
+/// The largest reference wind speed [m/s]: the aerodynamic laws are incompressible, which
+/// holds to about Mach 0.3 (≈ 100 m/s at sea level); beyond it every result would be
+/// outside the model.
+pub const MAX_WIND_SPEED: f64 = 100.0;
+
 fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
-    if wind_speed.is_finite() && wind_speed >= 0.0 {
+    if wind_speed.is_finite() && (0.0..=MAX_WIND_SPEED).contains(&wind_speed) {
         Ok(())
     } else {
         Err(TrimError::InvalidWindSpeed(wind_speed))

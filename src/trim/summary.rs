@@ -1,9 +1,11 @@
 //! Engineering summary of a trim: where the aerostat flies, how hard the tether pulls,
 //! and whether the point is inside the model's validity (fins unstalled, tether taut,
-//! blow-down below 60°).
+//! blow-down below 60°, tension below the break strength, strain below the material's
+//! limit: [`super::warning`]).
 
 use serde::Serialize;
 
+use super::warning::{ValidityWarning, WarningKind};
 use super::Trim;
 use crate::model::loads::loads;
 use crate::model::{ElementDamping, Model};
@@ -43,8 +45,10 @@ pub struct TrimSummary {
     /// Air-relative speed at the c.m. [m/s].
     pub airspeed: f64,
     pub fins: Vec<FinAngle>,
+    /// Largest element strain (l − ℓ₀)/ℓ₀ [-].
+    pub max_strain: f64,
     /// Reasons the point lies outside the model's validity (empty when inside).
-    pub validity_warnings: Vec<String>,
+    pub validity_warnings: Vec<ValidityWarning>,
 }
 
 impl TrimSummary {
@@ -67,15 +71,53 @@ impl TrimSummary {
             })
             .collect();
         let blow_down_deg = attach.x.hypot(attach.y).atan2(attach.z).to_degrees();
+        let l0 = model.tether.element_length;
+        let max_strain = l
+            .elements
+            .iter()
+            .map(|e| (e.length - l0) / l0)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let safety_factor = model.tether.break_strength / max_tension.max(f64::MIN_POSITIVE);
         let mut warnings = vec![];
         for f in fins.iter().filter(|f| f.stalled) {
-            warnings.push(format!("fin `{}` is past stall (α = {:.1}°)", f.name, f.alpha_deg));
+            warnings.push(ValidityWarning::new(
+                WarningKind::FinStalled,
+                format!("fin `{}` is past stall (α = {:.1}°)", f.name, f.alpha_deg),
+            ));
         }
-        for (e, t) in tensions.iter().enumerate().filter(|(_, t)| **t <= 0.0) {
-            warnings.push(format!("element {} is slack (T = {t:.3} N)", e + 1));
+        let slack: Vec<usize> = (0..n).filter(|&e| tensions[e] <= 0.0).collect();
+        if let Some(&first) = slack.first() {
+            let which = if slack.len() == 1 {
+                format!("element {} is slack", first + 1)
+            } else {
+                format!("{} elements are slack (the first: element {})", slack.len(), first + 1)
+            };
+            warnings.push(ValidityWarning::new(WarningKind::SlackElement, which));
         }
         if blow_down_deg > BLOW_DOWN_LIMIT_DEG {
-            warnings.push(format!("blow-down {blow_down_deg:.1}° exceeds {BLOW_DOWN_LIMIT_DEG}°"));
+            warnings.push(ValidityWarning::new(
+                WarningKind::BlowDown,
+                format!("blow-down {blow_down_deg:.1}° exceeds {BLOW_DOWN_LIMIT_DEG}°"),
+            ));
+        }
+        if safety_factor < 1.0 {
+            warnings.push(ValidityWarning::new(
+                WarningKind::Overload,
+                format!(
+                    "tension {:.4e} N exceeds the break strength {:.4e} N (safety factor {safety_factor:.2}): the tether breaks",
+                    max_tension, model.tether.break_strength
+                ),
+            ));
+        }
+        if max_strain > model.tether.strain_limit {
+            warnings.push(ValidityWarning::new(
+                WarningKind::StrainLimit,
+                format!(
+                    "strain {:.3} % exceeds the material's limit {:.3} % (tether.strain_limit): the linear elastic law does not hold",
+                    100.0 * max_strain,
+                    100.0 * model.tether.strain_limit
+                ),
+            ));
         }
         Self {
             aerostat_position: l.pose.position.into(),
@@ -83,7 +125,8 @@ impl TrimSummary {
             pitch_deg: l.pose.euler.y.to_degrees(),
             top_tension: tensions[n - 1],
             max_tension,
-            safety_factor: model.tether.break_strength / max_tension.max(f64::MIN_POSITIVE),
+            safety_factor,
+            max_strain,
             element_tensions: tensions,
             blow_down_deg,
             top_elevation_deg: elevation(&l.elements[n - 1].tangent),
