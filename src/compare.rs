@@ -3,7 +3,7 @@
 //! period of every configuration side by side.
 
 use crate::linearize::BlockKind;
-use crate::model::{parse_case, Case, CaseError, Model};
+use crate::model::{parse_case, read_case_file, Case, CaseError, Model};
 use crate::report::sweep_files::plotted_tracks;
 use crate::report::sweep_json::{SweepReport, TrackRecord};
 use crate::sweep::run_sweep;
@@ -43,10 +43,7 @@ pub fn configuration(
     label: String,
     overrides: Vec<String>,
 ) -> Result<Configuration, CaseError> {
-    let text = std::fs::read_to_string(path).map_err(|source| CaseError::Io {
-        path: path.display().to_string(),
-        source,
-    })?;
+    let text = read_case_file(path)?;
     let case = parse_case(&text, &path.display().to_string(), &overrides)?;
     Ok(Configuration { label, overrides, case })
 }

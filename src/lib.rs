@@ -16,6 +16,7 @@ pub mod check;
 pub mod cli;
 pub mod compare;
 pub mod converge;
+pub mod format;
 pub mod linearize;
 pub mod model;
 pub mod modes;

@@ -36,13 +36,46 @@ pub enum CaseError {
         field: Option<String>,
         message: String,
     },
+    /// Several shape problems (unknown or missing fields, wrong types), all of them listed:
+    /// see [`super::shape`] for how they are collected.
+    #[error("{path}: {} problem(s) of shape{}:\n{}", problems.len(), if *more { format!(" (the first {})", problems.len()) } else { String::new() }, list(problems))]
+    Shapes {
+        path: String,
+        problems: Vec<ShapeProblem>,
+        /// More problems may follow the listed ones (the list is capped).
+        more: bool,
+    },
+    /// The file is larger than [`super::load::MAX_CASE_BYTES`] (or a stream that does not end).
+    #[error("{path}: a case file may hold at most {limit_bytes} bytes (4 MiB); this one holds more")]
+    TooLarge { path: String, limit_bytes: u64 },
     #[error("--set {argument}: {reason}")]
     Override { argument: String, reason: String },
     #[error("{path}: {} problem(s):\n{}", problems.len(), list(problems))]
     Invalid { path: String, problems: Vec<Problem> },
 }
 
-fn list(problems: &[Problem]) -> String {
+/// One shape problem of a case: where (line and column when the file's text is at fault),
+/// which field (dotted path), and serde's rule in words.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShapeProblem {
+    pub location: Option<(usize, usize)>,
+    pub field: Option<String>,
+    pub message: String,
+}
+
+impl fmt::Display for ShapeProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some((l, c)) = self.location {
+            write!(f, "{l}:{c}: ")?;
+        }
+        if let Some(field) = &self.field {
+            write!(f, "{field}: ")?;
+        }
+        write!(f, "{}", self.message)
+    }
+}
+
+fn list<T: fmt::Display>(problems: &[T]) -> String {
     problems
         .iter()
         .map(|p| format!("  - {p}"))

@@ -17,6 +17,7 @@ pub mod loads;
 pub mod overrides;
 pub mod params;
 pub mod rhs;
+pub mod shape;
 pub mod state;
 pub mod statics;
 pub mod tether;
@@ -25,7 +26,7 @@ pub mod wind;
 
 pub use case::Case;
 pub use error::{CaseError, Problem};
-pub use load::{load_case, parse_case};
+pub use load::{load_case, parse_case, read_case_file};
 pub use params::Model;
 pub use rhs::{state_derivative, state_derivative_into};
 pub use state::StateLayout;

@@ -3,10 +3,15 @@
 
 use super::case::{AddedInertiaSpec, Case, WindSpec};
 use super::error::Problem;
+use crate::format::fmt_num;
 
 /// More elements than this make the state matrix (6n+6)² dense and the lumped chain finer
 /// than the physics needs (the harmonics of interest converge by n ≈ 40).
 pub const MAX_ELEMENTS: usize = 2000;
+
+/// The lowest `environment.wind.reference_height` [m]: below it U_ref (z/z_ref)^p at the
+/// aerostat's height is not a physical wind (at 1e-300 m it overflows to ∞ and the loads to NaN).
+pub const MIN_REFERENCE_HEIGHT: f64 = 1e-3;
 
 struct Checker {
     problems: Vec<Problem>,
@@ -21,19 +26,19 @@ impl Checker {
     }
     fn finite(&mut self, field: &str, value: f64) -> bool {
         if !value.is_finite() {
-            self.fail(field, format!("must be a finite number, got {value}"));
+            self.fail(field, format!("must be a finite number, got {}", fmt_num(value)));
             return false;
         }
         true
     }
     fn positive(&mut self, field: &str, value: f64) {
         if self.finite(field, value) && value <= 0.0 {
-            self.fail(field, format!("must be > 0, got {value}"));
+            self.fail(field, format!("must be > 0, got {}", fmt_num(value)));
         }
     }
     fn non_negative(&mut self, field: &str, value: f64) {
         if self.finite(field, value) && value < 0.0 {
-            self.fail(field, format!("must be >= 0, got {value}"));
+            self.fail(field, format!("must be >= 0, got {}", fmt_num(value)));
         }
     }
     fn vector(&mut self, field: &str, value: &[f64; 3]) {
@@ -57,11 +62,21 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         exponent,
     } = env.wind
     {
-        c.positive("environment.wind.reference_height", reference_height);
+        let z_ref = "environment.wind.reference_height";
+        if c.finite(z_ref, reference_height) && reference_height < MIN_REFERENCE_HEIGHT {
+            c.fail(
+                z_ref,
+                format!(
+                    "must be >= {} m (a wind measured at a height below 1 mm is not a wind profile: (z/z_ref)^p overflows), got {}",
+                    fmt_num(MIN_REFERENCE_HEIGHT),
+                    fmt_num(reference_height)
+                ),
+            );
+        }
         if c.finite("environment.wind.exponent", exponent) && !(0.0..1.0).contains(&exponent) {
             c.fail(
                 "environment.wind.exponent",
-                format!("must be in [0, 1), got {exponent}"),
+                format!("must be in [0, 1), got {}", fmt_num(exponent)),
             );
         }
     }
@@ -95,7 +110,10 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         Some(AddedInertiaSpec::Lamb { fineness_ratio }) => {
             let f = "aerostat.added_mass.inertia.lamb.fineness_ratio";
             if c.finite(f, *fineness_ratio) && *fineness_ratio <= 1.0 {
-                c.fail(f, format!("must be > 1 (a prolate spheroid), got {fineness_ratio}"));
+                c.fail(
+                    f,
+                    format!("must be > 1 (a prolate spheroid), got {}", fmt_num(*fineness_ratio)),
+                );
             }
         }
         None => {}
@@ -120,7 +138,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     if c.finite("aerostat.fins.stall_angle_deg", stall) && !(stall > 0.0 && stall < 90.0) {
         c.fail(
             "aerostat.fins.stall_angle_deg",
-            format!("must be in (0, 90) degrees, got {stall}"),
+            format!("must be in (0, 90) degrees, got {}", fmt_num(stall)),
         );
     }
     if f.list.is_empty() {
@@ -152,7 +170,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
             if c.finite("aerostat.attachment.pitch_deg", p) && !(p > -90.0 && p < 90.0) {
                 c.fail(
                     "aerostat.attachment.pitch_deg",
-                    format!("must be in (-90, 90) degrees, got {p}"),
+                    format!("must be in (-90, 90) degrees, got {}", fmt_num(p)),
                 );
             }
         }
@@ -187,7 +205,10 @@ pub fn problems(case: &Case) -> Vec<Problem> {
             c.fail(&at("mode"), "must name a mode, e.g. `pendulum`");
         }
         if c.finite(&at("wind_speed"), check.wind_speed) && check.wind_speed < 0.0 {
-            c.fail(&at("wind_speed"), format!("must be >= 0 m/s, got {}", check.wind_speed));
+            c.fail(
+                &at("wind_speed"),
+                format!("must be >= 0 m/s, got {}", fmt_num(check.wind_speed)),
+            );
         }
         match (check.period_s, check.zeta) {
             (None, None) => c.fail(&format!("checks.{i}"), "give `period_s` and/or `zeta`"),
@@ -219,7 +240,10 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         }
         for (i, u) in w.iter().enumerate() {
             if c.finite(&format!("sweep.wind_speeds.{i}"), *u) && *u < 0.0 {
-                c.fail(&format!("sweep.wind_speeds.{i}"), format!("must be >= 0 m/s, got {u}"));
+                c.fail(
+                    &format!("sweep.wind_speeds.{i}"),
+                    format!("must be >= 0 m/s, got {}", fmt_num(*u)),
+                );
             }
         }
         if w.windows(2).any(|p| p[1] <= p[0]) {
@@ -247,7 +271,10 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     c.positive("settings.linearize.max_trim_residual", s.linearize.max_trim_residual);
     let d = s.modes.dominance;
     if c.finite("settings.modes.dominance", d) && !(d > 0.0 && d <= 1.0) {
-        c.fail("settings.modes.dominance", format!("must be in (0, 1], got {d}"));
+        c.fail(
+            "settings.modes.dominance",
+            format!("must be in (0, 1], got {}", fmt_num(d)),
+        );
     }
     c.non_negative("settings.modes.neutral_rate", s.modes.neutral_rate);
     c.positive("settings.tracking.frequency_scale", s.tracking.frequency_scale);
@@ -256,7 +283,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         ("settings.tracking.low_mac", s.tracking.low_mac),
     ] {
         if c.finite(field, v) && !(0.0..=1.0).contains(&v) {
-            c.fail(field, format!("must be in [0, 1], got {v}"));
+            c.fail(field, format!("must be in [0, 1], got {}", fmt_num(v)));
         }
     }
 
@@ -278,8 +305,10 @@ fn lift_rules(case: &Case, c: &mut Checker) {
         c.fail(
             "aerostat.mass",
             format!(
-                "the aerostat is not lighter than air: buoyancy {buoyancy:.1} N, weight {:.1} N, net lift {net_lift:.1} N",
-                a.mass * g
+                "the aerostat is not lighter than air: buoyancy {} N, weight {} N, net lift {} N",
+                fmt_num(buoyancy),
+                fmt_num(a.mass * g),
+                fmt_num(net_lift)
             ),
         );
         return;
@@ -294,7 +323,9 @@ fn lift_rules(case: &Case, c: &mut Checker) {
         c.fail(
             "tether.length",
             format!(
-                "at zero wind the aerostat's pull {pull:.1} N cannot hold up the tether's {hanging:.1} N of free node weight: no equilibrium exists"
+                "at zero wind the aerostat's pull {} N cannot hold up the tether's {} N of free node weight: no equilibrium exists",
+                fmt_num(pull),
+                fmt_num(hanging)
             ),
         );
     }
@@ -307,8 +338,9 @@ fn lift_rules(case: &Case, c: &mut Checker) {
         c.fail(
             "aerostat.attachment.z",
             format!(
-                "z_l = {} m is not below F_b z_b / F_lz = {highest:.3} m: the aerostat would hang upside down in pitch (eq. 2.9 has no stable zero-wind trim)",
-                a.attachment.z
+                "z_l = {} m is not below F_b z_b / F_lz = {} m: the aerostat would hang upside down in pitch (eq. 2.9 has no stable zero-wind trim)",
+                fmt_num(a.attachment.z),
+                fmt_num(highest)
             ),
         );
     }
