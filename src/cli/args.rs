@@ -50,7 +50,7 @@ pub struct AnalyzeArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Reference wind speed U [m/s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, value_parser = user_number)]
     pub wind: f64,
     /// Write the full JSON report here.
     #[arg(long, value_name = "FILE")]
@@ -132,17 +132,17 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Reference wind speed U [m/s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, value_parser = user_number)]
     pub wind: f64,
     /// Aerostat perturbation, e.g. x=0.1,y=0.1,z=0.1,phi=0.01,theta=0.01,psi=0.01 (the
     /// default, the thesis' one); metres and radians.
     #[arg(long)]
     pub perturb: Option<String>,
     /// Simulated time [s].
-    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true, value_parser = user_number)]
     pub duration: f64,
     /// Output interval [s].
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true, value_parser = user_number)]
     pub interval: f64,
     /// Output folder (default: reports/<case>-simulate-U<U>).
     #[arg(long, value_name = "DIR")]
@@ -157,7 +157,7 @@ pub struct ConvergeArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Reference wind speed U [m/s].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, value_parser = user_number)]
     pub wind: f64,
     /// Element counts, comma separated (each doubling the last is best for Richardson).
     #[arg(long, default_value = "5,10,20,40,80")]
@@ -200,4 +200,13 @@ pub struct ScanArgs {
     /// Replace the output folder even if it does not look like an aerostab report.
     #[arg(long)]
     pub force: bool,
+}
+
+/// A number given on the command line, −0 read as 0 (so that it is echoed as `0`); range
+/// rules are the command's.
+pub fn user_number(text: &str) -> Result<f64, String> {
+    text.trim()
+        .parse::<f64>()
+        .map(crate::format::unsigned_zero)
+        .map_err(|_| format!("`{text}` is not a number"))
 }

@@ -1,5 +1,6 @@
 //! `aerostab check [CASE|DIR]… [--json FILE] [--set k=v]…`: run every case's checks and
-//! the automatic analytic ones; exit 0 when all pass, 1 when any fails, 2 on bad input.
+//! the automatic analytic ones; exit 0 when all pass, 1 when any fails, 2 on bad input
+//! (also: more than [`MAX_CASE_FILES`] case files, or one larger than 4 MiB).
 
 use std::path::PathBuf;
 
@@ -10,6 +11,16 @@ use crate::check::{run_checks, CheckResult};
 use crate::model::load_case;
 use crate::report::write::write_atomic;
 
+/// At most this many case files in one `check` (each read up to
+/// [`crate::model::load::MAX_CASE_BYTES`]).
+pub const MAX_CASE_FILES: usize = 10_000;
+
+fn too_many() -> CliError {
+    CliError::BadArgument(format!(
+        "check: at most {MAX_CASE_FILES} case files at once (folders included); give fewer or split the folder"
+    ))
+}
+
 fn case_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, CliError> {
     let mut files = vec![];
     for p in paths {
@@ -18,7 +29,11 @@ fn case_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, CliError> {
                 .map_err(|e| CliError::BadArgument(format!("{}: {e}", p.display())))?
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|f| f.extension().and_then(|x| x.to_str()) == Some("json"))
+                .take(MAX_CASE_FILES + 1 - files.len())
                 .collect();
+            if files.len() + in_dir.len() > MAX_CASE_FILES {
+                return Err(too_many());
+            }
             in_dir.sort();
             if in_dir.is_empty() {
                 return Err(CliError::BadArgument(format!(
@@ -29,6 +44,9 @@ fn case_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, CliError> {
             files.extend(in_dir);
         } else {
             files.push(p.clone());
+        }
+        if files.len() > MAX_CASE_FILES {
+            return Err(too_many());
         }
     }
     Ok(files)

@@ -25,8 +25,15 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         };
         configs.push(crate::compare::Configuration { label, ..c });
     }
+    let mut names: Vec<String> = vec![];
     for v in &args.variants {
         let (name, sets) = parse_variant(v).map_err(CliError::BadArgument)?;
+        if names.contains(&name) {
+            return Err(CliError::BadArgument(format!(
+                "--set-variant {v}: the name `{name}` is given to an earlier variant (each variant needs its own name)"
+            )));
+        }
+        names.push(name.clone());
         let mut all = args.overrides.clone();
         all.extend(sets.iter().cloned());
         configs.push(configuration(&args.cases[0], name, all)?);
@@ -54,7 +61,8 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     };
     if let Some(u) = at.iter().find(|u| !speeds.contains(u)) {
         return Err(CliError::BadArgument(format!(
-            "--at {u}: not one of the sweep's wind speeds"
+            "--at {}: not one of the sweep's wind speeds",
+            crate::format::fmt_num(*u)
         )));
     }
     let sweeps = with_jobs(args.jobs, || sweep_all(configs, &speeds))?;

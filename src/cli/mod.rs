@@ -60,7 +60,8 @@ pub(crate) fn check_wind(u: f64) -> Result<(), CliError> {
         Ok(())
     } else {
         Err(CliError::BadArgument(format!(
-            "--wind: must be a finite wind speed >= 0 m/s, got {u}"
+            "--wind: must be a finite wind speed >= 0 m/s, got {}",
+            crate::format::fmt_num(u)
         )))
     }
 }

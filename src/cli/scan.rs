@@ -41,6 +41,14 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
         .map(|p| parse_parameter(p))
         .collect::<Result<_, _>>()
         .map_err(CliError::BadArgument)?;
+    if let [first, second] = parameters.as_slice() {
+        if first.path == second.path {
+            return Err(CliError::BadArgument(format!(
+                "--param {}: the path `{}` is given twice (scan two different parameters, or one)",
+                args.params[1], second.path
+            )));
+        }
+    }
     let speeds = match &args.wind {
         Some(w) => parse_speeds(w).map_err(CliError::BadArgument)?,
         None => case

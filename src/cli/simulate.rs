@@ -7,6 +7,7 @@ use super::args::SimulateArgs;
 use super::error::CliError;
 use super::out;
 use crate::analysis::analyze;
+use crate::format::fmt_num;
 use crate::model::{load_case, Model};
 use crate::report::folder::write_folder;
 use crate::report::simulation_files::{simulation_files, INTEGRATOR};
@@ -39,20 +40,29 @@ pub fn parse_perturbation(text: &str) -> Result<Perturbation, String> {
                 ))
             }
         };
-        *slot = v;
+        *slot = crate::format::unsigned_zero(v);
     }
     Ok(p)
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let case = load_case(&args.case.case, &args.case.overrides)?;
-    let bad = |what: &str, v: f64| CliError::BadArgument(format!("--{what}: must be a finite number > 0, got {v}"));
+    let bad = |what: &str, v: f64| {
+        CliError::BadArgument(format!("--{what}: must be a finite number > 0 s, got {}", fmt_num(v)))
+    };
     super::check_wind(args.wind)?;
     if !(args.duration.is_finite() && args.duration > 0.0) {
         return Err(bad("duration", args.duration));
     }
-    if !(args.interval.is_finite() && args.interval > 0.0 && args.interval <= args.duration) {
+    if !(args.interval.is_finite() && args.interval > 0.0) {
         return Err(bad("interval", args.interval));
+    }
+    if args.duration < args.interval {
+        return Err(CliError::BadArgument(format!(
+            "--duration: must be at least the output interval (--interval {} s), got {} s",
+            fmt_num(args.interval),
+            fmt_num(args.duration)
+        )));
     }
     let perturbation = match &args.perturb {
         Some(p) => parse_perturbation(p).map_err(CliError::BadArgument)?,

@@ -15,9 +15,10 @@ use nalgebra::{Vector2, Vector3};
 
 use super::attachment_pitch_seed;
 use super::conic::{ConicBackend, ConicStatus};
-use super::outcome::{ConvexStageRecord, TrimStatus};
+use super::outcome::{listing, ConvexStageRecord, TrimStatus};
 use super::pitch::trim_pitch;
 use super::static_tether::solve_chain;
+use crate::format::fmt_num;
 use crate::model::frames::body_to_inertial;
 use crate::model::loads::{aerostat_loads, Pose};
 use crate::model::tether::element_load;
@@ -53,23 +54,37 @@ fn aerostat_pull(
         (pose.rotation * aerostat_loads(model, wind_speed, &pose).force).z
     };
     let Some(theta) = trim_pitch(model, wind_speed, position, seed, &|t| lift_at(t) > 0.0) else {
+        // A load that is not finite is no balance at all: say so, instead of listing the
+        // "roots" a NaN produces.
+        if let Some(theta) = [0.0, seed].into_iter().find(|t| !lift_at(*t).is_finite()) {
+            return Err(StageFailure {
+                status: TrimStatus::NoEquilibrium,
+                message: format!(
+                    "the aerostat's vertical force is not finite ({} N at pitch {}°) at U = {} m/s: the wind speed or the case values overflow the load model",
+                    fmt_num(lift_at(theta)),
+                    fmt_num((theta.to_degrees() * 10.0).round() / 10.0),
+                    fmt_num(wind_speed)
+                ),
+            });
+        }
         let roots = super::pitch::pitch_roots(model, wind_speed, position);
         let listed: Vec<String> = roots
             .iter()
             .map(|(t, stable)| {
                 format!(
-                    "{:.1}° ({}, vertical force {:.0} N)",
-                    t.to_degrees(),
+                    "{}° ({}, vertical force {} N)",
+                    fmt_num((t.to_degrees() * 10.0).round() / 10.0),
                     if *stable { "stable" } else { "unstable" },
-                    lift_at(*t)
+                    fmt_num(lift_at(*t).round())
                 )
             })
             .collect();
         return Err(StageFailure {
             status: TrimStatus::NoEquilibrium,
             message: format!(
-                "no statically stable pitch balance with the aerostat pulled up at U = {wind_speed} m/s (balances within ±80°: {}); if the fins cannot hold the hull's destabilizing (Munk) moment the aerostat diverges in pitch: larger fins or lift slope, or an attachment point further forward",
-                if listed.is_empty() { "none".to_string() } else { listed.join(", ") }
+                "no statically stable pitch balance with the aerostat pulled up at U = {} m/s (balances within ±80°: {}); if the fins cannot hold the hull's destabilizing (Munk) moment the aerostat diverges in pitch: larger fins or lift slope, or an attachment point further forward",
+                fmt_num(wind_speed),
+                listing(listed)
             ),
         });
     };
@@ -162,10 +177,12 @@ fn check_shape(model: &Model, wind_speed: f64, nodes: &[Vector2<f64>], stretch: 
         return Err(StageFailure {
             status: TrimStatus::NoEquilibrium,
             message: format!(
-                "at U = {wind_speed} m/s element {} would be slack (tension {:.3e} N): the aerostat's net lift {:.1} N against the tether's weight {weight:.1} N cannot keep the chain taut",
+                "at U = {} m/s element {} would be slack (tension {} N): the aerostat's net lift {} N against the tether's weight {} N cannot keep the chain taut",
+                fmt_num(wind_speed),
                 e + 1,
-                s * k,
-                model.net_lift()
+                fmt_num(s * k),
+                fmt_num(model.net_lift()),
+                fmt_num(weight)
             ),
         });
     }
@@ -173,9 +190,10 @@ fn check_shape(model: &Model, wind_speed: f64, nodes: &[Vector2<f64>], stretch: 
         return Err(StageFailure {
             status: TrimStatus::NoEquilibrium,
             message: format!(
-                "at U = {wind_speed} m/s node {} would be {:.2} m below the anchor: the tether would lie on the ground",
+                "at U = {} m/s node {} would be {} m below the anchor: the tether would lie on the ground",
+                fmt_num(wind_speed),
                 j + 1,
-                -node.y
+                fmt_num(-node.y)
             ),
         });
     }

@@ -3,7 +3,7 @@
 
 #[derive(Debug, thiserror::Error)]
 pub enum TrimError {
-    #[error("wind speed must be a finite number >= 0 m/s, got {0}")]
+    #[error("wind speed must be a finite number >= 0 m/s, got {}", crate::format::fmt_num(*.0))]
     InvalidWindSpeed(f64),
     #[error("the conic solver could not be set up: {0}")]
     ConicSetup(String),

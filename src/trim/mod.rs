@@ -28,6 +28,7 @@ pub use error::TrimError;
 pub use outcome::{Trim, TrimStatus};
 pub use summary::TrimSummary;
 
+use crate::format::fmt_num;
 use crate::model::attachment::zero_wind_pitch;
 use crate::model::{state_derivative, ElementDamping, Model, StateLayout};
 use crate::settings::TrimSettings;
@@ -73,7 +74,7 @@ pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<T
         Err(failure) => {
             let u = vec![0.0; residual::unknowns(layout.elements)];
             let mut t = finish(model, wind_speed, u, failure.status, 0, None);
-            t.message = Some(failure.message);
+            t.message = Some(outcome::brief(failure.message));
             Ok(t)
         }
     }
@@ -132,8 +133,11 @@ fn polish(
     t.jacobian = out.factor;
     if status != TrimStatus::Converged {
         t.message = Some(format!(
-            "Newton ended {:?} after {} iterations with scaled residual {:.3e} (tolerance {:.1e})",
-            out.status, out.iterations, out.residual, settings.residual_tolerance
+            "Newton ended {:?} after {} iterations with scaled residual {} (tolerance {})",
+            out.status,
+            out.iterations,
+            fmt_num(out.residual),
+            fmt_num(settings.residual_tolerance)
         ));
         return t;
     }
@@ -141,8 +145,10 @@ fn polish(
     if t.residual > settings.residual_tolerance {
         t.status = TrimStatus::NotSymmetric;
         t.message = Some(format!(
-            "the x-z plane trim leaves a full 3-D scaled residual of {:.3e} (tolerance {:.1e}; lateral ‖f‖∞ = {:.3e}): the aerostat is not mirror-symmetric about its x-z plane (check the y components of centre_of_buoyancy, nose and fin positions, and per-fin overrides); the symmetric trim and the long/lat split do not apply",
-            t.residual, settings.residual_tolerance, t.lateral_residual
+            "the x-z plane trim leaves a full 3-D scaled residual of {} (tolerance {}; lateral ‖f‖∞ = {}): the aerostat is not mirror-symmetric about its x-z plane (check the y components of centre_of_buoyancy, nose and fin positions, and per-fin overrides); the symmetric trim and the long/lat split do not apply",
+            fmt_num(t.residual),
+            fmt_num(settings.residual_tolerance),
+            fmt_num(t.lateral_residual)
         ));
         return t;
     }
@@ -150,8 +156,9 @@ fn polish(
     if let Some(i) = (1..layout.elements).find(|&i| t.state[layout.node(i) + 2] < 0.0) {
         t.status = TrimStatus::NoEquilibrium;
         t.message = Some(format!(
-            "at U = {wind_speed} m/s the equilibrium has node {i} {:.2} m below the anchor: the tether would lie on the ground",
-            -t.state[layout.node(i) + 2]
+            "at U = {} m/s the equilibrium has node {i} {} m below the anchor: the tether would lie on the ground",
+            fmt_num(wind_speed),
+            fmt_num(-t.state[layout.node(i) + 2])
         ));
     }
     t

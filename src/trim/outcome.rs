@@ -66,3 +66,61 @@ impl Trim {
         self.status == TrimStatus::Converged
     }
 }
+
+/// A trim's message is a few lines: at most this many characters ([`brief`]).
+pub const MAX_MESSAGE_CHARS: usize = 1200;
+/// At most this many distinct reasons are listed in one message ([`listing`]).
+pub const MAX_LISTED: usize = 8;
+
+/// The message cut to [`MAX_MESSAGE_CHARS`] (at a character boundary), saying how much was cut.
+pub fn brief(message: String) -> String {
+    let total = message.chars().count();
+    if total <= MAX_MESSAGE_CHARS {
+        return message;
+    }
+    let kept: String = message.chars().take(MAX_MESSAGE_CHARS).collect();
+    format!("{kept}… ({} more characters cut)", total - MAX_MESSAGE_CHARS)
+}
+
+/// Items joined by ", " with repeats merged (`x (×3)`, in order of first appearance) and at
+/// most [`MAX_LISTED`] distinct ones shown (`… and k more`); "none" when empty.
+pub fn listing(items: impl IntoIterator<Item = String>) -> String {
+    let mut distinct: Vec<(String, usize)> = vec![];
+    for item in items {
+        match distinct.iter_mut().find(|(s, _)| *s == item) {
+            Some((_, n)) => *n += 1,
+            None => distinct.push((item, 1)),
+        }
+    }
+    if distinct.is_empty() {
+        return "none".into();
+    }
+    let hidden = distinct.len().saturating_sub(MAX_LISTED);
+    let mut shown: Vec<String> = distinct
+        .into_iter()
+        .take(MAX_LISTED)
+        .map(|(s, n)| if n > 1 { format!("{s} (×{n})") } else { s })
+        .collect();
+    if hidden > 0 {
+        shown.push(format!("… and {hidden} more"));
+    }
+    shown.join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_stay_short() {
+        let same = std::iter::repeat_n("0.0° (stable, vertical force NaN N)".to_string(), 500);
+        assert_eq!(listing(same), "0.0° (stable, vertical force NaN N) (×500)");
+        let many = listing((0..100).map(|k| k.to_string()));
+        assert_eq!(many, "0, 1, 2, 3, 4, 5, 6, 7, … and 92 more");
+        assert_eq!(listing(std::iter::empty()), "none");
+        let long = brief("é".repeat(5000));
+        assert!(long.chars().count() < MAX_MESSAGE_CHARS + 40, "{}", long.len());
+        assert!(long.ends_with("(3800 more characters cut)"));
+        assert_eq!(brief("short".into()), "short");
+    }
+}
