@@ -28,10 +28,12 @@ pub fn parse_range(text: &str) -> Result<Vec<f64>, String> {
     if stop < start {
         return Err(format!("STOP {} is below START {}", fmt_num(stop), fmt_num(start)));
     }
-    let count = ((stop - start) / step + 1e-9).floor() as usize + 1;
-    if count > MAX_SPEEDS {
-        return Err(format!("{count} values exceed the limit of {MAX_SPEEDS}"));
+    // Counted in f64: a cast to usize first would saturate (1e300 steps) and wrap at + 1.
+    let count = ((stop - start) / step + 1e-9).floor() + 1.0;
+    if count > MAX_SPEEDS as f64 {
+        return Err(format!("{} values exceed the limit of {MAX_SPEEDS}", fmt_num(count)));
     }
+    let count = count as usize;
     Ok((0..count)
         .map(|k| unsigned_zero(((start + k as f64 * step) * 1e9).round() / 1e9))
         .collect())
@@ -66,10 +68,14 @@ pub fn parse_speeds(text: &str) -> Result<Vec<f64>, String> {
         if stop < start {
             return Err(bad(format!("STOP {} is below START {}", fmt_num(stop), fmt_num(start))));
         }
-        let count = ((stop - start) / step + 1e-9).floor() as usize + 1;
-        if count > MAX_SPEEDS {
-            return Err(bad(format!("{count} speeds exceed the limit of {MAX_SPEEDS}")));
+        let count = ((stop - start) / step + 1e-9).floor() + 1.0;
+        if count > MAX_SPEEDS as f64 {
+            return Err(bad(format!(
+                "{} speeds exceed the limit of {MAX_SPEEDS}",
+                fmt_num(count)
+            )));
         }
+        let count = count as usize;
         (0..count)
             .map(|k| start + k as f64 * step)
             .map(|u| unsigned_zero((u * 1e9).round() / 1e9))
@@ -100,6 +106,7 @@ mod tests {
             assert_eq!(zero.to_bits(), 0.0f64.to_bits());
         }
         assert_eq!(parse_range("-0:1:1").unwrap()[0].to_bits(), 0.0f64.to_bits());
+        assert!(parse_range("-1e300:1e300:1").is_err());
         for bad in [
             "0:20:0",
             "0:20:-1",
@@ -108,6 +115,8 @@ mod tests {
             "1,1",
             "-1,2",
             "0:1e9:1e-6",
+            "0:1e300:1",
+            "0:1e300:1e-300",
             "1:2",
             "",
         ] {
