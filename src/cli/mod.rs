@@ -63,11 +63,12 @@ pub(crate) fn with_jobs<T: Send>(jobs: usize, f: impl FnOnce() -> T + Send) -> R
 
 /// A single `--wind U`: finite and >= 0 m/s, else bad input.
 pub(crate) fn check_wind(u: f64) -> Result<(), CliError> {
-    if u.is_finite() && u >= 0.0 {
+    if u.is_finite() && (0.0..=crate::trim::MAX_WIND_SPEED).contains(&u) {
         Ok(())
     } else {
         Err(CliError::BadArgument(format!(
-            "--wind: must be a finite wind speed >= 0 m/s, got {}",
+            "--wind: must be a finite wind speed in [0, {}] m/s (incompressible aerodynamics, Mach < 0.3), got {}",
+            crate::trim::MAX_WIND_SPEED,
             crate::format::fmt_num(u)
         )))
     }

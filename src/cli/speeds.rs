@@ -3,6 +3,7 @@
 //! messages are printed by [`fmt_num`].
 
 use crate::format::{fmt_num, unsigned_zero};
+use crate::trim::MAX_WIND_SPEED;
 
 /// At most this many speeds in one sweep.
 pub const MAX_SPEEDS: usize = 10_000;
@@ -44,9 +45,9 @@ pub fn parse_speeds(text: &str) -> Result<Vec<f64>, String> {
     let number = |s: &str| -> Result<f64, String> {
         let v: f64 = s.trim().parse().map_err(|_| bad(format!("`{s}` is not a number")))?;
         let v = unsigned_zero(v);
-        if !v.is_finite() || v < 0.0 {
+        if !v.is_finite() || !(0.0..=MAX_WIND_SPEED).contains(&v) {
             return Err(bad(format!(
-                "wind speeds must be finite and >= 0 m/s, got {}",
+                "wind speeds must be finite and in [0, {MAX_WIND_SPEED}] m/s (incompressible aerodynamics), got {}",
                 fmt_num(v)
             )));
         }

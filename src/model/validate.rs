@@ -300,6 +300,15 @@ pub fn problems(case: &Case) -> Vec<Problem> {
                     &format!("sweep.wind_speeds.{i}"),
                     format!("must be >= 0 m/s, got {}", fmt_num(*u)),
                 );
+            } else if *u > super::wind::MAX_WIND_SPEED {
+                c.fail(
+                    &format!("sweep.wind_speeds.{i}"),
+                    format!(
+                        "must be at most {} m/s (incompressible aerodynamics), got {}",
+                        super::wind::MAX_WIND_SPEED,
+                        fmt_num(*u)
+                    ),
+                );
             }
         }
         if w.windows(2).any(|p| p[1] <= p[0]) {

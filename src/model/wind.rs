@@ -7,6 +7,11 @@ use nalgebra::Vector3;
 
 use super::case::WindSpec;
 
+/// The largest reference wind speed [m/s]: the aerodynamic laws are incompressible, which
+/// holds to about Mach 0.3 (≈ 100 m/s at sea level); beyond it every result would be
+/// outside the model.
+pub const MAX_WIND_SPEED: f64 = 100.0;
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum WindProfile {
     Uniform,

@@ -56,10 +56,7 @@ pub fn attachment_pitch_seed(model: &Model) -> f64 {
     )
 }
 
-/// The largest reference wind speed [m/s]: the aerodynamic laws are incompressible, which
-/// holds to about Mach 0.3 (≈ 100 m/s at sea level); beyond it every result would be
-/// outside the model.
-pub const MAX_WIND_SPEED: f64 = 100.0;
+pub use crate::model::wind::MAX_WIND_SPEED;
 
 fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
     if wind_speed.is_finite() && (0.0..=MAX_WIND_SPEED).contains(&wind_speed) {
