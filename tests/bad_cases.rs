@@ -1,7 +1,9 @@
 //! The bad-input corpus (`tests/bad_cases/`): every file (or argument) with the exit code
 //! and message fragments it must produce. `expected.json` lists them; the case files were
 //! made from the baseline with one fault each (`several-problems.json` has three, all of
-//! which must be reported at once). Nothing may panic.
+//! which must be reported at once). Nothing may panic, and nothing may be written: every
+//! command runs in a fresh temporary folder (`{tmp}` in an argument is that folder),
+//! which must still be empty afterwards.
 
 use std::process::Command;
 
@@ -11,6 +13,9 @@ fn every_bad_input_is_rejected_with_a_clear_message() {
     let manifest: Vec<serde_json::Value> =
         serde_json::from_str(&std::fs::read_to_string(format!("{dir}/expected.json")).unwrap()).unwrap();
     assert!(manifest.len() >= 40, "corpus has {} entries", manifest.len());
+    let tmp = std::env::temp_dir().join(format!("aerostab-bad-cases-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let tmp_text = tmp.to_str().unwrap().to_string();
     let mut failures = vec![];
     for entry in &manifest {
         let file = format!("{dir}/{}", entry["file"].as_str().unwrap());
@@ -20,14 +25,18 @@ fn every_bad_input_is_rejected_with_a_clear_message() {
             .iter()
             .map(|v| v.as_str().unwrap())
             .collect();
-        let args: Vec<&str> = entry["args"]
+        let args: Vec<String> = entry["args"]
             .as_array()
             .unwrap()
             .iter()
-            .map(|v| v.as_str().unwrap())
+            .map(|v| v.as_str().unwrap().replace("{tmp}", &tmp_text))
             .collect();
         let mut cmd = Command::new(env!("CARGO_BIN_EXE_aerostab"));
-        cmd.arg(command[0]).arg(&file).args(&command[1..]).args(&args);
+        cmd.current_dir(&tmp)
+            .arg(command[0])
+            .arg(&file)
+            .args(&command[1..])
+            .args(&args);
         let out = cmd.output().unwrap();
         let stderr = String::from_utf8_lossy(&out.stderr);
         let code = out.status.code().unwrap_or(-1);
@@ -45,6 +54,9 @@ fn every_bad_input_is_rejected_with_a_clear_message() {
             ));
         }
     }
+    let written: Vec<_> = std::fs::read_dir(&tmp).unwrap().map(|e| e.unwrap().path()).collect();
+    std::fs::remove_dir_all(&tmp).unwrap();
+    assert!(written.is_empty(), "bad inputs wrote {written:?}");
     assert!(
         failures.is_empty(),
         "{} of {} bad inputs mishandled:\n{}",
