@@ -9,7 +9,10 @@ fn main() -> ExitCode {
     match aerostab::cli::run(&cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            // Not `eprintln!`: it panics when stderr itself cannot be written
+            // (`2>/dev/full`); the exit code still tells.
+            use std::io::Write;
+            let _ = writeln!(std::io::stderr().lock(), "error: {e}");
             ExitCode::from(e.exit_code())
         }
     }
