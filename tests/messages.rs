@@ -2,39 +2,14 @@
 //! (a stream such as `/dev/zero` included), `check` takes at most 10 000 files, a failed
 //! trim's message stays a few lines, and echoed numbers are short and never `-0`.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
 const BASELINE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/cases/baseline.json");
 
+mod common;
+
+use common::TempDir;
+
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out: Output = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-/// A fresh folder under the system temp dir, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("aerostab-messages-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
+    common::run_binary(args, None)
 }
 
 #[test]
@@ -50,7 +25,7 @@ fn an_endless_stream_is_refused_at_the_limit() {
 
 #[test]
 fn a_file_over_4_mib_is_refused_and_one_at_the_limit_is_read() {
-    let dir = TempDir::new("size");
+    let dir = TempDir::new("messages-size");
     let baseline = std::fs::read_to_string(BASELINE).unwrap();
     let limit = 4 * 1024 * 1024;
     // The baseline padded with whitespace to exactly the limit: still a valid case.
@@ -74,7 +49,7 @@ fn a_file_over_4_mib_is_refused_and_one_at_the_limit_is_read() {
 
 #[test]
 fn check_takes_at_most_10000_files() {
-    let dir = TempDir::new("many");
+    let dir = TempDir::new("messages-many");
     for k in 0..10_001 {
         std::fs::write(dir.0.join(format!("c{k:05}.json")), "{}").unwrap();
     }
@@ -155,7 +130,7 @@ fn five_shape_problems_are_all_reported() {
 
 #[test]
 fn at_most_20_shape_problems_are_listed() {
-    let dir = TempDir::new("shape");
+    let dir = TempDir::new("messages-shape");
     let mut case: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(BASELINE).unwrap()).unwrap();
     for k in 0..30 {
         case["tether"][format!("stray_{k:02}")] = serde_json::json!(k);

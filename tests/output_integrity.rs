@@ -4,8 +4,10 @@
 
 use std::io::Read;
 use std::os::unix::fs::FileTypeExt;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
+
+mod common;
 
 use aerostab::report::folder::write_folder;
 
@@ -16,35 +18,10 @@ fn baseline() -> String {
 }
 
 fn aerostab(args: &[&str], cwd: &Path) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .expect("binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    common::run_binary(args, Some(cwd))
 }
 
-/// A fresh temp folder, removed when dropped.
-struct Temp(PathBuf);
-
-impl Temp {
-    fn new(name: &str) -> Self {
-        let d = std::env::temp_dir().join(format!("aerostab-integrity-{name}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        Self(d)
-    }
-}
-
-impl Drop for Temp {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
+use common::TempDir as Temp;
 
 fn foreign_folder(dir: &Path) {
     std::fs::create_dir_all(dir).unwrap();
@@ -72,7 +49,7 @@ fn sweep(out: &Path, cwd: &Path, extra: &[&str]) -> (i32, String, String) {
 
 #[test]
 fn a_dot_dot_through_a_missing_folder_does_not_bypass_the_guard() {
-    let t = Temp::new("dotdot");
+    let t = Temp::new("integrity-dotdot");
     let victim = t.0.join("victim");
     foreign_folder(&victim);
     let sneaky = t.0.join("nonexist").join("..").join("victim");
@@ -106,7 +83,7 @@ fn a_dot_dot_through_a_missing_folder_does_not_bypass_the_guard() {
 
 #[test]
 fn a_symbolic_link_to_a_foreign_folder_is_not_replaced() {
-    let t = Temp::new("outlink");
+    let t = Temp::new("integrity-outlink");
     let victim = t.0.join("victim");
     foreign_folder(&victim);
     let link = t.0.join("link");
@@ -128,7 +105,7 @@ fn a_symbolic_link_to_a_foreign_folder_is_not_replaced() {
 
 #[test]
 fn a_case_name_cannot_point_the_default_folder_elsewhere() {
-    let t = Temp::new("casename");
+    let t = Temp::new("integrity-casename");
     let work = t.0.join("work");
     std::fs::create_dir_all(&work).unwrap();
     let victim = t.0.join("victim");
@@ -163,7 +140,7 @@ fn a_case_name_cannot_point_the_default_folder_elsewhere() {
 
 #[test]
 fn a_folder_with_a_foreign_report_json_is_not_replaced() {
-    let t = Temp::new("foreign");
+    let t = Temp::new("integrity-foreign");
     let dir = t.0.join("out");
     foreign_folder(&dir);
     let (code, _, err) = sweep(&dir, &t.0, &[]);
@@ -178,7 +155,7 @@ fn a_folder_with_a_foreign_report_json_is_not_replaced() {
 
 #[test]
 fn a_report_is_marked_and_an_added_user_file_protects_it() {
-    let t = Temp::new("marker");
+    let t = Temp::new("integrity-marker");
     let dir = t.0.join("out");
     let (code, _, err) = sweep(&dir, &t.0, &[]);
     assert_eq!(code, 0, "{err}");
@@ -228,7 +205,7 @@ fn report(tag: &str) -> Vec<(String, Vec<u8>)> {
 
 #[test]
 fn concurrent_writers_into_one_folder_all_succeed_and_leave_no_debris() {
-    let t = Temp::new("concurrent");
+    let t = Temp::new("integrity-concurrent");
     let dir = t.0.join("out");
     for round in 0..10 {
         let results: Vec<_> = std::thread::scope(|s| {
@@ -267,7 +244,7 @@ fn concurrent_writers_into_one_folder_all_succeed_and_leave_no_debris() {
 
 #[test]
 fn the_output_folder_is_never_missing_while_it_is_replaced() {
-    let t = Temp::new("never-missing");
+    let t = Temp::new("integrity-never-missing");
     let dir = t.0.join("out");
     write_folder(&dir, &report("first"), false).unwrap();
     let stop = std::sync::atomic::AtomicBool::new(false);
@@ -300,7 +277,7 @@ fn dead_pid() -> u32 {
 
 #[test]
 fn stale_temporaries_of_dead_runs_are_removed_and_nothing_else() {
-    let t = Temp::new("stale");
+    let t = Temp::new("integrity-stale");
     let dir = t.0.join("out");
     write_folder(&dir, &report("first"), false).unwrap();
     let dead = dead_pid();
@@ -363,7 +340,7 @@ fn analyze_json(target: &Path, cwd: &Path) -> (i32, String, String) {
 
 #[test]
 fn json_through_a_symbolic_link_keeps_the_link() {
-    let t = Temp::new("jsonlink");
+    let t = Temp::new("integrity-jsonlink");
     let target = t.0.join("target.json");
     std::fs::write(&target, "old").unwrap();
     let link = t.0.join("link.json");
@@ -397,7 +374,7 @@ fn json_through_a_symbolic_link_keeps_the_link() {
 
 #[test]
 fn json_into_a_fifo_is_written_through_and_the_fifo_stays() {
-    let t = Temp::new("fifo");
+    let t = Temp::new("integrity-fifo");
     let fifo = t.0.join("pipe");
     let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
     // SAFETY: a NUL-terminated path.
@@ -433,7 +410,7 @@ fn json_into_a_fifo_is_written_through_and_the_fifo_stays() {
 
 #[test]
 fn devices_are_written_through_and_folders_refused() {
-    let t = Temp::new("devices");
+    let t = Temp::new("integrity-devices");
     // Safe to run as root only because the implementation writes through: /dev/null
     // stays a character device, and nothing is created in /dev.
     let before = names(Path::new("/dev"));
