@@ -3,7 +3,14 @@
 //! it never panics, leaves every kept name unique, and does not depend on the order the
 //! modes arrive in when no two claimants tie.
 
-use aerostab::modes::classify::{resolve_duplicates, Classification};
+mod common;
+
+use aerostab::model::StateLayout;
+use aerostab::modes::classify::{classify, resolve_duplicates, Classification, ModeEvidence};
+use aerostab::modes::energy::{energy_shares, modal_displacement};
+use aerostab::modes::geometry::TrimGeometry;
+use aerostab::modes::shape::SineBasis;
+use nalgebra::{Complex, DVector};
 use proptest::prelude::*;
 
 const NAMES: [&str; 6] = ["pendulum", "roll", "yaw", "pitch", "tether_harmonic_1", "axial_spring"];
@@ -88,6 +95,67 @@ proptest! {
         resolve_duplicates(&mut shuffled, lateral);
         for (k, &i) in perm.iter().enumerate() {
             prop_assert_eq!(&shuffled[k].name, &forward[i].name);
+        }
+    }
+}
+
+/// Random eigenvector sets, through the whole classifier: energy shares of random modal
+/// vectors at a trim in wind, their names, then the duplicate resolution of the block.
+#[test]
+fn random_eigenvector_sets_classify_and_resolve_without_panic() {
+    let (case, model) = common::baseline(&[]);
+    let trim = aerostab::trim::trim(&model, 5.0, &case.settings.trim).expect("trim starts");
+    let geometry = TrimGeometry::of(&model, &trim);
+    let basis = SineBasis::new(model.tether.elements);
+    let n = StateLayout::new(model.tether.elements).len();
+    let mut seed = 0x9e3779b97f4a7c15u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    for set in 0..200 {
+        let size = 1 + set % 24;
+        let mut classes = vec![];
+        for _ in 0..size {
+            // Sparse vectors too: a few states only, so that ties and pure motions occur.
+            let density = next().abs();
+            let x = DVector::from_fn(n, |_, _| {
+                if next().abs() < density {
+                    Complex::new(next(), next())
+                } else {
+                    Complex::new(0.0, 0.0)
+                }
+            });
+            let d = modal_displacement(&model, &geometry, &x);
+            let (shares, total) = energy_shares(&model, &geometry, &d);
+            if total <= 0.0 {
+                continue;
+            }
+            let eigenvalue = Complex::new(next(), if next() > 0.0 { next().abs() } else { 0.0 });
+            classes.push(classify(
+                &ModeEvidence {
+                    eigenvalue,
+                    shares: &shares,
+                    total,
+                    displacement: &d,
+                    node_mass: model.tether.node_mass,
+                    sine_basis: &basis,
+                    tether_length: model.tether.length,
+                },
+                0.5,
+            ));
+        }
+        for lateral in [false, true] {
+            let mut c = classes.clone();
+            resolve_duplicates(&mut c, lateral);
+            let names: Vec<String> = c.iter().map(|c| c.name.clone()).collect();
+            let k = kept(&names);
+            let mut dedup = k.clone();
+            dedup.dedup();
+            assert_eq!(k.len(), dedup.len(), "duplicate kept names: {names:?}");
+            assert!(c.iter().all(|c| (0.0..=1.0).contains(&c.confidence)), "{c:?}");
         }
     }
 }
