@@ -1,7 +1,7 @@
 //! What the modal kinetic-energy shares are (issue 10, item 9; energy.rs): exact in sum,
-//! the tether's in [0, 1], the aerostat's within [−coupling, 1 + coupling] where
-//! `coupling` is the relative size of its translation–rotation cross terms, and the
-//! classifier's confidence at most 1/(1 + coupling) — checked on random modal vectors at
+//! the tether's in [0, 1], the aerostat's within [−split_excess, 1 + split_excess] where
+//! `split_excess` is the sum of the negative shares' magnitudes, and the
+//! classifier's confidence at most 1/(1 + split_excess) — checked on random modal vectors at
 //! trims in wind (both added-mass forms, frozen rotation) and on the baseline's modes at
 //! 20 m/s, where the roll mode's split is roll 1.33, attachment lateral −0.43.
 
@@ -38,11 +38,11 @@ fn assert_documented_bounds(s: &EnergyShares, what: &str) {
             "{what}: tether share {x} outside [0, 1]: {s:?}"
         );
     }
-    assert!(s.coupling >= 0.0, "{what}: {s:?}");
+    assert!(s.split_excess >= 0.0, "{what}: {s:?}");
     for x in &v[3..] {
         assert!(
-            *x >= -s.coupling - ROUND_OFF && *x <= 1.0 + s.coupling + ROUND_OFF,
-            "{what}: aerostat share {x} outside [−coupling, 1 + coupling]: {s:?}"
+            *x >= -s.split_excess - ROUND_OFF && *x <= 1.0 + s.split_excess + ROUND_OFF,
+            "{what}: aerostat share {x} outside [−split_excess, 1 + split_excess]: {s:?}"
         );
     }
     let sum: f64 = v.iter().sum();
@@ -58,7 +58,7 @@ fn random_modal_vectors_obey_the_documented_bounds() {
         seed ^= seed << 17;
         (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
     };
-    let mut largest_coupling = 0.0f64;
+    let mut largest_split_excess = 0.0f64;
     for overrides in [
         vec![],
         vec!["aerostat.added_mass.form=relative"],
@@ -75,11 +75,11 @@ fn random_modal_vectors_obey_the_documented_bounds() {
                 let (s, total) = energy_shares(&model, &g, &d);
                 assert!(total > 0.0);
                 assert_documented_bounds(&s, &format!("{overrides:?} U = {u}"));
-                largest_coupling = largest_coupling.max(s.coupling);
+                largest_split_excess = largest_split_excess.max(s.split_excess);
             }
         }
     }
-    assert!(largest_coupling > 0.0, "random vectors exercise the cross terms");
+    assert!(largest_split_excess > 0.0, "random vectors exercise the cross terms");
 }
 
 #[test]
@@ -87,16 +87,16 @@ fn a_coupled_split_is_never_named_with_full_confidence() {
     let a = common::analysis(20.0, &[]);
     for m in a.modes() {
         assert_documented_bounds(&m.energy_shares, &m.name);
-        let ceiling = 1.0 / (1.0 + m.energy_shares.coupling);
+        let ceiling = 1.0 / (1.0 + m.energy_shares.split_excess);
         assert!(
             m.confidence <= ceiling + ROUND_OFF,
-            "{}: confidence {} above 1/(1 + coupling) = {ceiling}",
+            "{}: confidence {} above 1/(1 + split_excess) = {ceiling}",
             m.name,
             m.confidence
         );
     }
     // The known split (roll 1.33, attachment lateral −0.43 in the lateral 4.6 rad/s
-    // mode): shares outside [0, 1] come with a large coupling and a low confidence.
+    // mode): shares outside [0, 1] come with their split_excess and a lowered confidence.
     let outside: Vec<_> = a
         .modes()
         .filter(|m| values(&m.energy_shares).iter().any(|x| !(0.0..=1.0).contains(x)))
@@ -105,8 +105,9 @@ fn a_coupled_split_is_never_named_with_full_confidence() {
         .iter()
         .find(|m| m.energy_shares.roll > 1.2 && m.energy_shares.aerostat_lateral < -0.3)
         .expect("the roll/lateral split of issue 10 is present at 20 m/s");
+    // At most 1/(1 + 0.43) = 0.70: the split is not called certain.
     assert!(
-        split.confidence < 0.5,
+        split.confidence < 0.75,
         "{}: confidence {}",
         split.name,
         split.confidence

@@ -98,7 +98,7 @@ fn huge_and_negative_zero_numbers_echo_short() {
     let (code, out, err) = run(&["analyze", BASELINE, "--wind", "-0.0"]);
     assert_eq!(code, 0, "{err}");
     assert!(
-        out.contains("U = 0 m/s") && !out.contains("-0"),
+        out.contains("U = 0 m/s") && !out.contains("U = -0"),
         "{}",
         &out[..out.len().min(400)]
     );

@@ -10,8 +10,8 @@
 //!
 //! Confidence: the family's share × the shape's clarity (line fraction, or the dominant
 //! sine's share of the sine power); for a mixed mode, the two families' combined share;
-//! either divided by 1 + the shares' translation–rotation coupling (energy.rs), so a mode
-//! whose energy does not split cleanly into families is never named with confidence near 1.
+//! either divided by 1 + the shares' `split_excess` (energy.rs: how far the aerostat's
+//! cross terms push shares outside [0, 1]), so such a split is never named with confidence 1.
 
 use nalgebra::Complex;
 
@@ -119,7 +119,7 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
     if first_share >= dominance {
         return Classification {
             name,
-            confidence: (first_share * clarity).clamp(0.0, 1.0) / (1.0 + e.shares.coupling),
+            confidence: (first_share * clarity).clamp(0.0, 1.0) / (1.0 + e.shares.split_excess),
             harmonic,
             runner_up,
             heading_participation: heading,
@@ -128,7 +128,7 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
     }
     Classification {
         name: format!("mixed:{name}+{runner_up}"),
-        confidence: (first_share + second_share).clamp(0.0, 1.0) / (1.0 + e.shares.coupling),
+        confidence: (first_share + second_share).clamp(0.0, 1.0) / (1.0 + e.shares.split_excess),
         harmonic: None,
         runner_up,
         heading_participation: heading,

@@ -23,10 +23,11 @@
 //! aerostat's are not: translation at the pivot couples to rotation through ρ, and when
 //! the attachment point sways against a rotation the cross terms are negative, so the
 //! split can put a share below 0 and another above 1 (the baseline's roll mode at 20 m/s:
-//! roll 1.33, attachment lateral −0.43). The size of those terms is reported as
-//! `coupling` = Σ_{j<k} 2|Re(q̄_j M_jk q_k)| / (qᴴ M q), which bounds every share:
-//! −coupling ≤ share ≤ 1 + coupling; the classifier divides its confidence by
-//! 1 + coupling, so a split like that is never named with confidence near 1.
+//! roll 1.33, attachment lateral −0.43). How far is reported as `split_excess` = the sum
+//! of the negative shares' magnitudes, which is also how far the positive ones sum past 1;
+//! so every share lies in [−split_excess, 1 + split_excess], and all are in [0, 1] exactly
+//! when it is 0. The classifier divides its confidence by 1 + split_excess, so a split
+//! like the roll mode's is never named with confidence 1.
 
 use nalgebra::{Complex, DMatrix, DVector, Matrix3, Vector3};
 use serde::Serialize;
@@ -37,7 +38,7 @@ use crate::model::{Model, StateLayout};
 
 type C = Complex<f64>;
 
-/// Energy shares by group, summing to 1, each within [−coupling, 1 + coupling].
+/// Energy shares by group, summing to 1, each within [−split_excess, 1 + split_excess].
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct EnergyShares {
     pub tether_axial: f64,
@@ -49,9 +50,8 @@ pub struct EnergyShares {
     pub roll: f64,
     pub pitch: f64,
     pub yaw: f64,
-    /// Σ |cross terms| of the aerostat's pivot mass matrix / total (≥ 0; 0 when its
-    /// translation and rotation are energetically separate).
-    pub coupling: f64,
+    /// Σ of the negative shares' magnitudes (≥ 0; 0 when every share is in [0, 1]).
+    pub split_excess: f64,
 }
 
 /// Displacements of a mode in tether-aligned components.
@@ -136,11 +136,6 @@ pub fn energy_shares(model: &Model, geometry: &TrimGeometry, d: &ModalDisplaceme
     if total.is_nan() || total <= 0.0 {
         return (EnergyShares::default(), 0.0);
     }
-    let cross: f64 = (0..6)
-        .flat_map(|j| (j + 1..6).map(move |k| (j, k)))
-        .map(|(j, k)| 2.0 * (q[j].conj() * m[(j, k)] * q[k]).re.abs())
-        .sum();
-    let coupling = cross / total;
     let shares = EnergyShares {
         tether_axial: tether[0] / total,
         tether_normal: tether[1] / total,
@@ -151,7 +146,9 @@ pub fn energy_shares(model: &Model, geometry: &TrimGeometry, d: &ModalDisplaceme
         roll: body[3] / total,
         pitch: body[4] / total,
         yaw: body[5] / total,
-        coupling,
+        split_excess: 0.0,
     };
+    let split_excess = -body.iter().map(|b| (b / total).min(0.0)).sum::<f64>();
+    let shares = EnergyShares { split_excess, ..shares };
     (shares, total)
 }

@@ -1,8 +1,8 @@
 //! Modal metrics of an eigenvalue (MODEL.md section 10).
 //!
 //! For `λ = σ ± i ω_d`: `ω_n = |λ|` [rad/s], `ζ = −σ/ω_n` (positive = damped),
-//! `τ_n = 2π/ω_n`, `τ_d = 2π/ω_d` [s]; a real eigenvalue gives the time to half
-//! (σ < 0) or double (σ > 0) amplitude `ln 2/|σ|`.
+//! `τ_n = 2π/ω_n`, `τ_d = 2π/ω_d` [s]; every eigenvalue off the neutral band, real or
+//! complex, has its time to half (σ < 0) or double (σ > 0) the amplitude `ln 2/|σ|`.
 //!
 //! The verdict on the sign of σ ([`StabilityRule`]), with `e` = 10 × the mode's
 //! finite-difference uncertainty (the eigenvalue's move when the steps are halved):
@@ -136,9 +136,9 @@ pub struct ModeMetrics {
     pub period_n: Option<f64>,
     /// None for a real eigenvalue.
     pub period_d: Option<f64>,
-    /// Real, decaying eigenvalues only.
+    /// ln 2/|σ| for a decaying mode (σ < 0, outside the neutral band), real or complex.
     pub time_to_half: Option<f64>,
-    /// Real, growing eigenvalues only.
+    /// ln 2/σ for a growing mode (σ > 0, outside the neutral band), real or complex.
     pub time_to_double: Option<f64>,
     pub stability: Stability,
 }
@@ -163,8 +163,8 @@ impl ModeMetrics {
             // A real root does not oscillate: its time constant is the time to half/double.
             period_n: (!zero && !real).then(|| tau / omega_n),
             period_d: (!zero && !real).then(|| tau / omega_d),
-            time_to_half: (!zero && real && sigma < 0.0).then(|| ln2 / -sigma),
-            time_to_double: (!zero && real && sigma > 0.0).then(|| ln2 / sigma),
+            time_to_half: (stability != Stability::Neutral && sigma < 0.0).then(|| ln2 / -sigma),
+            time_to_double: (stability != Stability::Neutral && sigma > 0.0).then(|| ln2 / sigma),
             stability,
         }
     }
@@ -182,7 +182,11 @@ mod tests {
         assert!((m.zeta.unwrap() - 0.1).abs() < 1e-12);
         assert!((m.period_n.unwrap() - std::f64::consts::PI).abs() < 1e-12);
         assert_eq!(m.stability, Stability::Stable);
-        assert!(m.time_to_half.is_none());
+        // Issue 11: an oscillatory mode has its time to half too (ln 2/0.2).
+        assert!((m.time_to_half.unwrap() - std::f64::consts::LN_2 / 0.2).abs() < 1e-12);
+        assert!(m.time_to_double.is_none());
+        let growing = ModeMetrics::of(Complex::new(0.00155, 0.3), &StabilityRule::exact(1e-6));
+        assert!((growing.time_to_double.unwrap() - std::f64::consts::LN_2 / 0.00155).abs() < 1e-9);
     }
 
     #[test]

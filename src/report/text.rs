@@ -6,6 +6,15 @@ use std::fmt::Write;
 use crate::analysis::{Analysis, BlockAnalysis};
 use crate::modes::{Mode, Stability, Verdict};
 
+/// `x` rounded to `digits` significant digits.
+fn significant(x: f64, digits: i32) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(digits - 1 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
+}
+
 fn opt(v: Option<f64>, width: usize, precision: usize) -> String {
     match v {
         Some(x) => format!("{x:>width$.precision$}"),
@@ -136,13 +145,26 @@ fn render_block(s: &mut String, b: &BlockAnalysis) {
         title(b.kind.as_str()),
         b.states.len()
     );
+    let width = b
+        .modes
+        .iter()
+        .map(|m| shown_name(m).chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(24);
     let _ = writeln!(
         s,
-        "  {:<22} {:>11} {:>9} {:>10} {:>10} {:>9} {:>5}  reference τ_n [s]: point mass / lumped / continuum",
-        "mode", "ω_n [rad/s]", "ζ", "τ_n [s]", "τ_d [s]", "stability", "conf"
+        "  {:<width$} {:>11} {:>11} {:>11} {:>9} {:>10} {:>10} {:>12} {:>12} {:>5}  reference τ_n [s]: point mass / lumped / continuum",
+        "mode", "σ [1/s]", "ω_d [rad/s]", "ω_n [rad/s]", "ζ", "τ_n [s]", "τ_d [s]", "t½|t×2 [s]", "stability", "conf"
     );
     for m in &b.modes {
-        let _ = writeln!(s, "{}", mode_row(m));
+        let _ = writeln!(s, "{}", mode_row(m, width));
+    }
+    if b.modes.iter().any(|m| !m.resolved) {
+        let _ = writeln!(
+            s,
+            "  (unresolved): a chain harmonic the element count does not resolve (see `aerostab converge`); not ranked as least damped"
+        );
     }
     for name in duplicate_names(b) {
         let _ = writeln!(
@@ -159,7 +181,17 @@ fn title(name: &str) -> String {
         .unwrap_or_default()
 }
 
-fn mode_row(m: &Mode) -> String {
+/// The name shown in the tables: `(unresolved)` marks a chain harmonic the element count
+/// does not resolve.
+fn shown_name(m: &Mode) -> String {
+    if m.resolved {
+        m.name.clone()
+    } else {
+        format!("{} (unresolved)", m.name)
+    }
+}
+
+fn mode_row(m: &Mode, width: usize) -> String {
     let x = &m.metrics;
     let reference = m
         .reference
@@ -176,9 +208,18 @@ fn mode_row(m: &Mode) -> String {
             )
         })
         .unwrap_or_default();
+    let name = shown_name(m);
+    // Time to half (σ < 0) or to double (σ > 0) the amplitude.
+    let halving = match (x.time_to_half, x.time_to_double) {
+        (Some(t), _) => format!("½ {}", crate::format::fmt_num(significant(t, 4))),
+        (_, Some(t)) => format!("×2 {}", crate::format::fmt_num(significant(t, 4))),
+        _ => "–".into(),
+    };
     format!(
-        "  {:<22} {:>11.5} {} {} {} {:>9} {:>5.2}  {reference}",
-        m.name,
+        "  {:<width$} {:>11.3e} {:>11.5} {:>11.5} {} {} {} {halving:>12} {:>12} {:>5.2}  {reference}",
+        name,
+        x.sigma,
+        x.omega_d,
         x.omega_n,
         opt(x.zeta, 9, 4),
         opt(x.period_n, 10, 3),
