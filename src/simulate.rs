@@ -102,11 +102,11 @@ pub const DIVERGENCE_RADIUS: f64 = 10.0;
 #[derive(Debug, thiserror::Error)]
 pub enum SimulateError {
     #[error(
-        "{samples:.4e} output samples (duration {duration:e} s / interval {interval:e} s); at most {MAX_OUTPUT_SAMPLES}"
+        "{} output samples (duration {duration:e} s / interval {interval:e} s); at most {MAX_OUTPUT_SAMPLES}", count(*samples)
     )]
     TooManySamples { samples: f64, duration: f64, interval: f64 },
     #[error(
-        "the run needs {steps:.3e} RK4 steps of h = {step:.3e} s (|λ|max = {fastest:.4e} 1/s) over {states} states: work {work:.3e} state-steps, at most {MAX_WORK:e} (about three minutes); shorten --duration, or use fewer tether elements"
+        "the run needs {} RK4 steps of h = {step:.3e} s (|λ|max = {fastest:.4e} 1/s) over {states} states: work {} state-steps, at most {MAX_WORK:e} (about three minutes); shorten --duration, or use fewer tether elements", count(*steps), count(*work)
     )]
     TooMuchWork {
         steps: f64,
@@ -117,6 +117,15 @@ pub enum SimulateError {
     },
     #[error("the nonlinear run diverged at t = {time:.4} s: {reason}")]
     Diverged { time: f64, reason: String },
+}
+
+/// A count for a message: `1.2346e10`, or "more than 1e308" where it overflowed.
+fn count(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:.4e}")
+    } else {
+        "more than 1e308".into()
+    }
 }
 
 impl SimulateError {

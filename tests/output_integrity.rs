@@ -469,3 +469,30 @@ fn a_closed_pipe_exits_1_with_a_short_message_and_no_panic() {
     assert!(err.contains("broken pipe") && !err.contains("panicked"), "{err}");
     assert_eq!(err.lines().count(), 1, "{err}");
 }
+
+/// Attack finding B5: `--out . --force` replaced the working directory, deleting the case
+/// file it had just read. A folder holding the working directory or an input of the run is
+/// never replaced, not even with `--force`.
+#[test]
+fn force_never_replaces_the_working_directory_or_an_input() {
+    let t = Temp::new("integrity-protected");
+    let case = t.0.join("case.json");
+    std::fs::copy(baseline(), &case).unwrap();
+    let (code, _, err) = aerostab(
+        &["sweep", "case.json", "--wind", "0:2:1", "--out", ".", "--force"],
+        &t.0,
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("holds the working directory"), "{err}");
+    assert!(case.is_file(), "the case file survives");
+    let sub = t.0.join("sub");
+    std::fs::create_dir(&sub).unwrap();
+    std::fs::copy(baseline(), sub.join("case.json")).unwrap();
+    let (code, _, err) = aerostab(
+        &["sweep", "sub/case.json", "--wind", "0:2:1", "--out", "sub", "--force"],
+        &t.0,
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("this run read") || err.contains("case file"), "{err}");
+    assert!(sub.join("case.json").is_file());
+}

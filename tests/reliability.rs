@@ -489,3 +489,66 @@ fn item13_one_scan_parameter_given_twice_is_bad_input() {
     );
     assert!(!Path::new(&out).exists(), "no report for bad input");
 }
+
+/// Second attack (attack/README.md): B4, limit messages printed `inf` for overflowing
+/// counts; B6, a huge settings value was accepted and the message contradicted itself;
+/// B7, 20 000 fins were accepted (a sweep did not finish).
+#[test]
+fn second_attack_limits_are_bad_input_with_finite_messages() {
+    let dir = TempDir::new("second-attack");
+    let r = run(
+        &dir,
+        &[
+            "simulate",
+            &case("baseline.json"),
+            "--wind",
+            "1",
+            "--duration",
+            "10",
+            "--interval",
+            "5e-324",
+            "--out",
+            "o",
+        ],
+    );
+    expect_code(&r, 2, "B4 simulate interval 5e-324");
+    assert!(nonfinite_word(&r.stderr).is_none(), "{}", r.stderr);
+    let r = run(
+        &dir,
+        &[
+            "analyze",
+            &case("cross-flow-0.28.json"),
+            "--wind",
+            "0",
+            "--set",
+            "settings.trim.residual_tolerance=1.7976931348623157e308",
+        ],
+    );
+    expect_code(&r, 2, "B6 residual_tolerance 1.8e308");
+    assert!(
+        r.stderr.contains("settings.trim.residual_tolerance: must be at most"),
+        "{}",
+        r.stderr
+    );
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(case("baseline.json")).unwrap()).unwrap();
+    let fin = v["aerostat"]["fins"]["list"][0].clone();
+    let fins: Vec<serde_json::Value> = (0..20_000)
+        .map(|k| {
+            let mut f = fin.clone();
+            f["name"] = serde_json::Value::String(format!("f{k}"));
+            f
+        })
+        .collect();
+    v["aerostat"]["fins"]["list"] = serde_json::Value::Array(fins);
+    let many = dir.path("many-fins.json");
+    std::fs::write(&many, serde_json::to_string(&v).unwrap()).unwrap();
+    let r = run(&dir, &["analyze", &many, "--wind", "0"]);
+    expect_code(&r, 2, "B7 20 000 fins");
+    assert!(
+        r.stderr.contains("aerostat.fins.list: holds 20000 fins; at most 16"),
+        "{}",
+        r.stderr
+    );
+    assert!(r.stderr.len() < 2000, "{} bytes", r.stderr.len());
+}

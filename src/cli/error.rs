@@ -31,7 +31,9 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             Self::Case(_) | Self::BadArgument(_) => 2,
-            Self::Report(ReportError::NotAReport { .. } | ReportError::NotAFile { .. }) => 2,
+            Self::Report(
+                ReportError::NotAReport { .. } | ReportError::NotAFile { .. } | ReportError::Protected { .. },
+            ) => 2,
             Self::Analysis(AnalysisError::Trim(crate::trim::TrimError::InvalidWindSpeed(_))) => 2,
             Self::Simulate(e) if e.is_limit() => 2,
             Self::Simulate(_) => 1,

@@ -75,10 +75,13 @@ impl fmt::Display for ShapeProblem {
     }
 }
 
+/// At most this many problems are printed; the count says how many there are.
+const LISTED: usize = 20;
+
 fn list<T: fmt::Display>(problems: &[T]) -> String {
-    problems
-        .iter()
-        .map(|p| format!("  - {p}"))
-        .collect::<Vec<_>>()
-        .join("\n")
+    let mut lines: Vec<String> = problems.iter().take(LISTED).map(|p| format!("  - {p}")).collect();
+    if problems.len() > LISTED {
+        lines.push(format!("  … and {} more", problems.len() - LISTED));
+    }
+    lines.join("\n")
 }

@@ -23,7 +23,21 @@ pub fn load_case(path: &Path, overrides: &[String]) -> Result<Case, CaseError> {
 
 /// The text of a case file, at most [`MAX_CASE_BYTES`] of it: a regular file's size is
 /// checked first, anything else (a FIFO, a device) is read to one byte past the limit.
+/// Every case file this process has read (canonical paths): a report folder that would
+/// hold one of them is never replaced, even with `--force` (`report::folder`).
+static INPUTS: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// The case files read so far (canonical paths).
+pub fn inputs_read() -> Vec<std::path::PathBuf> {
+    INPUTS.lock().map(|v| v.clone()).unwrap_or_default()
+}
+
 pub fn read_case_file(path: &Path) -> Result<String, CaseError> {
+    if let (Ok(canonical), Ok(mut inputs)) = (std::fs::canonicalize(path), INPUTS.lock()) {
+        if !inputs.contains(&canonical) {
+            inputs.push(canonical);
+        }
+    }
     let shown = path.display().to_string();
     let io = |source| CaseError::Io {
         path: shown.clone(),

@@ -75,6 +75,12 @@ pub fn name_rule(name: &str) -> Result<(), String> {
 }
 
 /// All problems of a case; empty when it is valid.
+/// More fins than this is not an aerostat (the Aeros hull has three); the loads loop over
+/// them at every evaluation of f.
+pub const MAX_FINS: usize = 16;
+/// Iteration limits above this are typos.
+pub const MAX_ITERATIONS: usize = 1000;
+
 /// Finite-difference steps for positions [m] and velocities [m/s] that give a usable
 /// state matrix.
 pub const FD_STEP_RANGE_TRANSLATION: (f64, f64) = (1e-8, 1e-2);
@@ -198,6 +204,12 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     }
     if f.list.is_empty() {
         c.fail("aerostat.fins.list", "must hold at least one fin");
+    } else if f.list.len() > MAX_FINS {
+        c.fail(
+            "aerostat.fins.list",
+            format!("holds {} fins; at most {MAX_FINS}", f.list.len()),
+        );
+        return c.problems;
     }
     for (i, fin) in f.list.iter().enumerate() {
         let at = |k: &str| format!("aerostat.fins.list.{i}.{k}");
@@ -319,6 +331,30 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         }
     }
     let s = &case.settings;
+    // Upper bounds: a scaled residual of 1e-3 is no equilibrium, a node moving 1 m is no
+    // converged alternation, and more than 1000 iterations is a typo, not a solver setting.
+    for (field, value, hi) in [
+        ("settings.trim.residual_tolerance", s.trim.residual_tolerance, 1e-3),
+        ("settings.trim.alternation_tolerance", s.trim.alternation_tolerance, 1.0),
+        (
+            "settings.linearize.max_trim_residual",
+            s.linearize.max_trim_residual,
+            1e-3,
+        ),
+        ("settings.modes.neutral_rate", s.modes.neutral_rate, 1e-2),
+        (
+            "settings.modes.max_neutral_uncertainty",
+            s.modes.max_neutral_uncertainty,
+            1e-2,
+        ),
+    ] {
+        if c.finite(field, value) && value > hi {
+            c.fail(
+                field,
+                format!("must be at most {}, got {}", fmt_num(hi), fmt_num(value)),
+            );
+        }
+    }
     c.positive("settings.trim.residual_tolerance", s.trim.residual_tolerance);
     for (field, value) in [
         ("settings.trim.max_newton_iterations", s.trim.max_newton_iterations),
@@ -326,6 +362,8 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     ] {
         if value == 0 {
             c.fail(field, "must be at least 1");
+        } else if value > MAX_ITERATIONS {
+            c.fail(field, format!("must be at most {MAX_ITERATIONS}, got {value}"));
         }
     }
     c.positive("settings.trim.alternation_tolerance", s.trim.alternation_tolerance);

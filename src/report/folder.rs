@@ -12,7 +12,9 @@
 //!    own names, dead PIDs, carrying the marker).
 //! 4. An existing `--out` is replaced only if it is an empty folder or a marked report
 //!    holding only the files its marker lists ([`super::marker`]); otherwise the run fails
-//!    with [`ReportError::NotAReport`] and its reason (exit 2), unless `force`.
+//!    with [`ReportError::NotAReport`] and its reason (exit 2), unless `force`. A folder
+//!    holding the working directory or a case file the run read is never replaced, not
+//!    even with `force`.
 //! 5. The files go into the sibling `.<name>.tmp-<PID>`: the marker first, then each file,
 //!    each synced to disk, then the folder itself. Report files are plain names; no
 //!    sub-folders are created.
@@ -61,6 +63,27 @@ fn target(dir: &Path) -> Result<(PathBuf, String), ReportError> {
     Ok((parent, name))
 }
 
+/// Never replaced, even with `force`: a folder holding the working directory or a case
+/// file this run read (`--out . --force` would delete the case being analysed).
+fn protect_inputs(dir: &Path, out: &Path) -> Result<(), ReportError> {
+    let refuse = |what: String| ReportError::Protected {
+        path: dir.display().to_string(),
+        what,
+    };
+    if let Ok(cwd) = std::env::current_dir().and_then(std::fs::canonicalize) {
+        if cwd.starts_with(out) {
+            return Err(refuse("the working directory".into()));
+        }
+    }
+    if let Some(input) = crate::model::load::inputs_read()
+        .into_iter()
+        .find(|p| p.starts_with(out))
+    {
+        return Err(refuse(format!("the case file {} this run read", input.display())));
+    }
+    Ok(())
+}
+
 /// Write `files` as the report folder `dir` (see the module docs for the contract).
 pub fn write_folder(dir: &Path, files: &Files, force: bool) -> Result<(), ReportError> {
     let (parent, name) = target(dir)?;
@@ -68,6 +91,7 @@ pub fn write_folder(dir: &Path, files: &Files, force: bool) -> Result<(), Report
     let lock = ParentLock::acquire(&parent).map_err(io(&parent))?;
     super::stale::clean(&parent);
     let out = parent.join(&name);
+    protect_inputs(dir, &out)?;
     let exists = match std::fs::symlink_metadata(&out) {
         Ok(m) => {
             if !force {

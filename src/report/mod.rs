@@ -33,6 +33,10 @@ pub enum ReportError {
         "{path} does not look like an aerostab report ({reason}): refusing to replace it; use --force or another --out"
     )]
     NotAReport { path: String, reason: String },
+    /// A folder that holds the working directory or an input of the run: bad input, with
+    /// or without `--force`.
+    #[error("{path} holds {what}: refusing to replace it, even with --force; choose another --out")]
+    Protected { path: String, what: String },
     /// A single-file output that names something a file cannot be written to: bad input.
     #[error("{path} is {kind}: refusing to write a file there")]
     NotAFile { path: String, kind: String },
