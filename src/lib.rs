@@ -12,6 +12,7 @@
 
 pub mod analysis;
 pub mod bench;
+pub mod budget;
 pub mod check;
 pub mod cli;
 pub mod compare;

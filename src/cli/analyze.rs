@@ -4,12 +4,19 @@ use super::args::AnalyzeArgs;
 use super::error::CliError;
 use super::out;
 use crate::analysis::analyze;
+use crate::budget::Estimate;
 use crate::model::{load_case, Model};
 use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
 
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     let case = load_case(&args.case.case, &args.case.overrides)?;
     super::check_wind(args.wind)?;
+    let count = if args.fd_study {
+        1.0 + crate::converge::FD_SCALES.len() as f64
+    } else {
+        1.0
+    };
+    Estimate::sequential(case.tether.elements, count).check("analyze", args.case.allow_long)?;
     let model = Model::from_case(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
     out(&text::render_analysis(&case.name, &a))?;

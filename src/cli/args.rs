@@ -43,6 +43,10 @@ pub struct CaseArgs {
     /// Override a case field by dotted path, e.g. --set tether.length=100 (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<String>,
+    /// Run even if the estimated run time exceeds 10 minutes (the estimate and the cost
+    /// model: src/budget.rs). An estimated memory above 8 GiB is refused even so.
+    #[arg(long)]
+    pub allow_long: bool,
 }
 
 #[derive(Debug, Args)]
@@ -113,6 +117,10 @@ pub struct CompareArgs {
     /// Replace the output folder even if it does not look like an aerostab report.
     #[arg(long)]
     pub force: bool,
+    /// Run even if the estimated run time exceeds 10 minutes (the estimate and the cost
+    /// model: src/budget.rs). An estimated memory above 8 GiB is refused even so.
+    #[arg(long)]
+    pub allow_long: bool,
 }
 
 #[derive(Debug, Args)]
@@ -125,6 +133,10 @@ pub struct CheckArgs {
     /// Override applied to every case (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<String>,
+    /// Run even if the estimated run time exceeds 10 minutes (the estimate and the cost
+    /// model: src/budget.rs). An estimated memory above 8 GiB is refused even so.
+    #[arg(long)]
+    pub allow_long: bool,
 }
 
 #[derive(Debug, Args)]

@@ -4,6 +4,7 @@ use super::args::BenchArgs;
 use super::error::CliError;
 use super::out;
 use crate::bench::bench;
+use crate::budget::{threads, Estimate};
 use crate::model::load_case;
 
 pub fn run(args: &BenchArgs) -> Result<(), CliError> {
@@ -23,6 +24,22 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     {
         return Err(CliError::BadArgument("--elements: counts must be in 1..=2000".into()));
     }
+    // Per count: the timed parts (about three analyses), and three timed sweeps up to
+    // --sweep-up-to.
+    let speeds = crate::sweep::default_speeds();
+    counts
+        .iter()
+        .map(|&n| {
+            let timed = Estimate::sequential(n, 3.0);
+            if n <= args.sweep_up_to {
+                let s = Estimate::sweep(n, &speeds, threads(0));
+                timed.then(s).then(s).then(s)
+            } else {
+                timed
+            }
+        })
+        .reduce(Estimate::then)
+        .map_or(Ok(()), |e| e.check("bench", args.case.allow_long))?;
     let rows = bench(&case, &counts, args.sweep_up_to).map_err(CliError::BadArgument)?;
     let mut text = format!(
         "case {}, U = 10 m/s (sweeps: 0…20 m/s, 21 speeds, report files rendered, median of 3 runs)\n{:>5} {:>7} {:>9} {:>9} {:>13} {:>10} {:>10} {:>8} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}\n",

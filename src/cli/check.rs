@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use super::args::CheckArgs;
 use super::error::CliError;
 use super::out;
+use crate::budget::Estimate;
 use crate::check::{run_checks, CheckResult};
 use crate::model::load_case;
 use crate::report::write::write_atomic;
@@ -66,6 +67,17 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
     for f in case_files(&paths)? {
         cases.push(load_case(&f, &args.overrides)?);
     }
+    cases
+        .iter()
+        .map(|c| {
+            let mut speeds: Vec<f64> = c.checks.iter().map(|k| k.wind_speed).collect();
+            speeds.sort_by(f64::total_cmp);
+            speeds.dedup();
+            // The case's check speeds, then the two analytic checks at zero wind.
+            Estimate::sequential(c.tether.elements, speeds.len() as f64 + 2.0)
+        })
+        .reduce(Estimate::then)
+        .map_or(Ok(()), |e| e.check("check", args.allow_long))?;
     let results: Vec<CheckResult> = cases.iter().flat_map(run_checks).collect();
     let mut sources: Vec<(String, String)> = vec![];
     let mut text = format!(

@@ -6,6 +6,7 @@ use super::args::CompareArgs;
 use super::error::CliError;
 use super::speeds::parse_speeds;
 use super::{out, with_jobs};
+use crate::budget::{threads, Estimate};
 use crate::compare::{configuration, parse_variant, sweep_all};
 use crate::report::compare_files::{compare_files, CompareReport};
 use crate::report::folder::write_folder;
@@ -65,6 +66,12 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             crate::format::fmt_num(*u)
         )));
     }
+    configs
+        .iter()
+        .map(|c| Estimate::sweep(c.case.tether.elements, &speeds, threads(args.jobs)))
+        .reduce(Estimate::then)
+        .expect("at least two configurations")
+        .check("compare", args.allow_long)?;
     let sweeps = with_jobs(args.jobs, || sweep_all(configs, &speeds))?;
     let report = CompareReport::new(&sweeps, &at);
     let dir = args

@@ -3,6 +3,7 @@
 use super::args::ConvergeArgs;
 use super::error::CliError;
 use super::out;
+use crate::budget::Estimate;
 use crate::converge::converge;
 use crate::model::load_case;
 use crate::model::validate::MAX_ELEMENTS;
@@ -34,6 +35,15 @@ pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
     let case = load_case(&args.case.case, &args.case.overrides)?;
     super::check_wind(args.wind)?;
     let counts = parse_counts(&args.elements).map_err(CliError::BadArgument)?;
+    let mut all = counts.clone();
+    all.push(case.tether.elements);
+    all.sort_unstable();
+    all.dedup();
+    all.iter()
+        .map(|&n| Estimate::sequential(n, 1.0))
+        .reduce(Estimate::then)
+        .expect("at least two counts")
+        .check("converge", args.case.allow_long)?;
     let c = converge(&case, args.wind, &counts);
     let ns: Vec<usize> = c
         .rows

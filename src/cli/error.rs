@@ -4,6 +4,7 @@
 //! a report folder or stdout).
 
 use crate::analysis::AnalysisError;
+use crate::model::error::clip_echoes;
 use crate::model::CaseError;
 use crate::report::ReportError;
 
@@ -11,8 +12,12 @@ use crate::report::ReportError;
 pub enum CliError {
     #[error(transparent)]
     Case(#[from] CaseError),
-    #[error("{0}")]
+    /// Echoed arguments are cut to 80 characters when displayed ([`clip_echoes`]).
+    #[error("{}", clip_echoes(.0))]
     BadArgument(String),
+    /// A job past the time or memory budget ([`crate::budget`]): exit 2.
+    #[error(transparent)]
+    Budget(#[from] crate::budget::BudgetError),
     #[error(transparent)]
     Analysis(#[from] AnalysisError),
     #[error(transparent)]
@@ -30,7 +35,7 @@ pub enum CliError {
 impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Case(_) | Self::BadArgument(_) => 2,
+            Self::Case(_) | Self::BadArgument(_) | Self::Budget(_) => 2,
             Self::Report(ReportError::NotAReport { .. } | ReportError::NotAFile { .. }) => 2,
             Self::Analysis(AnalysisError::Trim(crate::trim::TrimError::InvalidWindSpeed(_))) => 2,
             Self::Simulate(e) if e.is_limit() => 2,

@@ -10,10 +10,11 @@ use super::args::ScanArgs;
 use super::error::CliError;
 use super::speeds::parse_speeds;
 use super::{out, with_jobs};
+use crate::budget::{threads, Estimate};
 use crate::model::load_case;
 use crate::report::folder::write_folder;
 use crate::report::scan_files::{best_summary, scan_files};
-use crate::scan::{grid, run_scan, ScanParameter};
+use crate::scan::{run_scan, ScanParameter};
 use crate::sweep::default_speeds;
 
 fn parse_parameter(text: &str) -> Result<ScanParameter, String> {
@@ -57,7 +58,18 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
             .map(|s| s.wind_speeds.clone())
             .unwrap_or_else(default_speeds),
     };
-    let total = grid(&parameters).len() as u64;
+    // Counted before the grid is built: the product of the lengths, in f64.
+    let cells: f64 = parameters.iter().map(|p| p.values.len() as f64).product();
+    let ns: Vec<usize> = match parameters.iter().find(|p| p.path == "tether.elements") {
+        Some(p) => p
+            .values
+            .iter()
+            .map(|v| (v.max(1.0) as usize).min(crate::model::validate::MAX_ELEMENTS))
+            .collect(),
+        None => vec![case.tether.elements],
+    };
+    Estimate::scan(&ns, cells / ns.len() as f64, &speeds, threads(args.jobs)).check("scan", args.case.allow_long)?;
+    let total = cells as u64;
     let bar = ProgressBar::with_draw_target(
         Some(total),
         if std::io::stderr().is_terminal() {

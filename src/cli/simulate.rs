@@ -7,6 +7,7 @@ use super::args::SimulateArgs;
 use super::error::CliError;
 use super::out;
 use crate::analysis::analyze;
+use crate::budget::Estimate;
 use crate::format::fmt_num;
 use crate::model::{load_case, Model};
 use crate::report::folder::write_folder;
@@ -68,6 +69,11 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         Some(p) => parse_perturbation(p).map_err(CliError::BadArgument)?,
         None => Perturbation::THESIS,
     };
+    // The analysis, then the run at its own work limit; its samples, linear and nonlinear.
+    let samples = (args.duration / args.interval + 1.0).min(crate::simulate::MAX_OUTPUT_SAMPLES as f64);
+    Estimate::sequential(case.tether.elements, 1.0)
+        .plus(crate::budget::SIMULATE_SECONDS, samples * 2.0 * 7.0 * 8.0)
+        .check("simulate", args.case.allow_long)?;
     let model = Model::from_case(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
     let s = simulate(&model, &a, perturbation, args.duration, args.interval)?;

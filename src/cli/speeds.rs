@@ -31,6 +31,11 @@ pub fn parse_range(text: &str) -> Result<Vec<f64>, String> {
     }
     // Counted in f64: a cast to usize first would saturate (1e300 steps) and wrap at + 1.
     let count = ((stop - start) / step + 1e-9).floor() + 1.0;
+    if !count.is_finite() {
+        return Err(format!(
+            "more values than the limit of {MAX_SPEEDS} ((STOP − START) / STEP overflows)"
+        ));
+    }
     if count > MAX_SPEEDS as f64 {
         return Err(format!("{} values exceed the limit of {MAX_SPEEDS}", fmt_num(count)));
     }

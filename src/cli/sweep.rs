@@ -6,6 +6,7 @@ use super::args::SweepArgs;
 use super::error::CliError;
 use super::speeds::parse_speeds;
 use super::{out, with_jobs};
+use crate::budget::{threads, Estimate};
 use crate::model::{load_case, Model};
 use crate::report::folder::write_folder;
 use crate::report::sweep_files::{stability_summary, sweep_files};
@@ -22,6 +23,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             .map(|s| s.wind_speeds.clone())
             .unwrap_or_else(default_speeds),
     };
+    Estimate::sweep(case.tether.elements, &speeds, threads(args.jobs)).check("sweep", args.case.allow_long)?;
     let model = Model::from_case(&case);
     let sweep = with_jobs(args.jobs, || run_sweep(&model, &speeds, &case.settings))?;
     let report = SweepReport::new(&case, &sweep);

@@ -5,10 +5,23 @@
 //! unknown path is an unknown field, a wrong type is a type error. Array elements are
 //! addressed by index (`aerostat.fins.list.0.roll_deg`). The value is read as JSON when
 //! it parses as JSON (`33.3`, `true`, `[1,2,3]`), else as a string (`relative`).
+//!
+//! Limits (bad input, exit 2): a key of at most [`MAX_KEY_BYTES`] bytes and
+//! [`MAX_KEY_COMPONENTS`] components (no case field is deeper than 6; a path of 60 000
+//! components built a tree whose drop and deserialization overflowed the stack), a value of
+//! at most [`MAX_VALUE_BYTES`] bytes (a JSON value nested deeper than serde_json's 128
+//! levels would otherwise be taken silently as a string). The path is walked iteratively.
 
 use serde_json::Value;
 
 use super::error::CaseError;
+
+/// At most this many bytes in a `--set` key.
+pub const MAX_KEY_BYTES: usize = 256;
+/// At most this many dotted components in a `--set` key.
+pub const MAX_KEY_COMPONENTS: usize = 32;
+/// At most this many bytes in a `--set` value.
+pub const MAX_VALUE_BYTES: usize = 4096;
 
 /// Parse `key=value` into the path and the JSON value.
 pub fn parse_assignment(argument: &str) -> Result<(Vec<String>, Value), CaseError> {
@@ -23,6 +36,18 @@ pub fn parse_assignment(argument: &str) -> Result<(Vec<String>, Value), CaseErro
     if key.is_empty() {
         return Err(bad("the key before '=' is empty"));
     }
+    if key.len() > MAX_KEY_BYTES {
+        return Err(bad(&format!(
+            "the key is {} bytes long, at most {MAX_KEY_BYTES}",
+            key.len()
+        )));
+    }
+    let components = key.split('.').count();
+    if components > MAX_KEY_COMPONENTS {
+        return Err(bad(&format!(
+            "the key has {components} components, at most {MAX_KEY_COMPONENTS}"
+        )));
+    }
     let path: Vec<String> = key.split('.').map(str::to_string).collect();
     if path.iter().any(String::is_empty) {
         return Err(bad("the key has an empty component (two dots in a row?)"));
@@ -30,6 +55,12 @@ pub fn parse_assignment(argument: &str) -> Result<(Vec<String>, Value), CaseErro
     let raw = raw.trim();
     if raw.is_empty() {
         return Err(bad("the value after '=' is empty"));
+    }
+    if raw.len() > MAX_VALUE_BYTES {
+        return Err(bad(&format!(
+            "the value is {} bytes long, at most {MAX_VALUE_BYTES}",
+            raw.len()
+        )));
     }
     let value = serde_json::from_str(raw).unwrap_or_else(|_| Value::String(raw.to_string()));
     Ok((path, value))

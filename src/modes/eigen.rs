@@ -99,6 +99,10 @@ pub fn modal_decomposition(a: &DMatrix<f64>) -> Result<(Vec<Complex<f64>>, Vec<E
 }
 
 fn decompose(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64>>, Vec<EigenTriple>), ModesError> {
+    super::gate::run(|| decompose_here(a, upper_only))
+}
+
+fn decompose_here(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64>>, Vec<EigenTriple>), ModesError> {
     check(a)?;
     let n = a.nrows();
     let params: Spec<EvdParams, f64> = Default::default();
@@ -155,9 +159,7 @@ fn decompose(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64>>, V
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, ModesError> {
     check(a)?;
     faer::set_global_parallelism(Par::Seq);
-    to_faer(a)
-        .eigenvalues()
-        .map_err(|_| ModesError::NoConvergence { size: a.nrows() })
+    super::gate::run(|| to_faer(a).eigenvalues()).map_err(|_| ModesError::NoConvergence { size: a.nrows() })
 }
 
 /// All inner products `vᵢᴴwⱼ` of two sets of equally long vectors (the numerators of the
@@ -171,14 +173,16 @@ pub fn inner_products(vs: &[&DVector<Complex<f64>>], ws: &[&DVector<Complex<f64>
     let v = Mat::from_fn(n, vs.len(), |i, j| vs[j][i]);
     let w = Mat::from_fn(n, ws.len(), |i, j| ws[j][i]);
     let mut g = Mat::<Complex<f64>>::zeros(vs.len(), ws.len());
-    faer::linalg::matmul::matmul(
-        g.as_mut(),
-        faer::Accum::Replace,
-        v.as_ref().adjoint(),
-        w.as_ref(),
-        Complex::new(1.0, 0.0),
-        Par::Seq,
-    );
+    super::gate::run(|| {
+        faer::linalg::matmul::matmul(
+            g.as_mut(),
+            faer::Accum::Replace,
+            v.as_ref().adjoint(),
+            w.as_ref(),
+            Complex::new(1.0, 0.0),
+            Par::Seq,
+        )
+    });
     DMatrix::from_fn(vs.len(), ws.len(), |i, j| g[(i, j)])
 }
 
@@ -196,6 +200,14 @@ pub const INVERSE_ITERATION_MAX_SOLVES: usize = 40;
 /// [`INVERSE_ITERATION_TOLERANCE`] in [`INVERSE_ITERATION_MAX_SOLVES`] solves or the
 /// shifted matrix is singular to working precision (σ on an eigenvalue).
 pub fn nearest_eigenpair(
+    a: &DMatrix<f64>,
+    sigma: Complex<f64>,
+    start: &DVector<Complex<f64>>,
+) -> Result<Option<EigenPair>, ModesError> {
+    super::gate::run(|| nearest_here(a, sigma, start))
+}
+
+fn nearest_here(
     a: &DMatrix<f64>,
     sigma: Complex<f64>,
     start: &DVector<Complex<f64>>,

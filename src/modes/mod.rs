@@ -7,6 +7,7 @@ pub mod classify;
 pub mod eigen;
 pub mod energy;
 pub mod error;
+pub mod gate;
 pub mod geometry;
 pub mod metrics;
 pub mod reference;
