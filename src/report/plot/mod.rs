@@ -3,12 +3,24 @@
 //! report.
 //!
 //! - [`root_locus`]: eigenvalues in the complex plane, one branch per tracked mode;
-//! - [`curves`]: a quantity (ζ, τ) against wind speed, in panels.
+//! - [`curves`]: a quantity (ζ, τ) against wind speed, in panels;
+//! - [`heatmap`]: stability maps of a design scan; [`response`]: time responses.
+//!
+//! Conventions every plot keeps (the tests read them from the SVG): the plotting (data)
+//! area is filled with [`DATA_AREA_FILL`]; legends are boxes filled with [`LEGEND_FILL`]
+//! beside the data area, never on it; unstable regions (σ > 0, ζ < 0, unstable wind-speed
+//! ranges) are shaded with [`UNSTABLE_FILL`]; labels inside a data area are placed by
+//! [`labels::Placer`] so that no two overlap.
 
+pub mod clip;
 pub mod curves;
 pub mod heatmap;
+pub mod labels;
+pub mod legend;
 pub mod response;
 pub mod root_locus;
+pub mod style;
+pub mod ticks;
 
 use plotters::style::RGBColor;
 
@@ -42,6 +54,13 @@ pub const PALETTE: [RGBColor; 10] = [
     RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
 ];
+
+/// Background of every data area.
+pub const DATA_AREA_FILL: RGBColor = RGBColor(252, 252, 252);
+/// Background of every legend box.
+pub const LEGEND_FILL: RGBColor = RGBColor(254, 254, 254);
+/// Shading of unstable regions.
+pub const UNSTABLE_FILL: RGBColor = RGBColor(253, 222, 218);
 
 pub fn color(k: usize) -> RGBColor {
     PALETTE[k % PALETTE.len()]

@@ -1,0 +1,161 @@
+//! The report plots show the answer (issue 11, "Plots that show the answer"): structure read
+//! from the SVG with roxmltree — data areas (filled with `DATA_AREA_FILL`), legend boxes
+//! (`LEGEND_FILL` with a frame), shaded unstable regions (`UNSTABLE_FILL`), markers and text.
+
+mod common;
+
+use aerostab::report::plot::{hex, DATA_AREA_FILL, LEGEND_FILL, UNSTABLE_FILL};
+use common::{case_path, run_binary, TempDir};
+
+type Box4 = (f64, f64, f64, f64);
+
+fn attr(n: &roxmltree::Node, a: &str) -> f64 {
+    n.attribute(a).and_then(|v| v.parse().ok()).unwrap_or(0.0)
+}
+
+fn rects(svg: &str, fill: &str) -> Vec<Box4> {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("rect") && n.attribute("fill") == Some(fill))
+        .map(|n| {
+            let (x, y) = (attr(&n, "x"), attr(&n, "y"));
+            (x, y, x + attr(&n, "width"), y + attr(&n, "height"))
+        })
+        .collect()
+}
+
+fn circles(svg: &str, fill: &str) -> Vec<(f64, f64)> {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("circle") && n.attribute("fill") == Some(fill))
+        .map(|n| (attr(&n, "cx"), attr(&n, "cy")))
+        .collect()
+}
+
+/// (text, estimated box) of every unrotated text: width 0.55 × font size per character.
+fn texts(svg: &str) -> Vec<(String, Box4)> {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text") && n.attribute("transform").is_none())
+        .map(|n| {
+            let s: String = n.text().unwrap_or("").trim().to_string();
+            let fs = attr(&n, "font-size");
+            let w = 0.55 * fs * s.chars().count() as f64;
+            let (x, y) = (attr(&n, "x"), attr(&n, "y"));
+            let left = match n.attribute("text-anchor") {
+                Some("middle") => x - w / 2.0,
+                Some("end") => x - w,
+                _ => x,
+            };
+            let top = match n.attribute("dy") {
+                Some("0.76em") => y,
+                Some("0.5ex") => y - 0.5 * fs,
+                Some("-0.5ex") => y - fs,
+                _ => y - 0.8 * fs,
+            };
+            (s, (left, top, left + w, top + 0.9 * fs))
+        })
+        .collect()
+}
+
+fn meets(a: &Box4, b: &Box4) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+}
+
+fn contains(a: &Box4, p: (f64, f64)) -> bool {
+    p.0 >= a.0 && p.0 <= a.2 && p.1 >= a.1 && p.1 <= a.3
+}
+
+fn assert_no_text_overlap(svg: &str, what: &str) {
+    let t: Vec<(String, Box4)> = texts(svg).into_iter().filter(|t| !t.0.trim().is_empty()).collect();
+    for i in 0..t.len() {
+        for j in i + 1..t.len() {
+            assert!(
+                !meets(&t[i].1, &t[j].1),
+                "{what}: labels {:?} and {:?} overlap",
+                t[i],
+                t[j]
+            );
+        }
+    }
+}
+
+fn assert_legends_outside(svg: &str, what: &str) {
+    let data = rects(svg, &hex(&DATA_AREA_FILL));
+    let legends = rects(svg, &hex(&LEGEND_FILL));
+    assert!(!data.is_empty(), "{what}: no data area");
+    assert!(!legends.is_empty(), "{what}: no legend box");
+    for l in &legends {
+        for d in &data {
+            assert!(!meets(l, d), "{what}: legend {l:?} lies on data area {d:?}");
+        }
+    }
+}
+
+fn sweep(case: &str, extra: &[&str], dir: &TempDir) -> std::path::PathBuf {
+    let out = dir.0.join("out");
+    let case = case_path(case);
+    let mut args = vec!["sweep", case.to_str().unwrap(), "--out", out.to_str().unwrap()];
+    args.extend(extra);
+    let (code, _, err) = run_binary(&args, None);
+    assert_eq!(code, 0, "{err}");
+    out
+}
+
+fn read(p: std::path::PathBuf) -> String {
+    std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+#[test]
+fn lateral_root_locus_zooms_on_the_unstable_pendulum() {
+    let dir = TempDir::new("plots-rl");
+    let out = sweep("tether-33m.json", &[], &dir);
+    let svg = read(out.join("root-locus-lateral.svg"));
+    let mut data = rects(&svg, &hex(&DATA_AREA_FILL));
+    data.sort_by(|a, b| a.0.total_cmp(&b.0));
+    assert_eq!(data.len(), 2, "two panels");
+    let zoom = data[1];
+    // Series order: by median ω_n; the pendulum (colour 0) is the slowest, roll is colour 2.
+    let pendulum: Vec<(f64, f64)> = circles(&svg, "#1F77B4")
+        .into_iter()
+        .filter(|p| contains(&zoom, *p))
+        .collect();
+    let roll = circles(&svg, "#2CA02C")
+        .into_iter()
+        .filter(|p| contains(&zoom, *p))
+        .count();
+    assert!(pendulum.len() >= 10, "pendulum points in the zoom: {}", pendulum.len());
+    assert_eq!(roll, 0, "the fast roll is outside the zoom");
+    let (xs, ys): (Vec<f64>, Vec<f64>) = pendulum.iter().copied().unzip();
+    let spread = |v: &[f64]| v.iter().copied().fold(f64::MIN, f64::max) - v.iter().copied().fold(f64::MAX, f64::min);
+    let (w, h) = (zoom.2 - zoom.0, zoom.3 - zoom.1);
+    assert!(
+        spread(&xs) > 0.5 * w && spread(&ys) > 0.5 * h,
+        "the branch fills the zoom"
+    );
+    // With margins: no point on the frame.
+    for p in &pendulum {
+        assert!(
+            p.0 > zoom.0 + 0.05 * w && p.0 < zoom.2 - 0.05 * w && p.1 > zoom.1 + 0.05 * h && p.1 < zoom.3 - 0.05 * h
+        );
+    }
+    // σ > 0 shaded in the zoom, and some pendulum points lie in the shaded half-plane.
+    let shade: Vec<Box4> = rects(&svg, &hex(&UNSTABLE_FILL))
+        .into_iter()
+        .filter(|r| meets(r, &zoom))
+        .collect();
+    assert_eq!(shade.len(), 1);
+    assert!((shade[0].2 - zoom.2).abs() <= 1.0 && shade[0].0 > zoom.0);
+    assert!(pendulum.iter().filter(|p| contains(&shade[0], **p)).count() >= 5);
+}
+
+#[test]
+fn root_loci_labels_do_not_overlap_and_legends_are_outside() {
+    let dir = TempDir::new("plots-rl-labels");
+    let out = sweep("baseline.json", &[], &dir);
+    for f in ["root-locus-longitudinal.svg", "root-locus-lateral.svg"] {
+        let svg = read(out.join(f));
+        assert_no_text_overlap(&svg, f);
+        assert_legends_outside(&svg, f);
+    }
+}
