@@ -159,3 +159,97 @@ fn root_loci_labels_do_not_overlap_and_legends_are_outside() {
         assert_legends_outside(&svg, f);
     }
 }
+
+#[test]
+fn damping_and_period_plots_show_the_answer() {
+    let dir = TempDir::new("plots-curves");
+    let out = sweep("baseline.json", &["--all-modes"], &dir);
+    let damping = read(out.join("damping.svg"));
+    let period = read(out.join("period.svg"));
+    let width = |svg: &str| {
+        let doc = roxmltree::Document::parse(svg).unwrap();
+        attr(&doc.root_element(), "width")
+    };
+    for (svg, what) in [(&damping, "damping.svg"), (&period, "period.svg")] {
+        assert_legends_outside(svg, what);
+        assert_no_text_overlap(svg, what);
+        let w = width(svg);
+        for (t, b) in texts(svg) {
+            assert!(
+                b.0 >= 0.0 && b.2 <= w,
+                "{what}: label {t:?} is clipped at the edge ({b:?})"
+            );
+        }
+        // --all-modes: (colour, marker) distinct per legend entry.
+        let doc = roxmltree::Document::parse(svg).unwrap();
+        for l in rects(svg, &hex(&LEGEND_FILL)) {
+            let mut keys: Vec<(String, String)> = doc
+                .descendants()
+                .filter(|n| matches!(n.tag_name().name(), "circle" | "polygon" | "rect"))
+                .filter(|n| {
+                    n.attribute("fill")
+                        .is_some_and(|f| f != hex(&LEGEND_FILL) && f != "none")
+                })
+                .filter(|n| {
+                    let p = match n.tag_name().name() {
+                        "circle" => (attr(n, "cx"), attr(n, "cy")),
+                        "rect" => (attr(n, "x"), attr(n, "y")),
+                        _ => {
+                            let first = n
+                                .attribute("points")
+                                .unwrap()
+                                .split_whitespace()
+                                .next()
+                                .unwrap()
+                                .to_string();
+                            let (x, y) = first.split_once(',').unwrap();
+                            (x.parse().unwrap(), y.parse().unwrap())
+                        }
+                    };
+                    contains(&l, p)
+                })
+                .map(|n| {
+                    (
+                        n.tag_name().name().to_string(),
+                        n.attribute("fill").unwrap().to_string(),
+                    )
+                })
+                .collect();
+            let entries = keys.len();
+            assert!(entries > 10, "{what}: all modes listed");
+            keys.sort();
+            keys.dedup();
+            assert_eq!(keys.len(), entries, "{what}: a (colour, marker) pair is reused");
+        }
+    }
+    // ζ < 0 and the unstable lateral pendulum's range (1.37–3.34 m/s) are shaded.
+    let mut data = rects(&damping, &hex(&DATA_AREA_FILL));
+    data.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let lateral = data[1];
+    let px_per_ms = (lateral.2 - lateral.0) / 20.0;
+    let bands: Vec<Box4> = rects(&damping, &hex(&UNSTABLE_FILL))
+        .into_iter()
+        .filter(|r| meets(r, &lateral) && (r.3 - r.1) > 0.9 * (lateral.3 - lateral.1))
+        .collect();
+    assert_eq!(bands.len(), 1, "one unstable band in the lateral panel");
+    let from = (bands[0].0 - lateral.0) / px_per_ms;
+    let to = (bands[0].2 - lateral.0) / px_per_ms;
+    assert!(
+        (from - 1.37).abs() < 0.5 && (to - 3.34).abs() < 0.5,
+        "band {from}–{to} m/s"
+    );
+    // Period on a log axis: the y tick labels are decades.
+    let doc = roxmltree::Document::parse(&period).unwrap();
+    let y_ticks: Vec<f64> = doc
+        .descendants()
+        .filter(|n| {
+            n.has_tag_name("text") && n.attribute("text-anchor") == Some("end") && n.attribute("dy") == Some("0.5ex")
+        })
+        .filter_map(|n| n.text().and_then(|t| t.trim().parse::<f64>().ok()))
+        .collect();
+    assert!(y_ticks.len() >= 4, "{y_ticks:?}");
+    for v in &y_ticks {
+        let e = v.log10();
+        assert!((e - e.round()).abs() < 1e-9, "tick {v} is not a decade");
+    }
+}
