@@ -253,3 +253,48 @@ fn damping_and_period_plots_show_the_answer() {
         assert!((e - e.round()).abs() < 1e-9, "tick {v} is not a decade");
     }
 }
+
+#[test]
+fn response_tick_labels_are_distinct_and_legend_is_off_the_curves() {
+    let dir = TempDir::new("plots-response");
+    let out = dir.0.join("out");
+    let case = case_path("baseline.json");
+    let args = [
+        "simulate",
+        case.to_str().unwrap(),
+        "--wind",
+        "2",
+        "--perturb",
+        "y=0.05",
+        "--duration",
+        "1500",
+        "--interval",
+        "0.5",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let (code, _, err) = run_binary(&args, None);
+    assert_eq!(code, 0, "{err}");
+    let svg = read(out.join("response.svg"));
+    assert_legends_outside(&svg, "response.svg");
+    assert_eq!(rects(&svg, &hex(&DATA_AREA_FILL)).len(), 6);
+    // Y tick labels per panel (grouped by their x position): consecutive labels differ.
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let mut by_x: std::collections::BTreeMap<i64, Vec<String>> = Default::default();
+    for n in doc.descendants().filter(|n| {
+        n.has_tag_name("text") && n.attribute("text-anchor") == Some("end") && n.attribute("dy") == Some("0.5ex")
+    }) {
+        let key = (attr(&n, "x") as i64, attr(&n, "y") as i64 / 320);
+        by_x.entry(key.0 * 10 + key.1)
+            .or_default()
+            .push(n.text().unwrap_or("").trim().to_string());
+    }
+    assert_eq!(by_x.len(), 6, "six panels of y ticks");
+    for labels in by_x.values() {
+        assert!(labels.len() >= 3, "{labels:?}");
+        let mut d = labels.clone();
+        d.sort();
+        d.dedup();
+        assert_eq!(d.len(), labels.len(), "repeated tick labels {labels:?}");
+    }
+}

@@ -1,9 +1,12 @@
 //! Time responses: six panels (the aerostat's x, y, z, φ, θ, ψ deviations from the trim),
-//! the linear response solid and the nonlinear one dashed — the thesis' Figure 3.1.
+//! the linear response solid and the nonlinear one dashed — the thesis' Figure 3.1. Tick
+//! labels carry the precision the axis range needs (see [`super::ticks`]); one legend sits
+//! in a strip below the title, off every panel.
 
 use plotters::prelude::*;
 
-use super::{color, err, PlotResult};
+use super::style::Dash;
+use super::{color, err, legend, ticks, PlotResult, DATA_AREA_FILL};
 
 /// One panel's curves: (label, unit, linear, nonlinear) over `times`.
 pub struct ResponsePanel<'a> {
@@ -19,6 +22,24 @@ pub fn draw(title: &str, times: &[f64], panels: &[ResponsePanel]) -> PlotResult 
         let root = SVGBackend::with_string(&mut svg, (1400, 1000)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let root = root.titled(title, ("sans-serif", 26)).map_err(err)?;
+        let (strip, root) = root.split_vertically(40);
+        let (lc, nc) = (color(0), color(3));
+        let entries = [
+            legend::Entry {
+                label: "linear",
+                color: lc,
+                dash: Dash::Solid,
+                marker: false,
+            },
+            legend::Entry {
+                label: "nonlinear",
+                color: nc,
+                dash: Dash::Dashed,
+                marker: false,
+            },
+        ];
+        legend::draw(&strip, (1150, 0), &entries[..1])?;
+        legend::draw(&strip, (1260, 0), &entries[1..])?;
         let areas = root.split_evenly((3, 2));
         let t1 = times.last().copied().unwrap_or(1.0).max(1e-9);
         for (p, area) in panels.iter().zip(areas.iter()) {
@@ -37,8 +58,15 @@ pub fn draw(title: &str, times: &[f64], panels: &[ResponsePanel]) -> PlotResult 
                 .y_label_area_size(84)
                 .build_cartesian_2d(0.0..t1, (lo - pad)..(hi + pad))
                 .map_err(err)?;
+            chart.plotting_area().fill(&DATA_AREA_FILL).map_err(err)?;
+            let xf = ticks::formatter(0.0, t1, 8);
+            let yf = ticks::formatter(lo - pad, hi + pad, 8);
             chart
                 .configure_mesh()
+                .x_labels(8)
+                .y_labels(8)
+                .x_label_formatter(&xf)
+                .y_label_formatter(&yf)
                 .x_desc("time t [s]")
                 .y_desc(format!("Δ{} [{}]", p.label, p.unit))
                 .axis_desc_style(("sans-serif", 16))
@@ -46,15 +74,12 @@ pub fn draw(title: &str, times: &[f64], panels: &[ResponsePanel]) -> PlotResult 
                 .light_line_style(WHITE.mix(0.0))
                 .draw()
                 .map_err(err)?;
-            let (lc, nc) = (color(0), color(3));
             chart
                 .draw_series(LineSeries::new(
                     times.iter().copied().zip(p.linear.iter().copied()),
                     lc.stroke_width(2),
                 ))
-                .map_err(err)?
-                .label("linear")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], lc.stroke_width(3)));
+                .map_err(err)?;
             chart
                 .draw_series(DashedLineSeries::new(
                     times.iter().copied().zip(p.nonlinear.iter().copied()),
@@ -62,16 +87,6 @@ pub fn draw(title: &str, times: &[f64], panels: &[ResponsePanel]) -> PlotResult 
                     5,
                     nc.stroke_width(2),
                 ))
-                .map_err(err)?
-                .label("nonlinear")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], nc.stroke_width(3)));
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .border_style(BLACK.mix(0.4))
-                .background_style(WHITE.mix(0.9))
-                .label_font(("sans-serif", 14))
-                .draw()
                 .map_err(err)?;
         }
         root.present().map_err(err)?;
