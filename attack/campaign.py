@@ -1165,14 +1165,14 @@ def main(argv=None) -> int:
     ap.add_argument("--timeout", type=float, default=20.0)
     ap.add_argument("--out", help="work folder (default: a fresh temp folder, removed at the end)")
     ap.add_argument("--summary", help="write the JSON results here")
-    ap.add_argument("--quick", action="store_true", help="CI preset: --count 60 --seed 10 --timeout 10")
+    ap.add_argument("--quick", action="store_true", help="CI preset: --count 400 --seed 10 --timeout 20")
     ap.add_argument("--mem-gib", type=float, default=6.0, help="RLIMIT_AS per run")
     ap.add_argument("--max-msg", type=int, default=2000, help="stderr longer than this is long-msg")
     ap.add_argument("--keep", action="store_true", help="keep the temp work folder")
     ap.add_argument("--list", action="store_true", help="print the generated commands and exit")
     cfg = ap.parse_args(argv)
     if cfg.quick:
-        cfg.count, cfg.seed, cfg.timeout = 60, 10, 10.0
+        cfg.count, cfg.seed, cfg.timeout = 400, 10, 20.0
     cfg.bin = str(Path(cfg.bin).resolve())
     if not cfg.list and not os.access(cfg.bin, os.X_OK):
         print(f"--bin {cfg.bin}: not an executable file", file=sys.stderr)
