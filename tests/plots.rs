@@ -222,7 +222,9 @@ fn damping_and_period_plots_show_the_answer() {
             assert_eq!(keys.len(), entries, "{what}: a (colour, marker) pair is reused");
         }
     }
-    // ζ < 0 and the unstable lateral pendulum's range (1.37–3.34 m/s) are shaded.
+    // ζ < 0 and the unstable lateral pendulum's bisected range (1.37–3.34 m/s, as in
+    // report.json) are shaded; within 0.1 m/s, about two pixels (the grid's zero crossings
+    // gave 1.68–3.27).
     let mut data = rects(&damping, &hex(&DATA_AREA_FILL));
     data.sort_by(|a, b| a.0.total_cmp(&b.0));
     let lateral = data[1];
@@ -235,7 +237,7 @@ fn damping_and_period_plots_show_the_answer() {
     let from = (bands[0].0 - lateral.0) / px_per_ms;
     let to = (bands[0].2 - lateral.0) / px_per_ms;
     assert!(
-        (from - 1.37).abs() < 0.5 && (to - 3.34).abs() < 0.5,
+        (from - 1.37).abs() < 0.1 && (to - 3.34).abs() < 0.1,
         "band {from}–{to} m/s"
     );
     // Period on a log axis: the y tick labels are decades.

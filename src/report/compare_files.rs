@@ -203,6 +203,7 @@ pub fn compare_files(r: &CompareReport) -> Result<Files, ReportError> {
         .map(|(title, series)| curves::Panel {
             title: title.clone(),
             series,
+            unstable: None,
         })
         .collect();
     let mut files: Files = vec![

@@ -84,14 +84,27 @@ pub fn sweep_files(report: &SweepReport, all_modes: bool) -> Result<Files, Repor
         let svg = root_locus::draw(&format!("{name}: root locus, {block} block"), series).map_err(plot_error(file))?;
         files.push((file.into(), svg.into_bytes()));
     }
+    // The bisected instability ranges (to 0.01 m/s), not the grid's zero crossings.
+    let bisected = |block: BlockKind| {
+        Some(
+            report
+                .instability_ranges
+                .iter()
+                .filter(|r| r.block == block)
+                .map(|r| (r.from, r.to))
+                .collect(),
+        )
+    };
     let panels = [
         curves::Panel {
             title: "longitudinal".into(),
             series: &long,
+            unstable: bisected(BlockKind::Longitudinal),
         },
         curves::Panel {
             title: "lateral".into(),
             series: &lat,
+            unstable: bisected(BlockKind::Lateral),
         },
     ];
     for (file, q, what) in [

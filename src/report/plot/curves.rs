@@ -41,6 +41,9 @@ impl Quantity {
 pub struct Panel<'a> {
     pub title: String,
     pub series: &'a [Series],
+    /// The wind-speed ranges to shade as unstable, when known exactly (a sweep's bisected
+    /// ranges); `None`: estimated from the series' zero crossings ([`unstable_ranges`]).
+    pub unstable: Option<Vec<(f64, f64)>>,
 }
 
 /// The wind-speed ranges where some series has ζ < 0.
@@ -156,7 +159,8 @@ pub fn draw(title: &str, quantity: Quantity, panels: &[Panel]) -> PlotResult {
                         UNSTABLE_FILL.mix(0.6).filled(),
                     )))
                     .map_err(err)?;
-                for (a, b) in unstable_ranges(panel.series) {
+                let ranges = panel.unstable.clone().unwrap_or_else(|| unstable_ranges(panel.series));
+                for (a, b) in ranges {
                     chart
                         .draw_series(std::iter::once(Rectangle::new(
                             [(a, y0), (b, y1)],
@@ -188,17 +192,7 @@ pub fn draw(title: &str, quantity: Quantity, panels: &[Panel]) -> PlotResult {
                     draw_markers(&mut chart, &seg, 3, d, s.color)?;
                 }
             }
-            let entries: Vec<legend::Entry> = panel
-                .series
-                .iter()
-                .zip(&dash)
-                .map(|(s, &d)| legend::Entry {
-                    label: &s.label,
-                    color: s.color,
-                    dash: d,
-                    marker: true,
-                })
-                .collect();
+            let entries = legend::series_entries(panel.series, &dash);
             legend::draw(&legend_area, (0, 50), &entries)?;
         }
         root.present().map_err(err)?;

@@ -17,6 +17,20 @@ pub struct Entry<'a> {
     pub marker: bool,
 }
 
+/// One row per series, with its line style and a marker.
+pub fn series_entries<'a>(series: &'a [super::Series], dash: &[Dash]) -> Vec<Entry<'a>> {
+    series
+        .iter()
+        .zip(dash)
+        .map(|(s, &d)| Entry {
+            label: &s.label,
+            color: s.color,
+            dash: d,
+            marker: true,
+        })
+        .collect()
+}
+
 pub const FONT: f64 = 16.0;
 const ROW: i32 = 22;
 

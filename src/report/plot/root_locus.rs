@@ -102,16 +102,7 @@ pub fn draw(title: &str, series: &[Series]) -> PlotResult {
             let caption = format!("zoom: critical branch {} (least damped)", series[k].label);
             draw_panel(&full, &right, &caption, series, &dash, zoom_range(&series[k]))?;
         }
-        let entries: Vec<legend::Entry> = series
-            .iter()
-            .zip(&dash)
-            .map(|(s, &d)| legend::Entry {
-                label: &s.label,
-                color: s.color,
-                dash: d,
-                marker: true,
-            })
-            .collect();
+        let entries = legend::series_entries(series, &dash);
         let lx = (width - legend_w - 20) as i32;
         legend::draw(&full, (lx, 90), &entries)?;
         full.draw(&Text::new(
