@@ -108,13 +108,7 @@ fn random_eigenvector_sets_classify_and_resolve_without_panic() {
     let geometry = TrimGeometry::of(&model, &trim);
     let basis = SineBasis::new(model.tether.elements);
     let n = StateLayout::new(model.tether.elements).len();
-    let mut seed = 0x9e3779b97f4a7c15u64;
-    let mut next = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
+    let mut next = common::uniform(0x9e3779b97f4a7c15u64);
     for set in 0..200 {
         let size = 1 + set % 24;
         let mut classes = vec![];

@@ -51,13 +51,7 @@ fn assert_documented_bounds(s: &EnergyShares, what: &str) {
 
 #[test]
 fn random_modal_vectors_obey_the_documented_bounds() {
-    let mut seed = 0x2545f4914f6cdd1du64;
-    let mut next = || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
+    let mut next = common::uniform(0x2545f4914f6cdd1du64);
     let mut largest_split_excess = 0.0f64;
     for overrides in [
         vec![],

@@ -32,6 +32,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+mod common;
+
+use common::TempDir;
+
 /// Wall-clock limit of one run; the reproducers take well under a second.
 const LIMIT: Duration = Duration::from_secs(15);
 
@@ -43,28 +47,6 @@ fn bin() -> PathBuf {
 
 fn case(name: &str) -> String {
     format!("{}/cases/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-/// A fresh folder under the system temp dir, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("aerostab-reliability-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
-    }
-
-    fn path(&self, name: &str) -> String {
-        self.0.join(name).to_string_lossy().into_owned()
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
 }
 
 struct Run {
@@ -147,7 +129,7 @@ fn the_word_detector_finds_non_finite_numbers_only() {
 
 #[test]
 fn item1_relative_added_mass_with_20_elements_is_analyzed() {
-    let dir = TempDir::new("i1a");
+    let dir = TempDir::new("reliability-i1a");
     let r = run(
         &dir,
         &[
@@ -167,7 +149,7 @@ fn item1_relative_added_mass_with_20_elements_is_analyzed() {
 
 #[test]
 fn item1_a_thin_tether_is_analyzed() {
-    let dir = TempDir::new("i1b");
+    let dir = TempDir::new("reliability-i1b");
     let r = run(
         &dir,
         &[
@@ -187,7 +169,7 @@ fn item1_a_thin_tether_is_analyzed() {
 
 #[test]
 fn item6_a_diverging_simulation_stops_with_exit_1() {
-    let dir = TempDir::new("i6a");
+    let dir = TempDir::new("reliability-i6a");
     let out = dir.path("sim");
     let r = run(
         &dir,
@@ -217,7 +199,7 @@ fn item6_a_diverging_simulation_stops_with_exit_1() {
 
 #[test]
 fn item6_an_inertia_breaking_the_triangle_inequality_is_bad_input() {
-    let dir = TempDir::new("i6b");
+    let dir = TempDir::new("reliability-i6b");
     let r = run(
         &dir,
         &[
@@ -236,7 +218,7 @@ fn item6_an_inertia_breaking_the_triangle_inequality_is_bad_input() {
 
 #[test]
 fn item6_a_hull_factor_of_1e300_is_bad_input() {
-    let dir = TempDir::new("i6c");
+    let dir = TempDir::new("reliability-i6c");
     let r = run(
         &dir,
         &[
@@ -256,7 +238,7 @@ fn item6_a_hull_factor_of_1e300_is_bad_input() {
 
 #[test]
 fn item7_an_undecidable_sign_is_undetermined_not_stable() {
-    let dir = TempDir::new("i7a");
+    let dir = TempDir::new("reliability-i7a");
     let json = dir.path("a.json");
     let r = run(
         &dir,
@@ -296,7 +278,7 @@ fn item7_an_undecidable_sign_is_undetermined_not_stable() {
 
 #[test]
 fn item7_an_unusable_angle_step_is_bad_input() {
-    let dir = TempDir::new("i7b");
+    let dir = TempDir::new("reliability-i7b");
     let r = run(
         &dir,
         &[
@@ -314,7 +296,7 @@ fn item7_an_unusable_angle_step_is_bad_input() {
 
 #[test]
 fn item7_check_fails_an_undetermined_analysis() {
-    let dir = TempDir::new("i7c");
+    let dir = TempDir::new("reliability-i7c");
     // The baseline with hull i1 = 1e10. Its own checks fail on the old binary too (no trim
     // at U = 1), so the test asks for the failed stability check by name.
     let mut doc = read_json(&case("baseline.json"));
@@ -345,7 +327,7 @@ fn warning_kinds(doc: &serde_json::Value) -> Vec<String> {
 
 #[test]
 fn item8_tension_above_break_strength_is_an_overload_warning() {
-    let dir = TempDir::new("i8a");
+    let dir = TempDir::new("reliability-i8a");
     let json = dir.path("a.json");
     let r = run(
         &dir,
@@ -363,7 +345,7 @@ fn item8_tension_above_break_strength_is_an_overload_warning() {
 
 #[test]
 fn item8_strain_beyond_the_material_limit_is_a_warning() {
-    let dir = TempDir::new("i8b");
+    let dir = TempDir::new("reliability-i8b");
     let json = dir.path("a.json");
     let r = run(
         &dir,
@@ -390,7 +372,7 @@ fn item8_strain_beyond_the_material_limit_is_a_warning() {
 
 #[test]
 fn item8_a_wind_above_100_m_s_is_bad_input() {
-    let dir = TempDir::new("i8c");
+    let dir = TempDir::new("reliability-i8c");
     let r = run(&dir, &["analyze", &case("baseline.json"), "--wind", "1000"]);
     expect_code(&r, 2, "--wind 1000");
     assert!(
@@ -440,7 +422,7 @@ fn item10_an_interval_of_1e_9_s_is_refused_at_the_limit() {
 
 #[test]
 fn item13_two_variants_with_one_name_are_bad_input() {
-    let dir = TempDir::new("i13a");
+    let dir = TempDir::new("reliability-i13a");
     let out = dir.path("cmp");
     let r = run(
         &dir,
@@ -464,7 +446,7 @@ fn item13_two_variants_with_one_name_are_bad_input() {
 
 #[test]
 fn item13_one_scan_parameter_given_twice_is_bad_input() {
-    let dir = TempDir::new("i13b");
+    let dir = TempDir::new("reliability-i13b");
     let out = dir.path("scan");
     let r = run(
         &dir,
@@ -495,7 +477,7 @@ fn item13_one_scan_parameter_given_twice_is_bad_input() {
 /// B7, 20 000 fins were accepted (a sweep did not finish).
 #[test]
 fn second_attack_limits_are_bad_input_with_finite_messages() {
-    let dir = TempDir::new("second-attack");
+    let dir = TempDir::new("reliability-second-attack");
     let r = run(
         &dir,
         &[

@@ -63,7 +63,7 @@ pub(crate) fn with_jobs<T: Send>(jobs: usize, f: impl FnOnce() -> T + Send) -> R
 
 /// A single `--wind U`: finite and >= 0 m/s, else bad input.
 pub(crate) fn check_wind(u: f64) -> Result<(), CliError> {
-    if u.is_finite() && (0.0..=crate::trim::MAX_WIND_SPEED).contains(&u) {
+    if crate::model::wind::is_valid_wind_speed(u) {
         Ok(())
     } else {
         Err(CliError::BadArgument(format!(

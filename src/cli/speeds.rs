@@ -50,7 +50,7 @@ pub fn parse_speeds(text: &str) -> Result<Vec<f64>, String> {
     let number = |s: &str| -> Result<f64, String> {
         let v: f64 = s.trim().parse().map_err(|_| bad(format!("`{s}` is not a number")))?;
         let v = unsigned_zero(v);
-        if !v.is_finite() || !(0.0..=MAX_WIND_SPEED).contains(&v) {
+        if !crate::model::wind::is_valid_wind_speed(v) {
             return Err(bad(format!(
                 "wind speeds must be finite and in [0, {MAX_WIND_SPEED}] m/s (incompressible aerodynamics), got {}",
                 fmt_num(v)

@@ -12,6 +12,11 @@ use super::case::WindSpec;
 /// outside the model.
 pub const MAX_WIND_SPEED: f64 = 100.0;
 
+/// A reference wind speed the model accepts: finite and in [0, [`MAX_WIND_SPEED`]] m/s.
+pub fn is_valid_wind_speed(u: f64) -> bool {
+    (0.0..=MAX_WIND_SPEED).contains(&u)
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum WindProfile {
     Uniform,

@@ -59,7 +59,7 @@ pub fn attachment_pitch_seed(model: &Model) -> f64 {
 pub use crate::model::wind::MAX_WIND_SPEED;
 
 fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
-    if wind_speed.is_finite() && (0.0..=MAX_WIND_SPEED).contains(&wind_speed) {
+    if crate::model::wind::is_valid_wind_speed(wind_speed) {
         Ok(())
     } else {
         Err(TrimError::InvalidWindSpeed(wind_speed))
