@@ -319,7 +319,11 @@ fn check_fails_on_a_wrong_expectation_and_on_a_missing_mode() {
     assert!(out.contains("no longitudinal mode named `tether_harmonic_42`"), "{out}");
     let results: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("r.json")).unwrap()).unwrap();
-    assert!(results.as_array().unwrap().iter().any(|r| r["passed"] == false));
+    assert!(results["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|r| r["passed"] == false));
     // A check without a tolerance is bad input.
     case["checks"][0]["tolerance_pct"] = serde_json::Value::Null;
     let bad = dir.join("bad.json");

@@ -130,9 +130,13 @@ pub struct CheckArgs {
     /// Write the results as JSON here.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
-    /// Override applied to every case (repeatable).
+    /// Override applied to every case (repeatable); recorded in the JSON output.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub overrides: Vec<String>,
+    /// Also check, for every case, that no mode is unstable over its default sweep
+    /// (`sweep.wind_speeds`, else 0:20:1).
+    #[arg(long)]
+    pub fail_on_unstable: bool,
     /// Run even if the estimated run time exceeds 10 minutes (the estimate and the cost
     /// model: src/budget.rs). An estimated memory above 8 GiB is refused even so.
     #[arg(long)]

@@ -1,15 +1,21 @@
-//! `aerostab check [CASE|DIR]… [--json FILE] [--set k=v]…`: run every case's checks and
-//! the automatic analytic ones; exit 0 when all pass, 1 when any fails, 2 on bad input
-//! (also: more than [`MAX_CASE_FILES`] case files, or one larger than 4 MiB).
+//! `aerostab check [CASE|DIR]… [--json FILE] [--set k=v]… [--fail-on-unstable]`: run
+//! every case's checks and the automatic analytic ones ([`crate::check`]); exit 0 when all
+//! pass, 1 when any fails, 2 on bad input (a check naming an unknown mode or field, a bad
+//! `--set`, more than [`MAX_CASE_FILES`] case files, or one larger than 4 MiB) — every case
+//! is read and validated before any analysis runs. The text table is
+//! [`crate::check::table`]; the JSON output (case files with their SHA-256, every `--set`,
+//! the summary and every result) is documented in [`crate::check::document`].
 
 use std::path::PathBuf;
 
 use super::args::CheckArgs;
 use super::error::CliError;
 use super::out;
-use crate::budget::Estimate;
-use crate::check::{run_checks, CheckResult};
-use crate::model::load_case;
+use crate::budget::{threads, Estimate};
+use crate::check::document::{CheckDocument, Input};
+use crate::check::sha256::sha256_hex;
+use crate::check::{reference_speeds, run_checks, stability_checks, sweep_speeds, table, CheckResult};
+use crate::model::{parse_case, read_case_file};
 use crate::report::write::write_atomic;
 
 /// At most this many case files in one `check` (each read up to
@@ -53,10 +59,6 @@ fn case_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, CliError> {
     Ok(files)
 }
 
-fn fmt(v: Option<f64>) -> String {
-    v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "–".into())
-}
-
 pub fn run(args: &CheckArgs) -> Result<(), CliError> {
     let paths = if args.cases.is_empty() {
         vec![PathBuf::from("cases")]
@@ -64,73 +66,45 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
         args.cases.clone()
     };
     let mut cases = vec![];
+    let mut inputs = vec![];
     for f in case_files(&paths)? {
-        cases.push(load_case(&f, &args.overrides)?);
+        let text = read_case_file(&f)?;
+        let shown = f.display().to_string();
+        let case = parse_case(&text, &shown, &args.overrides)?;
+        inputs.push(Input {
+            path: shown,
+            case: case.name.clone(),
+            bytes: text.len(),
+            sha256: sha256_hex(text.as_bytes()),
+        });
+        cases.push(case);
     }
     cases
         .iter()
         .map(|c| {
-            let mut speeds: Vec<f64> = c.checks.iter().map(|k| k.wind_speed).collect();
-            speeds.sort_by(f64::total_cmp);
-            speeds.dedup();
-            // The case's check speeds, then the two analytic checks at zero wind.
-            Estimate::sequential(c.tether.elements, speeds.len() as f64 + 2.0)
+            // The reference checks' speeds, the two analytic analyses at zero wind, and
+            // the one sweep of the stability checks.
+            let n = c.tether.elements;
+            let single = Estimate::sequential(n, reference_speeds(c).len() as f64 + 2.0);
+            let speeds = sweep_speeds(&stability_checks(c, args.fail_on_unstable));
+            if speeds.is_empty() {
+                single
+            } else {
+                single.then(Estimate::sweep(n, &speeds, threads(0)))
+            }
         })
         .reduce(Estimate::then)
         .map_or(Ok(()), |e| e.check("check", args.allow_long))?;
-    let results: Vec<CheckResult> = cases.iter().flat_map(run_checks).collect();
-    let mut sources: Vec<(String, String)> = vec![];
-    let mut text = format!(
-        "{:<16} {:<72} {:>10} {:>10} {:>10} {:>8} {:>4}  result\n",
-        "case", "check", "expected", "got", "deviation", "tol.", "src"
-    );
-    for r in &results {
-        let key = (r.source.clone(), r.note.clone());
-        let src = match sources.iter().position(|s| *s == key) {
-            Some(k) => k + 1,
-            None => {
-                sources.push(key);
-                sources.len()
-            }
-        };
-        let verdict = if r.passed {
-            "PASS".to_string()
-        } else {
-            format!(
-                "FAIL{}",
-                r.reason.as_ref().map(|w| format!(": {w}")).unwrap_or_default()
-            )
-        };
-        text.push_str(&format!(
-            "{:<16} {:<72} {:>10} {:>10} {:>10} {:>8} {:>4}  {verdict}\n",
-            r.case,
-            r.check,
-            fmt(Some(r.expected).filter(|e| e.is_finite())),
-            fmt(r.got),
-            fmt(r.deviation),
-            r.tolerance,
-            format!("[{src}]")
-        ));
-    }
-    text.push_str("sources:\n");
-    for (k, (source, note)) in sources.iter().enumerate() {
-        text.push_str(&format!(
-            "  [{}] {source}{}\n",
-            k + 1,
-            if note.is_empty() {
-                String::new()
-            } else {
-                format!(" — {note}")
-            }
-        ));
-    }
-    let failed = results.iter().filter(|r| !r.passed).count();
-    text.push_str(&format!("{} passed, {failed} failed\n", results.len() - failed));
-    out(&text)?;
+    let results: Vec<CheckResult> = cases
+        .iter()
+        .flat_map(|c| run_checks(c, args.fail_on_unstable))
+        .collect();
+    out(&table::render(&results))?;
     if let Some(path) = &args.json {
-        let json = serde_json::to_string_pretty(&results).expect("check results serialize");
+        let json = CheckDocument::new(&inputs, &args.overrides, args.fail_on_unstable, &results).to_json();
         write_atomic(path, json.as_bytes())?;
     }
+    let failed = results.iter().filter(|r| !r.passed).count();
     if failed > 0 {
         return Err(CliError::ChecksFailed {
             failed,

@@ -35,33 +35,8 @@ pub struct Case {
     pub settings: Settings,
 }
 
-/// One reference value of a named mode at one wind speed.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct CheckSpec {
-    pub block: super::state::BlockKind,
-    /// A classifier name, e.g. `pendulum`, `tether_harmonic_1`.
-    pub mode: String,
-    /// [m/s].
-    pub wind_speed: f64,
-    /// Expected natural period τ_n [s].
-    #[serde(default)]
-    pub period_s: Option<f64>,
-    /// Expected damping ratio ζ [-].
-    #[serde(default)]
-    pub zeta: Option<f64>,
-    /// Tolerance in per cent of the expected value. Give this or `tolerance_abs`.
-    #[serde(default)]
-    pub tolerance_pct: Option<f64>,
-    /// Absolute tolerance, in the checked quantity's unit (s for a period, - for ζ).
-    #[serde(default)]
-    pub tolerance_abs: Option<f64>,
-    /// Where the expected value comes from, e.g. "Lambert 2002 Table 3.2".
-    pub source: String,
-    /// Why this tolerance, and what the check really checks.
-    #[serde(default)]
-    pub note: String,
-}
+/// One entry of `checks`: its schema and rules are in [`super::check_spec`].
+pub use super::check_spec::CheckSpec;
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]

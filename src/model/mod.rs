@@ -8,6 +8,7 @@
 pub mod added_inertia;
 pub mod attachment;
 pub mod case;
+pub mod check_spec;
 pub mod error;
 pub mod fins;
 pub mod frames;

@@ -267,40 +267,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     c.positive("tether.break_strength", t.break_strength);
     c.positive("tether.strain_limit", t.strain_limit);
 
-    for (i, check) in case.checks.iter().enumerate() {
-        let at = |k: &str| format!("checks.{i}.{k}");
-        if check.mode.trim().is_empty() {
-            c.fail(&at("mode"), "must name a mode, e.g. `pendulum`");
-        }
-        if c.finite(&at("wind_speed"), check.wind_speed) && check.wind_speed < 0.0 {
-            c.fail(
-                &at("wind_speed"),
-                format!("must be >= 0 m/s, got {}", fmt_num(check.wind_speed)),
-            );
-        }
-        match (check.period_s, check.zeta) {
-            (None, None) => c.fail(&format!("checks.{i}"), "give `period_s` and/or `zeta`"),
-            (period, zeta) => {
-                if let Some(p) = period {
-                    c.positive(&at("period_s"), p);
-                }
-                if let Some(z) = zeta {
-                    c.finite(&at("zeta"), z);
-                }
-            }
-        }
-        match (check.tolerance_pct, check.tolerance_abs) {
-            (Some(t), None) => c.positive(&at("tolerance_pct"), t),
-            (None, Some(t)) => c.positive(&at("tolerance_abs"), t),
-            _ => c.fail(
-                &format!("checks.{i}"),
-                "give exactly one of `tolerance_pct` and `tolerance_abs`",
-            ),
-        }
-        if check.source.trim().is_empty() {
-            c.fail(&at("source"), "must say where the expected value comes from");
-        }
-    }
+    c.problems.extend(super::check_spec::problems(&case.checks));
     if let Some(sweep) = &case.sweep {
         let w = &sweep.wind_speeds;
         if w.is_empty() {

@@ -1,0 +1,119 @@
+//! The JSON output of `aerostab check --json FILE` (format 2):
+//!
+//! ```json
+//! {
+//!   "tool": "aerostab check",
+//!   "format": 2,
+//!   "inputs": [{"path": "cases/baseline.json", "case": "baseline", "bytes": 9213,
+//!               "sha256": "<64 hex digits of the file's bytes as read>"}],
+//!   "overrides": ["tether.length=100"],          // every --set, in order, applied to every case
+//!   "fail_on_unstable": false,
+//!   "summary": {"total": 66, "passed": 65, "failed": 1,
+//!               "failing": [{"case": "baseline", "check": "…", "reason": "…"}]},
+//!   "results": [{
+//!     "case": "baseline",
+//!     "check": "longitudinal pendulum τ_n [s] at U = 1 m/s",
+//!     "kind": "reference",                       // reference | analytic | decided | no_unstable | min_zeta | invalid
+//!     "expected": 44.4, "got": 45.7, "unit": "s", // null where the check has none
+//!     "deviation": {"value": 2.9, "kind": "relative", "unit": "%"},  // in the tolerance's kind and unit
+//!     "tolerance": {"value": 5.0, "kind": "relative", "unit": "%"},  // absolute: the quantity's unit
+//!     "passed": true,
+//!     "reason": null,                            // why it failed
+//!     "source": "Lambert 2002, Table 3.2 …", "note": "…",
+//!     // stability checks only:
+//!     "over": {"from": 4.0, "to": 20.0, "step": 0.5, "analysed": 33, "speeds": 33},
+//!     "unstable_ranges": [{"block": "lateral", "mode": "pendulum", "from": 3.38, "to": 17.27}],
+//!     "warnings": ["overload at U = 57 … 100 m/s (44 speeds): …"]
+//!   }]
+//! }
+//! ```
+//!
+//! For `min_zeta`, `expected` is the bound, `got` the smallest least-damped resolved ζ over
+//! the range and `deviation` the margin got − bound (absolute, unit `-`); `tolerance` is
+//! null. `unstable_ranges` and `warnings` are left out when empty, `over` outside
+//! stability checks.
+
+use serde::Serialize;
+
+use super::result::CheckResult;
+
+/// One case file as read.
+#[derive(Debug, Clone, Serialize)]
+pub struct Input {
+    pub path: String,
+    /// The case's `name`.
+    pub case: String,
+    pub bytes: usize,
+    pub sha256: String,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Failing {
+    pub case: String,
+    pub check: String,
+    pub reason: Option<String>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub total: usize,
+    pub passed: usize,
+    pub failed: usize,
+    pub failing: Vec<Failing>,
+}
+
+impl Summary {
+    pub fn of(results: &[CheckResult]) -> Self {
+        let failing: Vec<Failing> = results
+            .iter()
+            .filter(|r| !r.passed)
+            .map(|r| Failing {
+                case: r.case.clone(),
+                check: r.check.clone(),
+                reason: r.reason.clone(),
+            })
+            .collect();
+        Self {
+            total: results.len(),
+            passed: results.len() - failing.len(),
+            failed: failing.len(),
+            failing,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct CheckDocument<'a> {
+    pub tool: &'static str,
+    pub format: u32,
+    pub inputs: &'a [Input],
+    pub overrides: &'a [String],
+    pub fail_on_unstable: bool,
+    pub summary: Summary,
+    pub results: &'a [CheckResult],
+}
+
+impl<'a> CheckDocument<'a> {
+    pub fn new(
+        inputs: &'a [Input],
+        overrides: &'a [String],
+        fail_on_unstable: bool,
+        results: &'a [CheckResult],
+    ) -> Self {
+        Self {
+            tool: "aerostab check",
+            format: 2,
+            inputs,
+            overrides,
+            fail_on_unstable,
+            summary: Summary::of(results),
+            results,
+        }
+    }
+
+    /// Pretty JSON; a non-finite number would be written as `null` by serde_json, so none
+    /// may reach here: every value is checked finite where it is computed.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("check results serialize")
+    }
+}

@@ -1,0 +1,138 @@
+//! The text table of `check`: one row per check (case, check, expected, got, deviation,
+//! tolerance, source number, PASS or FAIL with the reason), every column as wide as its
+//! widest cell (counted in characters, so `τ`, `ζ` and `∈` take one), then the numbered
+//! sources, the count, and the failing checks by case and name.
+
+use super::result::CheckResult;
+
+fn number(v: Option<f64>) -> String {
+    v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "–".into())
+}
+
+/// The expected and found cells of a row.
+fn values(r: &CheckResult) -> (String, String) {
+    match r.kind {
+        "no_unstable" => {
+            let got = if r.passed {
+                "none".to_string()
+            } else if r.unstable_ranges.is_empty() {
+                "–".to_string()
+            } else {
+                "unstable".to_string()
+            };
+            ("no unstable".into(), got)
+        }
+        "min_zeta" => (
+            r.expected.map(|z| format!("≥ {z:.4}")).unwrap_or_else(|| "–".into()),
+            number(r.got),
+        ),
+        "decided" => ("decided".into(), "undetermined".into()),
+        _ => (number(r.expected), number(r.got)),
+    }
+}
+
+fn width(cells: &[Vec<String>], column: usize) -> usize {
+    cells.iter().map(|row| row[column].chars().count()).max().unwrap_or(0)
+}
+
+fn pad(text: &str, width: usize, right: bool) -> String {
+    let fill = " ".repeat(width.saturating_sub(text.chars().count()));
+    if right {
+        format!("{fill}{text}")
+    } else {
+        format!("{text}{fill}")
+    }
+}
+
+/// The whole text output.
+pub fn render(results: &[CheckResult]) -> String {
+    let mut sources: Vec<(String, String)> = vec![];
+    let mut rows: Vec<Vec<String>> = vec![
+        ["case", "check", "expected", "got", "deviation", "tol.", "src", "result"]
+            .map(String::from)
+            .to_vec(),
+    ];
+    for r in results {
+        let key = (r.source.clone(), r.note.clone());
+        let src = match sources.iter().position(|s| *s == key) {
+            Some(k) => k + 1,
+            None => {
+                sources.push(key);
+                sources.len()
+            }
+        };
+        let verdict = if r.passed {
+            "PASS".to_string()
+        } else {
+            format!(
+                "FAIL{}",
+                r.reason.as_ref().map(|w| format!(": {w}")).unwrap_or_default()
+            )
+        };
+        let (expected, got) = values(r);
+        rows.push(vec![
+            r.case.clone(),
+            r.check.clone(),
+            expected,
+            got,
+            r.deviation
+                .as_ref()
+                .map(|d| d.signed_text())
+                .unwrap_or_else(|| "–".into()),
+            r.tolerance.as_ref().map(|t| t.text()).unwrap_or_else(|| "–".into()),
+            format!("[{src}]"),
+            verdict,
+        ]);
+    }
+    let widths: Vec<usize> = (0..7).map(|c| width(&rows, c)).collect();
+    let mut text = String::new();
+    for row in &rows {
+        let cells: Vec<String> = (0..7).map(|c| pad(&row[c], widths[c], c >= 2)).collect();
+        text.push_str(&format!("{}  {}\n", cells.join("  "), row[7]));
+    }
+    text.push_str("sources:\n");
+    for (k, (source, note)) in sources.iter().enumerate() {
+        text.push_str(&format!(
+            "  [{}] {source}{}\n",
+            k + 1,
+            if note.is_empty() {
+                String::new()
+            } else {
+                format!(" — {note}")
+            }
+        ));
+    }
+    let failing: Vec<&CheckResult> = results.iter().filter(|r| !r.passed).collect();
+    text.push_str(&format!(
+        "{} passed, {} failed\n",
+        results.len() - failing.len(),
+        failing.len()
+    ));
+    if !failing.is_empty() {
+        text.push_str("failed:\n");
+        for r in failing {
+            text.push_str(&format!("  {}: {}\n", r.case, r.check));
+        }
+    }
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn columns_are_as_wide_as_their_widest_cell() {
+        let mut long = CheckResult::new("a", "x".repeat(90), "reference", "s".into(), String::new());
+        long.passed = true;
+        let short = CheckResult::new("bb", "τ".into(), "reference", "s".into(), String::new());
+        let text = render(&[long, short]);
+        let lines: Vec<&str> = text.lines().collect();
+        // The source column ends at the same character on the header and both rows.
+        let end = |l: &str, cell: &str| l.find(cell).map(|b| l[..b].chars().count() + cell.chars().count());
+        assert_eq!(end(lines[0], "src"), end(lines[1], "[1]"), "{text}");
+        assert_eq!(end(lines[1], "[1]"), end(lines[2], "[1]"), "{text}");
+        assert!(lines[1].contains(&"x".repeat(90)), "{text}");
+        assert!(text.contains("1 passed, 1 failed\nfailed:\n  bb: τ\n"), "{text}");
+    }
+}
