@@ -181,8 +181,15 @@ pub struct ConvergeArgs {
 
 #[derive(Debug, Args)]
 pub struct BenchArgs {
-    #[command(flatten)]
-    pub case: CaseArgs,
+    /// Case file (JSON); default: the baseline case built into the binary (cases/baseline.json).
+    pub case: Option<PathBuf>,
+    /// Override a case field by dotted path, e.g. --set tether.length=100 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub overrides: Vec<String>,
+    /// Run even if the estimated run time exceeds 10 minutes (the estimate and the cost
+    /// model: src/budget.rs). An estimated memory above 8 GiB is refused even so.
+    #[arg(long)]
+    pub allow_long: bool,
     /// Element counts to time.
     #[arg(long, default_value = "10,20,50,100,200")]
     pub elements: String,

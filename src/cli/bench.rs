@@ -5,10 +5,17 @@ use super::error::CliError;
 use super::out;
 use crate::bench::bench;
 use crate::budget::{threads, Estimate};
+use crate::model::load::parse_case;
 use crate::model::load_case;
 
+/// The baseline case, for `aerostab bench` without a case file (timings run anywhere).
+const BUILT_IN_BASELINE: &str = include_str!("../../cases/baseline.json");
+
 pub fn run(args: &BenchArgs) -> Result<(), CliError> {
-    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let case = match &args.case {
+        Some(path) => load_case(path, &args.overrides)?,
+        None => parse_case(BUILT_IN_BASELINE, "the built-in baseline (cases/baseline.json)", &args.overrides)?,
+    };
     let counts: Vec<usize> = args
         .elements
         .split(',')
@@ -39,7 +46,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             }
         })
         .reduce(Estimate::then)
-        .map_or(Ok(()), |e| e.check("bench", args.case.allow_long))?;
+        .map_or(Ok(()), |e| e.check("bench", args.allow_long))?;
     let rows = bench(&case, &counts, args.sweep_up_to).map_err(CliError::BadArgument)?;
     let mut text = format!(
         "case {}, U = 10 m/s (sweeps: 0…20 m/s, 21 speeds, report files rendered, median of 3 runs)\n{:>5} {:>7} {:>9} {:>9} {:>13} {:>10} {:>10} {:>8} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}\n",
