@@ -236,11 +236,13 @@ fn every_synopsis_line_runs_as_written() {
     for (k, line) in synopsis().iter().enumerate() {
         let args = concrete(line, &tmp, k);
         let argv: Vec<&str> = args.iter().map(String::as_str).collect();
-        let (code, _, err) = run_binary(&argv, Some(&tmp.0));
-        assert_eq!(
-            code,
-            0,
-            "README line `{line}` run as `aerostab {}`: exit {code}\n{err}",
+        let (code, out, err) = run_binary(&argv, Some(&tmp.0));
+        // `check --fail-on-unstable` of the baseline fails (it is unstable in light wind):
+        // exit 1 with the failing checks named is the line working as documented.
+        let check_verdict = args[0] == "check" && code == 1 && out.contains("failed:");
+        assert!(
+            code == 0 || check_verdict,
+            "README line `{line}` run as `aerostab {}`: exit {code}\n{out}\n{err}",
             args.join(" ")
         );
     }

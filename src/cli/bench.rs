@@ -14,7 +14,11 @@ const BUILT_IN_BASELINE: &str = include_str!("../../cases/baseline.json");
 pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     let case = match &args.case {
         Some(path) => load_case(path, &args.overrides)?,
-        None => parse_case(BUILT_IN_BASELINE, "the built-in baseline (cases/baseline.json)", &args.overrides)?,
+        None => parse_case(
+            BUILT_IN_BASELINE,
+            "the built-in baseline (cases/baseline.json)",
+            &args.overrides,
+        )?,
     };
     let counts: Vec<usize> = args
         .elements
