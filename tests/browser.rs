@@ -60,10 +60,11 @@ fn the_report_page_loads_every_plot_in_headless_chromium() {
     let page = report_dir.join("index.html");
 
     // A test copy of the page with a probe script (the report itself has no JavaScript):
-    // every image must be complete with a non-zero natural size.
-    let probe = "<script>window.addEventListener('load',function(){var i=Array.prototype.slice.call(document.images);\
-var bad=i.filter(function(x){return !(x.complete&&x.naturalWidth>0&&x.naturalHeight>0);}).map(function(x){return x.getAttribute('src');});\
-document.title='PROBE images='+i.length+' failed='+bad.length+' '+bad.join(',');});</script></body>";
+    // every inlined SVG figure must be laid out with a non-zero size, and no image may fail.
+    let probe = "<script>window.addEventListener('load',function(){var s=Array.prototype.slice.call(document.querySelectorAll('figure svg'));\
+var bad=s.filter(function(x){var r=x.getBoundingClientRect();return !(r.width>0&&r.height>0);}).length;\
+var img=Array.prototype.slice.call(document.images).filter(function(x){return !(x.complete&&x.naturalWidth>0);}).length;\
+document.title='PROBE svgs='+s.length+' failed='+(bad+img);});</script></body>";
     let html = std::fs::read_to_string(&page).unwrap();
     let probed = report_dir.join("probe.html");
     std::fs::write(&probed, html.replace("</body>", probe)).unwrap();
@@ -81,7 +82,7 @@ document.title='PROBE images='+i.length+' failed='+bad.length+' '+bad.join(',');
         .nth(1)
         .and_then(|t| t.split("</title>").next())
         .unwrap_or("");
-    assert!(title.starts_with("PROBE images=4 failed=0"), "probe: {title}\n{log}");
+    assert!(title.starts_with("PROBE svgs=6 failed=0"), "probe: {title}\n{log}");
 
     // The page itself: no failed resource in the browser log, and a screenshot to look at.
     let shot = dir.join("index.png");

@@ -9,7 +9,8 @@ use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
 use crate::model::{load_case, Model};
 use crate::report::folder::write_folder;
-use crate::report::sweep_files::{stability_summary, sweep_files};
+use crate::report::plot::shapes::SweepShapes;
+use crate::report::sweep_files::{stability_summary, sweep_files_with_shapes};
 use crate::report::sweep_json::SweepReport;
 use crate::sweep::{default_speeds, run_sweep};
 
@@ -31,7 +32,12 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("reports").join(&case.name));
-    write_folder(&dir, &sweep_files(&report, args.all_modes)?, args.force)?;
+    let shapes = SweepShapes::of(&model, &sweep);
+    write_folder(
+        &dir,
+        &sweep_files_with_shapes(&report, &shapes, args.all_modes)?,
+        args.force,
+    )?;
     let mut text = format!(
         "case {}: {} wind speeds from {} to {} m/s\n",
         case.name,

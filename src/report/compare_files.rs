@@ -210,6 +210,7 @@ pub fn compare_files(r: &CompareReport) -> Result<Files, ReportError> {
         ("report.json".into(), r.to_json().into_bytes()),
         ("modes.csv".into(), csv(r).into_bytes()),
     ];
+    let mut svgs: Vec<String> = vec![];
     for (file, q, what) in [
         (COMPARE_PLOTS[0], Quantity::Damping, "damping ratio"),
         (COMPARE_PLOTS[1], Quantity::Period, "natural period"),
@@ -219,13 +220,15 @@ pub fn compare_files(r: &CompareReport) -> Result<Files, ReportError> {
                 plot: file.into(),
                 message,
             })?;
-        files.push((file.into(), svg.into_bytes()));
+        files.push((file.into(), svg.clone().into_bytes()));
+        svgs.push(svg);
     }
-    files.push(("index.html".into(), html(r).into_bytes()));
+    files.push(("index.html".into(), html(r, &svgs).into_bytes()));
     Ok(files)
 }
 
-fn html(r: &CompareReport) -> String {
+/// The page; `svgs` are the contents of [`COMPARE_PLOTS`], inlined.
+fn html(r: &CompareReport, svgs: &[String]) -> String {
     let labels: Vec<&str> = r.configurations.iter().map(|c| c.label.as_str()).collect();
     let mut page = Page::new(&format!("aerostab comparison — {}", labels.join(", ")));
     page.h1(&format!("Comparison: {}", labels.join(" · ")));
@@ -258,8 +261,16 @@ fn html(r: &CompareReport) -> String {
         .collect();
     page.table(&["label", "case", "overrides", "stability"], &rows);
     page.h2("Damping and period per mode");
-    page.image(COMPARE_PLOTS[0], "damping ratio per mode and configuration");
-    page.image(COMPARE_PLOTS[1], "natural period per mode and configuration");
+    page.svg(
+        COMPARE_PLOTS[0],
+        &svgs[0],
+        "Damping ratio ζ [–] of each compared mode against wind speed U [m/s], one panel per mode, one curve per configuration; ζ < 0 shaded.",
+    );
+    page.svg(
+        COMPARE_PLOTS[1],
+        &svgs[1],
+        "Natural period τ_n [s] (log scale) of each compared mode against wind speed U [m/s], one panel per mode, one curve per configuration.",
+    );
     page.h2("At selected wind speeds");
     page.p("Δ against the first configuration; worst ζ is the smallest damping ratio over the sweep's speeds above zero (as in a scan). A configuration whose branch is named otherwise (its classifier names the mode differently at most speeds) shows that branch's name.");
     for m in &r.modes {

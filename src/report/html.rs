@@ -1,5 +1,9 @@
-//! Self-contained HTML pages: inline CSS, no JavaScript and no network fetch; plots are
-//! referenced as the SVG files beside the page.
+//! Self-contained HTML pages: inline CSS, no JavaScript and no network fetch. Plots are
+//! inlined into the page ([`Page::svg`]: the SVG markup without its XML prolog, inside a
+//! `<figure>` with the caption below it), so the page alone shows everything; the same SVG
+//! files are written beside the page for use elsewhere. Element ids inside an inlined SVG
+//! (plotters emits none today) are prefixed with the figure's file stem, so two figures
+//! on one page never share an id.
 
 use std::fmt::Write;
 
@@ -15,7 +19,9 @@ const STYLE: &str = "body{font-family:system-ui,sans-serif;margin:2em auto;max-w
 h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}\
 table{border-collapse:collapse;font-size:.85em;margin:.5em 0}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:right}\
 th{background:#f3f3f3}td.l,th.l{text-align:left}.bad{color:#b00;font-weight:bold}.ok{color:#070}\
-.note{color:#555;font-size:.9em}img{max-width:100%;border:1px solid #ddd;margin:.5em 0}code{background:#f5f5f5;padding:0 .2em}";
+.note{color:#555;font-size:.9em}img{max-width:100%;border:1px solid #ddd;margin:.5em 0}\
+figure{margin:1em 0}figure svg{max-width:100%;height:auto;border:1px solid #ddd}figcaption{color:#444;font-size:.9em;max-width:60em}\
+.warnings{border:1px solid #e0a000;background:#fff8e6;padding:.3em 1em;margin:1em 0}code{background:#f5f5f5;padding:0 .2em}";
 
 /// A page under construction.
 pub struct Page {
@@ -44,8 +50,19 @@ impl Page {
     pub fn p(&mut self, t: &str) {
         let _ = writeln!(self.body, "<p>{}</p>", esc(t));
     }
-    pub fn image(&mut self, file: &str, alt: &str) {
-        let _ = writeln!(self.body, "<p><img src=\"{}\" alt=\"{}\"></p>", esc(file), esc(alt));
+    /// An inlined SVG figure (`svg` is the content of `file`), with an escaped caption;
+    /// the file name is given in the caption so the figure can be found beside the page.
+    pub fn svg(&mut self, file: &str, svg: &str, caption: &str) {
+        let stem = file.trim_end_matches(".svg");
+        let _ = writeln!(
+            self.body,
+            "<figure id=\"fig-{}\">{}<figcaption>{} <span class=\"note\">(<a href=\"{}\">{}</a>)</span></figcaption></figure>",
+            esc(stem),
+            inline_svg(svg, stem),
+            esc(caption),
+            esc(file),
+            esc(file)
+        );
     }
     /// A table; the first column is left-aligned. Cells are escaped.
     pub fn table(&mut self, header: &[&str], rows: &[Vec<String>]) {
@@ -71,6 +88,34 @@ impl Page {
             self.body
         )
     }
+}
+
+/// SVG markup ready to sit inside HTML: the XML prolog (`<?xml … ?>`) and any doctype
+/// removed, and every `id="…"` (with its `#…` references) prefixed with `prefix-`.
+pub fn inline_svg(svg: &str, prefix: &str) -> String {
+    let start = svg.find("<svg").unwrap_or(0);
+    let body = svg[start..].trim_end();
+    if !body.contains(" id=\"") {
+        return body.to_string();
+    }
+    let mut ids: Vec<&str> = vec![];
+    let mut rest = body;
+    while let Some(k) = rest.find(" id=\"") {
+        let tail = &rest[k + 5..];
+        let end = tail.find('"').unwrap_or(tail.len());
+        ids.push(&tail[..end]);
+        rest = &tail[end..];
+    }
+    ids.sort_unstable();
+    ids.dedup();
+    let mut out = body.to_string();
+    for id in ids {
+        out = out
+            .replace(&format!(" id=\"{id}\""), &format!(" id=\"{prefix}-{id}\""))
+            .replace(&format!("#{id}\""), &format!("#{prefix}-{id}\""))
+            .replace(&format!("#{id})"), &format!("#{prefix}-{id})"));
+    }
+    out
 }
 
 /// A number with `digits` significant decimals, or "–".

@@ -1,10 +1,15 @@
 //! The files of a design scan: `report.json` (the [`Scan`] record with the case and tool),
 //! `scan.csv` (one row per design point and wind speed: the parameters, `U`, `min_zeta`,
-//! `least_damped`), `stability-map.svg` and `index.html`.
+//! `least_damped`), `stability-map.svg` and `index.html` (the SVGs inlined).
 //!
 //! One parameter: the map is parameter × wind speed, coloured by the smallest ζ, with each
-//! design's instability ranges drawn as black segments. Two parameters: parameter ×
-//! parameter coloured by the worst-case ζ over the wind range.
+//! design's instability ranges drawn as black segments and × on the best design at the
+//! speed of its worst ζ; and `worst-zeta.svg`, the worst-case ζ over U > 0 against the
+//! parameter with the best design marked. Two parameters: parameter × parameter coloured
+//! by the worst-case ζ over the wind range, × on the best design. Axis labels carry the
+//! field's unit from the case reference ([`units::label`]). An instability range that
+//! reaches the end (or the start) of the sweep is open-ended and said so
+//! ([`range_words`]).
 
 use serde::Serialize;
 
@@ -12,6 +17,9 @@ use super::folder::Files;
 use super::html::{esc, num, Page};
 use super::json::ToolInfo;
 use super::plot::heatmap::{draw, Map};
+use super::plot::lines::{self, Floor, Line, LinePanel, Mark};
+use super::plot::style::Dash;
+use super::plot::units;
 use super::ReportError;
 use crate::model::Case;
 use crate::scan::Scan;
@@ -60,6 +68,70 @@ pub fn best_summary(scan: &Scan) -> String {
     }
 }
 
+/// An instability range in words, open-ended where it reaches an end of the sweep `speeds`:
+/// "1.37–3.34 m/s", "≥ 1.95 m/s, to the end of the sweep", "≤ 2.00 m/s, from the start of
+/// the sweep", "over the whole sweep".
+pub fn range_words(from: f64, to: f64, speeds: &[f64]) -> String {
+    let first = speeds.first().is_some_and(|u| from <= *u);
+    let last = speeds.last().is_some_and(|u| to >= *u);
+    match (first, last) {
+        (true, true) => format!("over the whole sweep ({from:.2}–{to:.2} m/s)"),
+        (false, true) => format!("≥ {from:.2} m/s, to the end of the sweep"),
+        (true, false) => format!("≤ {to:.2} m/s, from the start of the sweep"),
+        (false, false) => format!("{from:.2}–{to:.2} m/s"),
+    }
+}
+
+/// The speed above zero where a design's smallest ζ is smallest (its worst-case speed).
+fn worst_speed(scan: &Scan, k: usize) -> Option<f64> {
+    scan.wind_speeds
+        .iter()
+        .zip(&scan.points[k].min_zeta)
+        .filter(|(u, _)| **u > 0.0)
+        .filter_map(|(u, z)| z.map(|z| (*u, z)))
+        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)))
+        .map(|(u, _)| u)
+}
+
+/// `worst-zeta.svg` of a one-parameter scan: worst-case ζ over U > 0 against the parameter.
+fn worst_zeta_plot(case: &Case, scan: &Scan) -> Result<String, String> {
+    let par = &scan.parameters[0];
+    let points: Vec<(f64, f64)> = scan
+        .points
+        .iter()
+        .filter_map(|p| p.worst_zeta.map(|z| (p.design[0], z)))
+        .collect();
+    let marks = scan
+        .best
+        .and_then(|k| scan.points[k].worst_zeta.map(|z| (scan.points[k].design[0], z)))
+        .map(|at| Mark {
+            at,
+            label: "best design".into(),
+        })
+        .into_iter()
+        .collect();
+    lines::draw(
+        &format!("{}: worst-case damping ratio over U > 0", case.name),
+        &units::label(&par.path),
+        &[LinePanel {
+            title: "worst-case ζ per design".into(),
+            y_label: "worst-case ζ [–]".into(),
+            lines: vec![Line {
+                label: "worst-case ζ".into(),
+                color: super::plot::color(0),
+                dash: Dash::Solid,
+                points,
+            }],
+            floor: Some(Floor {
+                value: 0.0,
+                label: "ζ = 0".into(),
+            }),
+            marks,
+        }],
+        1,
+    )
+}
+
 pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
     let mut csv = String::new();
     for p in &scan.parameters {
@@ -83,8 +155,9 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
         let xs = &scan.parameters[0].values;
         Map {
             title: format!("{}: smallest damping ratio", case.name),
-            x_label: scan.parameters[0].path.clone(),
+            x_label: units::label(&scan.parameters[0].path),
             y_label: "wind speed U [m/s]".into(),
+            colour_label: "smallest ζ [–]".into(),
             xs,
             ys: &scan.wind_speeds,
             cells: scan.points.iter().map(|p| p.min_zeta.clone()).collect(),
@@ -93,14 +166,17 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
                 .iter()
                 .flat_map(|p| p.instability_ranges.iter().map(move |r| (p.design[0], r.from, r.to)))
                 .collect(),
-            best: None,
+            best: scan
+                .best
+                .and_then(|k| worst_speed(scan, k).map(|u| (scan.points[k].design[0], u))),
         }
     } else {
         let (xs, ys) = (&scan.parameters[0].values, &scan.parameters[1].values);
         Map {
             title: format!("{}: worst-case damping ratio over U > 0", case.name),
-            x_label: scan.parameters[0].path.clone(),
-            y_label: scan.parameters[1].path.clone(),
+            x_label: units::label(&scan.parameters[0].path),
+            y_label: units::label(&scan.parameters[1].path),
+            colour_label: "worst-case ζ over U > 0 [–]".into(),
             xs,
             ys,
             cells: (0..xs.len())
@@ -127,13 +203,29 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
     page.h1(&format!("Design scan: {}", case.name));
     page.raw(&format!("<p><b>{}</b></p>", esc(&best_summary(scan))));
     page.raw("<p class=\"note\">data: <a href=\"report.json\">report.json</a>, <a href=\"scan.csv\">scan.csv</a></p>");
-    page.image("stability-map.svg", "stability map");
+    let one = scan.parameters.len() == 1;
+    let map_caption = if one {
+        format!("Smallest damping ratio ζ [–] over the resolved modes, per design ({}) and wind speed U [m/s]; the colour scale is clipped at the 5th and 95th percentiles of the cells (cells beyond marked ≤/≥); black segments: each design's instability ranges (bisected; a segment reaching the top edge is open-ended, unstable to the end of the sweep); ×: the best design, at the speed of its worst ζ; grey: no trim.", units::label(&scan.parameters[0].path))
+    } else {
+        format!("Worst-case damping ratio ζ [–] over U > 0 per design ({} × {}); the colour scale is clipped at the 5th and 95th percentiles (cells beyond marked ≤/≥); ×: the best design; grey: a speed without a trim.", units::label(&scan.parameters[0].path), units::label(&scan.parameters[1].path))
+    };
+    page.svg("stability-map.svg", &svg, &map_caption);
+    let worst = if one {
+        let w = worst_zeta_plot(case, scan).map_err(|message| ReportError::Plot {
+            plot: "worst-zeta.svg".into(),
+            message,
+        })?;
+        page.svg(
+            "worst-zeta.svg",
+            &w,
+            &format!("Worst-case damping ratio ζ [–] over U > 0 against {}; ζ < 0 (unstable) shaded; ×: the best design (largest worst-case ζ).", units::label(&scan.parameters[0].path)),
+        );
+        Some(w)
+    } else {
+        None
+    };
     let mut header: Vec<String> = scan.parameters.iter().map(|p| p.path.clone()).collect();
-    header.extend([
-        "worst ζ (U > 0)".into(),
-        "unstable ranges [m/s]".into(),
-        "no trim at".into(),
-    ]);
+    header.extend(["worst ζ (U > 0)".into(), "unstable ranges".into(), "no trim at".into()]);
     let rows: Vec<Vec<String>> = scan
         .points
         .iter()
@@ -143,7 +235,14 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
             r.push(
                 p.instability_ranges
                     .iter()
-                    .map(|x| format!("{} {} {:.2}–{:.2}", x.block.as_str(), x.mode, x.from, x.to))
+                    .map(|x| {
+                        format!(
+                            "{} {} {}",
+                            x.block.as_str(),
+                            x.mode,
+                            range_words(x.from, x.to, &scan.wind_speeds)
+                        )
+                    })
                     .collect::<Vec<_>>()
                     .join("; "),
             );
@@ -159,13 +258,17 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
         .collect();
     let header: Vec<&str> = header.iter().map(String::as_str).collect();
     page.table(&header, &rows);
-    Ok(vec![
+    let mut files: Files = vec![
         (
             "report.json".into(),
             serde_json::to_string_pretty(&report).expect("serializes").into_bytes(),
         ),
         ("scan.csv".into(), csv.into_bytes()),
         ("stability-map.svg".into(), svg.into_bytes()),
-        ("index.html".into(), page.finish().into_bytes()),
-    ])
+    ];
+    if let Some(w) = worst {
+        files.push(("worst-zeta.svg".into(), w.into_bytes()));
+    }
+    files.push(("index.html".into(), page.finish().into_bytes()));
+    Ok(files)
 }

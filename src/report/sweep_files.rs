@@ -1,10 +1,17 @@
 //! The files of a sweep report, rendered from the [`SweepReport`] record: `report.json`,
 //! `modes.csv`, `root-locus-longitudinal.svg`, `root-locus-lateral.svg`, `damping.svg`,
-//! `period.svg` and `index.html`.
+//! `period.svg`, `campbell.svg` (ω_n against U), `trim.svg` (the trim against U) and
+//! `index.html`; with the sweep's [`SweepShapes`] also `tether-shapes.svg` and
+//! `mode-shapes-longitudinal.svg`, `mode-shapes-lateral.svg`. The page inlines every SVG
+//! with its caption and lists the trims' validity warnings (per speed, with their kind)
+//! near the top.
 
 use super::folder::Files;
 use super::html::{esc, num, Page};
-use super::plot::{self, curves, curves::Quantity, root_locus, Series, SeriesPoint};
+use super::plot::shapes::{ModeShape, SweepShapes};
+use super::plot::{
+    self, curves, curves::Quantity, mode_shape, root_locus, tether_shape, trim_plot, Series, SeriesPoint,
+};
 use super::sweep_json::{modes_csv, SweepReport, TrackRecord};
 use super::ReportError;
 use crate::linearize::BlockKind;
@@ -72,17 +79,61 @@ fn plot_error(plot: &str) -> impl Fn(String) -> ReportError + '_ {
     }
 }
 
+/// The figures a sweep report holds beyond [`PLOT_FILES`], from the report record.
+pub const CAMPBELL_FILE: &str = "campbell.svg";
+pub const TRIM_FILE: &str = "trim.svg";
+/// The figures drawn from the analyses ([`SweepShapes`]).
+pub const SHAPE_FILES: [&str; 3] = [
+    "tether-shapes.svg",
+    "mode-shapes-longitudinal.svg",
+    "mode-shapes-lateral.svg",
+];
+
+/// A figure of the page: its section, file, SVG and caption.
+struct Figure {
+    section: &'static str,
+    file: String,
+    svg: String,
+    caption: String,
+}
+
+/// The report folder from the record alone: every figure but the tether and mode shapes,
+/// which need the analyses ([`sweep_files_with_shapes`]); for a report read back from JSON.
 pub fn sweep_files(report: &SweepReport, all_modes: bool) -> Result<Files, ReportError> {
+    build(report, None, all_modes)
+}
+
+/// The full report folder: [`sweep_files`] plus the tether's trim shapes and the named
+/// modes' shapes, from `shapes` ([`SweepShapes::of`] the sweep).
+pub fn sweep_files_with_shapes(
+    report: &SweepReport,
+    shapes: &SweepShapes,
+    all_modes: bool,
+) -> Result<Files, ReportError> {
+    build(report, Some(shapes), all_modes)
+}
+
+fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) -> Result<Files, ReportError> {
     let long = block_series(report, BlockKind::Longitudinal, all_modes);
     let lat = block_series(report, BlockKind::Lateral, all_modes);
     let name = &report.case.name;
-    let mut files: Files = vec![
-        ("report.json".into(), report.to_json().into_bytes()),
-        ("modes.csv".into(), modes_csv(report).into_bytes()),
-    ];
+    let mut figures: Vec<Figure> = vec![];
+    let mut add = |section, file: &str, svg: Result<String, String>, caption: String| -> Result<(), ReportError> {
+        figures.push(Figure {
+            section,
+            file: file.into(),
+            svg: svg.map_err(plot_error(file))?,
+            caption,
+        });
+        Ok(())
+    };
     for (file, block, series) in [(PLOT_FILES[0], "longitudinal", &long), (PLOT_FILES[1], "lateral", &lat)] {
-        let svg = root_locus::draw(&format!("{name}: root locus, {block} block"), series).map_err(plot_error(file))?;
-        files.push((file.into(), svg.into_bytes()));
+        add(
+            "Root loci",
+            file,
+            root_locus::draw(&format!("{name}: root locus, {block} block"), series),
+            format!("Root locus of the {block} block: eigenvalues λ = σ + iω_d [1/s] of the plotted tracked modes over the sweep, with rays of constant ζ; σ > 0 (unstable) shaded."),
+        )?;
     }
     // The bisected instability ranges (to 0.01 m/s), not the grid's zero crossings.
     let bisected = |block: BlockKind| {
@@ -107,14 +158,54 @@ pub fn sweep_files(report: &SweepReport, all_modes: bool) -> Result<Files, Repor
             unstable: bisected(BlockKind::Lateral),
         },
     ];
-    for (file, q, what) in [
-        (PLOT_FILES[2], Quantity::Damping, "damping ratio"),
-        (PLOT_FILES[3], Quantity::Period, "natural period"),
+    for (file, q, what, caption) in [
+        (PLOT_FILES[2], Quantity::Damping, "damping ratio", "Damping ratio ζ [–] of each plotted tracked mode against wind speed U [m/s]; ζ < 0 and the bisected instability ranges shaded."),
+        (PLOT_FILES[3], Quantity::Period, "natural period", "Natural period τ_n = 2π/ω_n [s] (log scale) of each plotted tracked mode against wind speed U [m/s]."),
+        (CAMPBELL_FILE, Quantity::Frequency, "Campbell diagram, natural frequency", "Campbell diagram: natural frequency ω_n = |λ| [rad/s] (log scale) of each plotted tracked mode against wind speed U [m/s], one curve per track (colour, dash and marker as in the other plots)."),
     ] {
-        let svg = curves::draw(&format!("{name}: {what} against wind speed"), q, &panels).map_err(plot_error(file))?;
-        files.push((file.into(), svg.into_bytes()));
+        add(
+            "Damping, period and frequency against wind speed",
+            file,
+            curves::draw(&format!("{name}: {what} against wind speed"), q, &panels),
+            caption.into(),
+        )?;
     }
-    files.push(("index.html".into(), index_html(report, all_modes).into_bytes()));
+    add(
+        "Trim against wind speed",
+        TRIM_FILE,
+        trim_plot::draw(report),
+        "Trim against wind speed U [m/s]: pitch θ [deg] (positive nose-down); blow-down [deg], the angle of the aerostat's c.m. from the vertical above the anchor; c.m. position x, z [m] (anchor at the origin, wind toward −x); top-element tension [N]; safety factor = break strength / largest element tension [–], with SF = 1 dashed and the region below it shaded.".into(),
+    )?;
+    if let Some(shapes) = shapes {
+        add(
+            "Tether shape at each trim",
+            SHAPE_FILES[0],
+            tether_shape::draw(&format!("{name}: tether at each trim"), &shapes.tethers),
+            "The tether's nodes in the x–z plane [m] at every analysed wind speed (one curve per U, equal scales on both axes); ▲ the anchor (ground point), ○ the aerostat's c.m., joined to the attachment point; the brown line is the ground.".into(),
+        )?;
+        for (file, block) in [
+            (SHAPE_FILES[1], BlockKind::Longitudinal),
+            (SHAPE_FILES[2], BlockKind::Lateral),
+        ] {
+            let modes: Vec<ModeShape> = shapes.modes.iter().filter(|m| m.block == block).cloned().collect();
+            let speeds: Vec<String> = shapes.mode_speeds.iter().map(|u| format!("{u}")).collect();
+            add(
+                "Mode shapes",
+                file,
+                mode_shape::draw(&format!("{name}: mode shapes, {} block", block.as_str()), &modes, &shapes.mode_speeds),
+                format!("Mode shapes of the named {} modes at U = {} m/s (lowest, middle and highest analysed speed), from the eigenvectors: left, the amplitude of each tether node's displacement against the position along the tether s/L (0 anchor, 1 attachment point); right, the aerostat's c.m. translation amplitudes x, y, z [m] and rotation amplitudes φ, θ, ψ [rad] times the attachment lever ℓ = |r₁| [m]; all divided by the largest, so the largest is 1 (an eigenvector's scale is arbitrary; phases are not shown).", block.as_str(), speeds.join(", ")),
+            )?;
+        }
+    }
+    let mut files: Files = vec![
+        ("report.json".into(), report.to_json().into_bytes()),
+        ("modes.csv".into(), modes_csv(report).into_bytes()),
+    ];
+    files.extend(figures.iter().map(|f| (f.file.clone(), f.svg.clone().into_bytes())));
+    files.push((
+        "index.html".into(),
+        index_html(report, &figures, all_modes).into_bytes(),
+    ));
     Ok(files)
 }
 
@@ -155,7 +246,20 @@ pub fn stability_summary(report: &SweepReport) -> String {
     format!("UNSTABLE: {}{missing}.", ranges.join("; "))
 }
 
-fn index_html(r: &SweepReport, all_modes: bool) -> String {
+/// The validity warnings of every analysed speed, as (U, kind, message).
+pub fn warnings(r: &SweepReport) -> Vec<(f64, &'static str, &str)> {
+    r.points
+        .iter()
+        .filter_map(|p| p.trim.as_ref().map(|t| (p.wind_speed, t)))
+        .flat_map(|(u, t)| {
+            t.validity_warnings
+                .iter()
+                .map(move |w| (u, w.kind.as_str(), w.message.as_str()))
+        })
+        .collect()
+}
+
+fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
     let mut page = Page::new(&format!("aerostab — {}", r.case.name));
     page.h1(&format!("Stability report: {}", r.case.name));
     page.p(&r.case.description);
@@ -174,6 +278,27 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
             failed.len(),
             esc(&failed.join("; "))
         ));
+    }
+    let warned = warnings(r);
+    if !warned.is_empty() {
+        let speeds = {
+            let mut u: Vec<f64> = warned.iter().map(|w| w.0).collect();
+            u.dedup();
+            u.len()
+        };
+        let mut html = format!(
+            "<div class=\"warnings\" id=\"warnings\"><h2>Validity warnings</h2><p class=\"bad\">{} warning(s) at {speeds} wind speed(s): the model computes these points, but the model or the hardware no longer holds there.</p><table><tr><th class=\"l\">U [m/s]</th><th class=\"l\">kind</th><th class=\"l\">message</th></tr>\n",
+            warned.len()
+        );
+        for (u, kind, message) in &warned {
+            html.push_str(&format!(
+                "<tr><td class=\"l\">{u}</td><td class=\"l\"><code>{}</code></td><td class=\"l\">{}</td></tr>\n",
+                esc(kind),
+                esc(message)
+            ));
+        }
+        html.push_str("</table></div>");
+        page.raw(&html);
     }
     page.raw(&format!(
         "<p class=\"note\">{} {} · {} wind speeds · data: <a href=\"report.json\">report.json</a>, <a href=\"modes.csv\">modes.csv</a></p>",
@@ -255,12 +380,14 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
         .collect();
     page.table(&["U [m/s]", "block", "mode", "ζ"], &rows);
     page.p("Chain harmonics above n/4 are left out here: the lumped chain misplaces their frequency and, because element drag sees the mean of the two end velocities, under-damps them by cos²(kπ/2n).");
-    page.h2("Root loci");
-    page.image(PLOT_FILES[0], "root locus, longitudinal block");
-    page.image(PLOT_FILES[1], "root locus, lateral block");
-    page.h2("Damping and period against wind speed");
-    page.image(PLOT_FILES[2], "damping ratio against wind speed");
-    page.image(PLOT_FILES[3], "natural period against wind speed");
+    let mut section = "";
+    for f in figures {
+        if f.section != section {
+            section = f.section;
+            page.h2(section);
+        }
+        page.svg(&f.file, &f.svg, &f.caption);
+    }
     for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
         page.h2(&format!("Modes, {} block", block.as_str()));
         let tracks = plotted_tracks(r, block, all_modes);

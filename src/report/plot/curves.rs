@@ -5,7 +5,10 @@
 //!
 //! Damping: a dashed line at ζ = 0, the region ζ < 0 shaded and the wind-speed ranges where
 //! some series has ζ < 0 (crossings linearly interpolated between points) shaded over the
-//! full height. Period: a logarithmic axis (log10 τ_n drawn, decade labels).
+//! full height. Period and frequency: a logarithmic axis (log10 τ_n or log10 ω_n drawn,
+//! decade labels); the frequency plot is the Campbell diagram, ω_n = |λ| = √(σ² + ω_d²)
+//! of each tracked mode against wind speed (drawn where the mode's ζ is defined, so the
+//! zero modes do not stretch the axis).
 
 use plotters::prelude::*;
 
@@ -19,6 +22,8 @@ pub enum Quantity {
     Damping,
     /// τ_n [s], on a log axis.
     Period,
+    /// ω_n [rad/s], on a log axis (a Campbell diagram).
+    Frequency,
 }
 
 impl Quantity {
@@ -27,12 +32,18 @@ impl Quantity {
         match self {
             Self::Damping => p.zeta,
             Self::Period => p.period.filter(|t| *t > 0.0).map(f64::log10),
+            Self::Frequency => p
+                .zeta
+                .map(|_| p.sigma.hypot(p.omega_d))
+                .filter(|w| *w > 0.0 && w.is_finite())
+                .map(f64::log10),
         }
     }
     fn axis(&self) -> &'static str {
         match self {
             Self::Damping => "damping ratio ζ [-]",
             Self::Period => "natural period τ_n [s] (log scale)",
+            Self::Frequency => "natural frequency ω_n [rad/s] (log scale)",
         }
     }
 }
@@ -115,7 +126,7 @@ pub fn draw(title: &str, quantity: Quantity, panels: &[Panel]) -> PlotResult {
                     let pad = ((hi - lo) * 0.08).max(1e-3);
                     (lo - pad, hi + pad)
                 }
-                Quantity::Period => {
+                Quantity::Period | Quantity::Frequency => {
                     let (a, b) = ticks::decade_range(10f64.powf(lo), 10f64.powf(hi));
                     (a.log10().round(), b.log10().round())
                 }
@@ -149,7 +160,7 @@ pub fn draw(title: &str, quantity: Quantity, panels: &[Panel]) -> PlotResult {
                 .light_line_style(WHITE.mix(0.0));
             match quantity {
                 Quantity::Damping => mesh.y_labels(10).y_label_formatter(&yf),
-                Quantity::Period => mesh.y_labels(decades + 1).y_label_formatter(&yd),
+                Quantity::Period | Quantity::Frequency => mesh.y_labels(decades + 1).y_label_formatter(&yd),
             };
             mesh.draw().map_err(err)?;
             if quantity == Quantity::Damping {

@@ -4,6 +4,10 @@
 //!
 //! - [`root_locus`]: eigenvalues in the complex plane, one branch per tracked mode;
 //! - [`curves`]: a quantity (ζ, τ) against wind speed, in panels;
+//! - [`curves`] with [`curves::Quantity::Frequency`]: the Campbell diagram (ω_n against U);
+//! - [`lines`]: plain quantities against one variable ([`trim_plot`]: the trim against U);
+//! - [`tether_shape`]: the tether at each trim; [`mode_shape`]: the named modes' shapes,
+//!   from the data of [`shapes`];
 //! - [`heatmap`]: stability maps of a design scan; [`response`]: time responses.
 //!
 //! Conventions every plot keeps (the tests read them from the SVG): the plotting (data)
@@ -17,10 +21,16 @@ pub mod curves;
 pub mod heatmap;
 pub mod labels;
 pub mod legend;
+pub mod lines;
+pub mod mode_shape;
 pub mod response;
 pub mod root_locus;
+pub mod shapes;
 pub mod style;
+pub mod tether_shape;
 pub mod ticks;
+pub mod trim_plot;
+pub mod units;
 
 use plotters::style::RGBColor;
 

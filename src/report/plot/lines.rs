@@ -1,0 +1,159 @@
+//! Plain quantities against one variable (trim quantities against wind speed, a scan's
+//! worst-case ζ against its parameter), in panels: one line with markers per [`Line`], its
+//! legend at the right of the panel (outside the data area), an optional [`Floor`] (a
+//! dashed line at a limit with the region below it shaded with [`UNSTABLE_FILL`], e.g.
+//! safety factor 1 or ζ = 0) and optional [`Mark`]s (a black × with its label, placed by
+//! [`labels::Placer`] inside the data area).
+
+use plotters::prelude::*;
+
+use super::labels::{self, Placer};
+use super::legend::{self, Entry};
+use super::style::{draw_line, draw_markers, Dash};
+use super::{err, ticks, PlotResult, DATA_AREA_FILL, UNSTABLE_FILL};
+
+/// One curve in data units.
+pub struct Line {
+    pub label: String,
+    pub color: RGBColor,
+    pub dash: Dash,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A limit: the line y = `value`, and the region below it shaded as unsafe/unstable.
+pub struct Floor {
+    pub value: f64,
+    pub label: String,
+}
+
+/// A marked point (×) with its label.
+pub struct Mark {
+    pub at: (f64, f64),
+    pub label: String,
+}
+
+pub struct LinePanel {
+    pub title: String,
+    pub y_label: String,
+    pub lines: Vec<Line>,
+    pub floor: Option<Floor>,
+    pub marks: Vec<Mark>,
+}
+
+const PLOT_W: u32 = 540;
+const LABEL_FONT: f64 = 15.0;
+
+fn range(values: impl Iterator<Item = f64>, include: Option<f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.chain(include) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.08).max(1e-3 * hi.abs().max(1.0));
+    (lo - pad, hi + pad)
+}
+
+/// Draw the panels in `columns` columns; every panel shares the x axis label.
+pub fn draw(title: &str, x_label: &str, panels: &[LinePanel], columns: usize) -> PlotResult {
+    let columns = columns.clamp(1, panels.len().max(1));
+    let rows = panels.len().div_ceil(columns).max(1);
+    let legend_w = panels
+        .iter()
+        .map(|p| legend::width(&p.lines.iter().map(|l| l.label.as_str()).collect::<Vec<_>>()))
+        .max()
+        .unwrap_or(0);
+    let panel_w = PLOT_W + legend_w + 20;
+    let most = panels.iter().map(|p| p.lines.len()).max().unwrap_or(0) as u32;
+    let panel_h = 380.max(22 * most + 80);
+    let (w, h) = (panel_w * columns as u32, 60 + panel_h * rows as u32);
+    let mut svg = String::new();
+    {
+        let full = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        full.fill(&WHITE).map_err(err)?;
+        let root = full.titled(title, ("sans-serif", 26)).map_err(err)?;
+        let areas = root.split_evenly((rows, columns));
+        for (panel, area) in panels.iter().zip(areas.iter()) {
+            let (area, legend_area) = area.split_horizontally(PLOT_W);
+            let all = || panel.lines.iter().flat_map(|l| l.points.iter().copied());
+            let (x0, x1) = range(all().map(|p| p.0), None);
+            let (y0, y1) = range(all().map(|p| p.1), panel.floor.as_ref().map(|f| f.value));
+            let mut chart = ChartBuilder::on(&area)
+                .caption(&panel.title, ("sans-serif", 20))
+                .margin(12)
+                .margin_right(24)
+                .x_label_area_size(52)
+                .y_label_area_size(92)
+                .build_cartesian_2d(x0..x1, y0..y1)
+                .map_err(err)?;
+            chart.plotting_area().fill(&DATA_AREA_FILL).map_err(err)?;
+            let xf = ticks::formatter(x0, x1, 8);
+            let yf = ticks::formatter(y0, y1, 8);
+            chart
+                .configure_mesh()
+                .x_desc(x_label)
+                .y_desc(&panel.y_label)
+                .x_labels(8)
+                .y_labels(8)
+                .x_label_formatter(&xf)
+                .y_label_formatter(&yf)
+                .axis_desc_style(("sans-serif", 17))
+                .label_style(("sans-serif", 15))
+                .light_line_style(WHITE.mix(0.0))
+                .draw()
+                .map_err(err)?;
+            let mut entries: Vec<Entry> = vec![];
+            if let Some(f) = &panel.floor {
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(x0, y0), (x1, f.value.max(y0))],
+                        UNSTABLE_FILL.filled(),
+                    )))
+                    .map_err(err)?;
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        vec![(x0, f.value), (x1, f.value)],
+                        6,
+                        4,
+                        BLACK.stroke_width(2),
+                    ))
+                    .map_err(err)?;
+                entries.push(Entry {
+                    label: &f.label,
+                    color: BLACK,
+                    dash: Dash::Dashed,
+                    marker: false,
+                });
+            }
+            for l in &panel.lines {
+                draw_line(&mut chart, l.points.clone(), l.dash, l.color)?;
+                draw_markers(&mut chart, &l.points, 3, l.dash, l.color)?;
+                entries.push(Entry {
+                    label: &l.label,
+                    color: l.color,
+                    dash: l.dash,
+                    marker: true,
+                });
+            }
+            let (px, py) = chart.plotting_area().get_pixel_range();
+            let mut placer = Placer::new((px.start as f64, py.start as f64, px.end as f64, py.end as f64));
+            for m in &panel.marks {
+                chart
+                    .draw_series(std::iter::once(Cross::new(m.at, 9, BLACK.stroke_width(3))))
+                    .map_err(err)?;
+                let p = chart.backend_coord(&m.at);
+                let around = labels::around(&m.label, LABEL_FONT, p);
+                let candidates = [around[1], around[3], around[0], around[2]];
+                if let Some(at) = placer.place(&m.label, LABEL_FONT, &candidates) {
+                    full.draw(&Text::new(m.label.clone(), at, ("sans-serif", LABEL_FONT).into_font()))
+                        .map_err(err)?;
+                }
+            }
+            legend::draw(&legend_area, (0, 50), &entries)?;
+        }
+        full.present().map_err(err)?;
+    }
+    Ok(svg)
+}

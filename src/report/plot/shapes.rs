@@ -1,0 +1,194 @@
+//! What the shape figures draw, taken from a sweep's analyses (the report record has no
+//! node positions or eigenvectors): the tether's trim shape at every analysed speed, and
+//! the modal displacement of the named modes at a few speeds.
+//!
+//! Trim shape (inertial frame, z up, wind toward −x, anchor at the origin) [m]: the anchor,
+//! the free nodes 1 … n−1 of the trim state, and the attachment point; the aerostat's c.m.
+//!
+//! Mode shape, from the block eigenvector put into the full state
+//! ([`crate::modes::energy::modal_displacement`]): the amplitude |δr_i| of each node's
+//! displacement, i = 0 (the anchor, 0) … n (the attachment point, translation plus
+//! rotation × r₁), and the aerostat's c.m. translation amplitudes |δx|, |δy|, |δz| and
+//! rotation amplitudes |δφ|, |δθ|, |δψ| times the attachment lever ℓ = |r₁| (the
+//! displacement the rotation gives the attachment point). Everything is divided by the
+//! largest of these, so the largest is 1; an eigenvector's scale is arbitrary.
+
+use nalgebra::{Complex, DVector};
+
+use crate::linearize::BlockKind;
+use crate::model::state::{EULER, POSITION};
+use crate::model::{Model, StateLayout};
+use crate::modes::energy::modal_displacement;
+use crate::modes::geometry::TrimGeometry;
+use crate::sweep::Sweep;
+
+/// The named modes a mode-shape figure shows, in this order (each in the blocks it has).
+pub const SHAPE_MODES: [&str; 8] = [
+    "pendulum",
+    "pitch",
+    "roll",
+    "yaw",
+    "axial_spring",
+    "tether_harmonic_1",
+    "tether_harmonic_2",
+    "tether_harmonic_3",
+];
+
+/// The tether at one trim.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TetherShape {
+    pub wind_speed: f64,
+    /// (x, z) of the anchor, nodes 1 … n−1 and the attachment point [m].
+    pub nodes: Vec<(f64, f64)>,
+    /// (x, z) of the aerostat's c.m. [m].
+    pub aerostat: (f64, f64),
+}
+
+/// One named mode at one speed, normalized (largest entry 1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeShape {
+    pub block: BlockKind,
+    /// The tracked mode's name and id.
+    pub name: String,
+    pub id: usize,
+    pub wind_speed: f64,
+    /// Displacement amplitude at nodes 0 … n, against s/L = i/n.
+    pub envelope: Vec<(f64, f64)>,
+    /// |δx|, |δy|, |δz| of the c.m. and ℓ|δφ|, ℓ|δθ|, ℓ|δψ|.
+    pub aerostat: [f64; 6],
+}
+
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SweepShapes {
+    pub tethers: Vec<TetherShape>,
+    /// The speeds the mode shapes are drawn at (lowest, middle and highest analysed).
+    pub mode_speeds: Vec<f64>,
+    pub modes: Vec<ModeShape>,
+}
+
+/// The lowest, middle and highest of `speeds` (fewer when there are fewer).
+pub fn chosen_speeds(speeds: &[f64]) -> Vec<f64> {
+    let Some(&last) = speeds.last() else {
+        return vec![];
+    };
+    let mut out = vec![speeds[0], speeds[speeds.len() / 2], last];
+    out.dedup();
+    out
+}
+
+impl SweepShapes {
+    pub fn of(model: &Model, sweep: &Sweep) -> Self {
+        let layout = StateLayout::new(model.tether.elements);
+        let tethers: Vec<TetherShape> = sweep
+            .points
+            .iter()
+            .filter_map(|p| p.analysis())
+            .map(|a| {
+                let mut nodes = vec![(0.0, 0.0)];
+                nodes.extend((1..layout.elements).map(|i| {
+                    let k = layout.node(i);
+                    (a.trim.state[k], a.trim.state[k + 2])
+                }));
+                let top = a.summary.attachment_position;
+                nodes.push((top[0], top[2]));
+                let c = a.summary.aerostat_position;
+                TetherShape {
+                    wind_speed: a.wind_speed,
+                    nodes,
+                    aerostat: (c[0], c[2]),
+                }
+            })
+            .collect();
+        let analysed: Vec<f64> = tethers.iter().map(|t| t.wind_speed).collect();
+        let mode_speeds = chosen_speeds(&analysed);
+        let mut modes = vec![];
+        for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
+            for name in SHAPE_MODES {
+                let Some(track) = sweep.tracks.iter().find(|t| t.block == block && t.name == name) else {
+                    continue;
+                };
+                for &u in &mode_speeds {
+                    let Some(tp) = track.points.iter().find(|p| p.wind_speed == u) else {
+                        continue;
+                    };
+                    let Some(a) = sweep.points[tp.point].analysis() else {
+                        continue;
+                    };
+                    let b = a.block(block);
+                    let mode = &b.modes[tp.mode];
+                    let mut full = DVector::from_element(layout.len(), Complex::new(0.0, 0.0));
+                    for (k, &i) in b.indices.iter().enumerate() {
+                        full[i] = mode.vector[k];
+                    }
+                    if let Some(shape) = mode_shape(model, &layout, a, &full) {
+                        modes.push(ModeShape {
+                            block,
+                            name: name.to_string(),
+                            id: track.id,
+                            wind_speed: u,
+                            envelope: shape.0,
+                            aerostat: shape.1,
+                        });
+                    }
+                }
+            }
+        }
+        Self {
+            tethers,
+            mode_speeds,
+            modes,
+        }
+    }
+}
+
+type Shape = (Vec<(f64, f64)>, [f64; 6]);
+
+/// The normalized envelope and aerostat amplitudes; `None` for a zero or non-finite vector.
+fn mode_shape(
+    model: &Model,
+    layout: &StateLayout,
+    a: &crate::analysis::Analysis,
+    full: &DVector<Complex<f64>>,
+) -> Option<Shape> {
+    let geometry = TrimGeometry::of(model, &a.trim);
+    let d = modal_displacement(model, &geometry, full);
+    let n = layout.elements;
+    let mut envelope = vec![(0.0, 0.0)];
+    envelope.extend(d.nodes.iter().enumerate().map(|(k, c)| {
+        (
+            (k + 1) as f64 / n as f64,
+            c.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt(),
+        )
+    }));
+    let s = layout.aerostat();
+    let lever = model.aerostat.attachment.norm();
+    let mut aerostat = [0.0; 6];
+    for k in 0..3 {
+        aerostat[k] = full[s + POSITION + k].norm();
+        aerostat[3 + k] = lever * full[s + EULER + k].norm();
+    }
+    let scale = envelope
+        .iter()
+        .map(|p| p.1)
+        .chain(aerostat.iter().copied())
+        .fold(0.0_f64, f64::max);
+    if !(scale.is_finite() && scale > 0.0) {
+        return None;
+    }
+    envelope.iter_mut().for_each(|p| p.1 /= scale);
+    aerostat.iter_mut().for_each(|v| *v /= scale);
+    Some((envelope, aerostat))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::chosen_speeds;
+
+    #[test]
+    fn lowest_middle_and_highest() {
+        assert_eq!(chosen_speeds(&[0.0, 1.0, 2.0, 3.0, 4.0]), vec![0.0, 2.0, 4.0]);
+        assert_eq!(chosen_speeds(&[3.0, 5.0]), vec![3.0, 5.0]);
+        assert_eq!(chosen_speeds(&[7.0]), vec![7.0]);
+        assert!(chosen_speeds(&[]).is_empty());
+    }
+}
