@@ -95,10 +95,10 @@ fn cell(area: &DrawingArea<SVGBackend, Shift>, m: &ModeShape, k: usize) -> Resul
 /// The figure: `modes` of one block, drawn in rows (the order of first appearance) and
 /// columns (`speeds`); a missing (mode, speed) leaves its cell empty.
 pub fn draw(title: &str, modes: &[ModeShape], speeds: &[f64]) -> PlotResult {
-    let mut names: Vec<(&str, usize)> = vec![];
+    let mut names: Vec<&str> = vec![];
     for m in modes {
-        if !names.iter().any(|n| n.0 == m.name) {
-            names.push((&m.name, m.id));
+        if !names.contains(&m.name.as_str()) {
+            names.push(&m.name);
         }
     }
     let columns = speeds.len().max(1);
@@ -110,7 +110,7 @@ pub fn draw(title: &str, modes: &[ModeShape], speeds: &[f64]) -> PlotResult {
         full.fill(&WHITE).map_err(err)?;
         let root = full.titled(title, ("sans-serif", 24)).map_err(err)?;
         let areas = root.split_evenly((rows, columns));
-        for (r, (name, _)) in names.iter().enumerate() {
+        for (r, name) in names.iter().enumerate() {
             for (col, u) in speeds.iter().enumerate() {
                 if let Some(m) = modes.iter().find(|m| m.name == *name && m.wind_speed == *u) {
                     cell(&areas[r * columns + col], m, r)?;

@@ -104,11 +104,15 @@ impl SweepShapes {
         let mut modes = vec![];
         for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
             for name in SHAPE_MODES {
-                let Some(track) = sweep.tracks.iter().find(|t| t.block == block && t.name == name) else {
-                    continue;
-                };
                 for &u in &mode_speeds {
-                    let Some(tp) = track.points.iter().find(|p| p.wind_speed == u) else {
+                    // The first track of that name with a point at this speed (a name can
+                    // label several branches, e.g. one that starts above zero wind).
+                    let Some((track, tp)) = sweep
+                        .tracks
+                        .iter()
+                        .filter(|t| t.block == block && t.name == name)
+                        .find_map(|t| t.points.iter().find(|p| p.wind_speed == u).map(|p| (t, p)))
+                    else {
                         continue;
                     };
                     let Some(a) = sweep.points[tp.point].analysis() else {
