@@ -88,14 +88,16 @@ fn sweep_page_has_the_new_plots_inlined_and_the_warnings() {
     ];
     let html = read(out.join("index.html"));
     // Self-contained: every SVG inlined (no <img>, no XML prolog), the files still written.
-    assert!(!html.contains("<img") && !html.contains("<?xml"));
+    assert!(!html.contains("<img") && !html.contains("<?xml") && !html.contains("http://"));
     assert_eq!(html.matches("<svg").count(), files.len());
     assert_eq!(html.matches("<figcaption>").count(), files.len());
     for f in files {
         let svg = read(out.join(f));
         roxmltree::Document::parse(&svg).unwrap();
-        let body = &svg[svg.find("<svg").unwrap()..];
-        assert!(html.contains(body.trim_end()), "{f} is not inlined");
+        assert!(
+            html.contains(&inline_svg(&svg, f.trim_end_matches(".svg"))),
+            "{f} is not inlined"
+        );
     }
     // Warnings near the top, with their kind, before the first figure.
     let w = html.find("Validity warnings").expect("a warnings section");

@@ -90,11 +90,15 @@ impl Page {
     }
 }
 
-/// SVG markup ready to sit inside HTML: the XML prolog (`<?xml … ?>`) and any doctype
-/// removed, and every `id="…"` (with its `#…` references) prefixed with `prefix-`.
+/// SVG markup ready to sit inside HTML: the XML prolog (`<?xml … ?>`), any doctype and the
+/// root's `xmlns` (implied in HTML) removed, and every `id="…"` (with its `#…` references) prefixed with `prefix-`.
 pub fn inline_svg(svg: &str, prefix: &str) -> String {
     let start = svg.find("<svg").unwrap_or(0);
-    let body = svg[start..].trim_end();
+    // The HTML parser puts <svg> in the SVG namespace itself: the page names no URL.
+    let body = svg[start..]
+        .trim_end()
+        .replacen(" xmlns=\"http://www.w3.org/2000/svg\"", "", 1);
+    let body = body.as_str();
     if !body.contains(" id=\"") {
         return body.to_string();
     }
