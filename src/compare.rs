@@ -1,11 +1,17 @@
 //! Configuration comparisons: several cases, or variants of one case made with `--set`
 //! overrides, swept over the same wind speeds; per named mode, the damping ratio and
 //! period of every configuration side by side.
+//!
+//! Worst ζ of a mode is compared over one set of speeds for every configuration
+//! ([`common_speeds`]): the speeds above zero at which every configuration that has the
+//! mode has a rankable point of it (analysed, resolved, not neutral, ζ defined); the
+//! other speeds are dropped and listed. Configurations whose worst ζ differ by less than
+//! `settings.report.zeta_resolution` are tied ([`crate::ranking`]).
 
 use crate::linearize::BlockKind;
-use crate::model::{parse_case, read_case_file, Case, CaseError, Model};
+use crate::model::{parse_case, read_case_file, Case, CaseError, Model, Provenance};
 use crate::report::sweep_files::plotted_tracks;
-use crate::report::sweep_json::{SweepReport, TrackRecord};
+use crate::report::sweep_json::{SweepReport, TrackPointRecord, TrackRecord};
 use crate::sweep::run_sweep;
 
 /// One configuration to compare.
@@ -15,6 +21,8 @@ pub struct Configuration {
     /// Overrides that made it from its case file (empty for a plain case).
     pub overrides: Vec<String>,
     pub case: Case,
+    /// The case file, its hash and the overrides (the common `--set`s, then the variant's).
+    pub provenance: Provenance,
 }
 
 /// A variant argument `NAME:k=v,k=v` → (name, overrides).
@@ -45,7 +53,13 @@ pub fn configuration(
 ) -> Result<Configuration, CaseError> {
     let text = read_case_file(path)?;
     let case = parse_case(&text, &path.display().to_string(), &overrides)?;
-    Ok(Configuration { label, overrides, case })
+    let provenance = Provenance::from_file(path, text.as_bytes(), &overrides);
+    Ok(Configuration {
+        label,
+        overrides,
+        case,
+        provenance,
+    })
 }
 
 /// A configuration's sweep.
@@ -60,7 +74,7 @@ pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Vec<Conf
         .map(|c| {
             let model = Model::from_case(&c.case);
             let sweep = run_sweep(&model, speeds, &c.case.settings);
-            let report = SweepReport::new(&c.case, &sweep);
+            let report = SweepReport::recorded(&c.case, &sweep, c.provenance.clone());
             ConfigurationSweep {
                 configuration: c,
                 report,
@@ -104,14 +118,29 @@ pub fn branch<'a>(report: &'a SweepReport, block: BlockKind, name: &str) -> Opti
         })
 }
 
-/// Smallest damping ratio of a branch over the sweep's speeds above zero (worst case in
-/// wind, as `scan` takes it: at U = 0 nothing is damped aerodynamically, and a setting that
-/// acts through the air would tie there), neutral points left out.
-pub fn worst_zeta(t: &TrackRecord) -> Option<f64> {
+/// Whether a branch point counts for worst ζ: above zero wind (at U = 0 nothing is damped
+/// aerodynamically, and a setting that acts through the air would tie there), resolved
+/// (an unresolved chain harmonic's damping is the discretization's), not neutral, ζ
+/// defined.
+pub fn rankable(p: &TrackPointRecord) -> bool {
+    p.wind_speed > 0.0 && p.resolved && p.stability != crate::modes::Stability::Neutral && p.zeta.is_some()
+}
+
+/// The speeds of `speeds` at which every branch given has a rankable point, and the
+/// speeds above zero dropped because some branch has none there.
+pub fn common_speeds(speeds: &[f64], branches: &[&TrackRecord]) -> (Vec<f64>, Vec<f64>) {
+    speeds.iter().filter(|u| **u > 0.0).partition(|&&u| {
+        branches
+            .iter()
+            .all(|t| t.points.iter().any(|p| p.wind_speed == u && rankable(p)))
+    })
+}
+
+/// Smallest damping ratio of a branch over `speeds` (its rankable points there).
+pub fn worst_zeta(t: &TrackRecord, speeds: &[f64]) -> Option<f64> {
     t.points
         .iter()
-        .filter(|p| p.wind_speed > 0.0)
-        .filter(|p| p.stability != crate::modes::Stability::Neutral)
+        .filter(|p| rankable(p) && speeds.contains(&p.wind_speed))
         .filter_map(|p| p.zeta)
         .min_by(f64::total_cmp)
 }

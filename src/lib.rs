@@ -22,6 +22,7 @@ pub mod linearize;
 pub mod model;
 pub mod modes;
 pub mod numeric;
+pub mod ranking;
 pub mod report;
 pub mod scan;
 pub mod settings;

@@ -1,14 +1,19 @@
 //! Design scans: one or two case parameters (any dotted path) against wind speed. Each
 //! design point is a full sweep (trims by continuation, tracking, instability ranges
 //! bisected to 0.01 m/s); the scan keeps, per point and speed, the smallest damping ratio
-//! over the resolved modes and each named mode's ζ, and picks the design that maximizes
-//! the worst-case damping over the wind range. Points run in parallel (rayon) and the
-//! results are collected in grid order, so they are identical for any number of jobs.
+//! over the resolved modes (an unresolved chain harmonic is never counted) and each named
+//! mode's ζ, and picks the design that maximizes the worst ζ over the wind range (the same
+//! speeds for every design: a design with a failed speed is not ranked). Designs whose
+//! worst ζ lie within `settings.report.zeta_resolution` of the largest are tied: then there
+//! is no single best design, and the tie is reported ("tied within Δζ = 0.001: …").
+//! Points run in parallel (rayon) and the results are collected in grid order, so they
+//! are identical for any number of jobs.
 
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::model::{parse_case, Case, CaseError, Model};
+use crate::model::{parse_case, Case, CaseError, Model, Provenance};
+use crate::ranking::rank;
 use crate::report::sweep_json::{RangeRecord, SweepReport};
 use crate::sweep::run_sweep;
 
@@ -37,12 +42,22 @@ pub struct ScanPoint {
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Scan {
+    /// The scanned case's origin (file, hash, `--set`s); the design values are `parameters`.
+    pub provenance: Provenance,
+    /// The case name, with the `--set`s when there are any.
+    pub title: String,
+    /// Δζ: worst ζ closer than this to the largest are tied.
+    pub zeta_resolution: f64,
     pub parameters: Vec<ScanParameter>,
     pub wind_speeds: Vec<f64>,
     /// Row-major over the parameters (the last one fastest).
     pub points: Vec<ScanPoint>,
-    /// Index of the design with the largest worst-case damping (None if none is complete).
+    /// Index of the design with the largest worst ζ when no other is within Δζ of it
+    /// (None if none is complete, or on a tie).
     pub best: Option<usize>,
+    /// Every design whose worst ζ is within Δζ of the largest, best first (one entry when
+    /// `best` is unique; several on a tie).
+    pub best_tied: Vec<usize>,
 }
 
 /// The case with the design values applied (validated like any `--set`).
@@ -68,6 +83,7 @@ pub fn grid(parameters: &[ScanParameter]) -> Vec<Vec<f64>> {
 /// Run the scan; `progress` is called once per finished design point.
 pub fn run_scan(
     case: &Case,
+    provenance: Provenance,
     parameters: &[ScanParameter],
     speeds: &[f64],
     progress: &(dyn Fn() + Sync),
@@ -83,7 +99,7 @@ pub fn run_scan(
         .zip(designs.par_iter())
         .map(|(c, design)| {
             let sweep = run_sweep(&Model::from_case(c), speeds, &c.settings);
-            let report = SweepReport::new(c, &sweep);
+            let report = SweepReport::recorded(c, &sweep, provenance.clone());
             let mut min_zeta = vec![None; speeds.len()];
             let mut least = vec![None; speeds.len()];
             for l in &report.least_damped {
@@ -120,16 +136,81 @@ pub fn run_scan(
             }
         })
         .collect();
-    let best = points
+    let resolution = case.settings.report.zeta_resolution;
+    let ranked: Vec<(String, f64)> = points
         .iter()
         .enumerate()
-        .filter_map(|(k, p)| p.worst_zeta.map(|z| (k, z)))
-        .max_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(k, _)| k);
+        .filter_map(|(k, p)| p.worst_zeta.map(|z| (k.to_string(), z)))
+        .collect();
+    let best_tied: Vec<usize> = rank(&ranked, resolution)
+        .top
+        .iter()
+        .map(|k| k.parse().expect("the labels are indices"))
+        .collect();
     Ok(Scan {
+        title: provenance.title(&case.name),
+        provenance,
+        zeta_resolution: resolution,
         parameters: parameters.to_vec(),
         wind_speeds: speeds.to_vec(),
         points,
-        best,
+        best: (best_tied.len() == 1).then(|| best_tied[0]),
+        best_tied,
     })
+}
+
+impl Scan {
+    /// A design's parameter values in words: `path = v, path2 = w`.
+    pub fn design_text(&self, k: usize) -> String {
+        self.parameters
+            .iter()
+            .zip(&self.points[k].design)
+            .map(|(par, v)| format!("{} = {v}", par.path))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The best design in words, or the tie: "best design: p = -10 (worst ζ over U > 0:
+    /// 0.0065, no unstable range)", "tied within Δζ = 0.001 (no single best design): p =
+    /// -10, p = -9 (worst ζ over U > 0: 0.0125 … 0.0125)".
+    pub fn best_summary(&self) -> String {
+        let Some(&first) = self.best_tied.first() else {
+            return "no design has a trim at every wind speed".into();
+        };
+        let on_edge = |k: usize| {
+            self.parameters
+                .iter()
+                .zip(&self.points[k].design)
+                .any(|(par, v)| par.values.len() > 1 && (*v == par.values[0] || Some(v) == par.values.last()))
+        };
+        let edge = if self.best_tied.iter().any(|&k| on_edge(k)) {
+            "; it lies on the edge of the scanned range: widen the range to find the optimum"
+        } else {
+            ""
+        };
+        let zeta = |k: usize| self.points[k].worst_zeta.unwrap_or(f64::NAN);
+        if self.best_tied.len() == 1 {
+            return format!(
+                "best design: {} (worst ζ over U > 0: {:.4}{}){edge}",
+                self.design_text(first),
+                zeta(first),
+                if self.points[first].instability_ranges.is_empty() {
+                    ", no unstable range"
+                } else {
+                    ", but unstable in part of the range"
+                },
+            );
+        }
+        let designs: Vec<String> = self.best_tied.iter().map(|&k| self.design_text(k)).collect();
+        let (lo, hi) = self
+            .best_tied
+            .iter()
+            .map(|&k| zeta(k))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), z| (lo.min(z), hi.max(z)));
+        format!(
+            "no single best design: tied within Δζ = {}: {} (worst ζ over U > 0: {lo:.4} … {hi:.4}){edge}",
+            crate::format::fmt_num(self.zeta_resolution),
+            designs.join("; "),
+        )
+    }
 }

@@ -18,6 +18,8 @@ pub struct Settings {
     pub modes: ModeSettings,
     #[serde(default)]
     pub tracking: crate::modes::track::TrackSettings,
+    #[serde(default)]
+    pub report: ReportSettings,
 }
 
 /// Trim solver (MODEL.md section 7).
@@ -111,5 +113,26 @@ impl Default for ModeSettings {
             neutral_rate: 1e-6,
             max_neutral_uncertainty: 1e-4,
         }
+    }
+}
+
+/// How reports rank configurations and designs (`compare`, `scan`).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct ReportSettings {
+    /// Damping ratios that differ by less than this [-] are a tie: `compare` names no most
+    /// or least damped configuration among them and `scan` no single best design ("tied
+    /// within Δζ = 0.001: a, b, c"). Default 1e-3: the discretization error of ζ at the
+    /// shipped cases' element count is of that size for the low modes the reports rank
+    /// (`aerostab converge cases/baseline.json --wind 10`: ζ moves by 2e-4 (pendulum),
+    /// 3e-4 (pitch) and 9e-4 (axial spring) from n = 10 to 20), and the finite-difference
+    /// uncertainty of the eigenvalues (`fd_uncertainty`, ~1e-9 relative) is far below it;
+    /// a smaller difference is not a property of the design. In [0, 0.1].
+    pub zeta_resolution: f64,
+}
+
+impl Default for ReportSettings {
+    fn default() -> Self {
+        Self { zeta_resolution: 1e-3 }
     }
 }

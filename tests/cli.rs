@@ -350,7 +350,7 @@ fn simulate_converge_and_fd_study_run_from_the_command_line() {
     let svg = std::fs::read_to_string(dir.join("response.svg")).unwrap();
     roxmltree::Document::parse(&svg).unwrap();
     let csv = std::fs::read_to_string(dir.join("response.csv")).unwrap();
-    assert!(csv.starts_with("t,x_linear,x_nonlinear,y_linear"));
+    assert!(csv.starts_with("t [s],x_linear [m],x_nonlinear [m],y_linear [m]"));
     assert_eq!(csv.lines().count(), 202);
     let (code, _, err) = aerostab(&[
         "simulate",

@@ -4,7 +4,7 @@
 mod common;
 
 use aerostab::compare::{configuration, sweep_all};
-use aerostab::report::compare_files::{compare_files, CompareReport};
+use aerostab::report::compare_files::{compare_files, CompareProvenance, CompareReport};
 use aerostab::sweep::default_speeds;
 
 fn compare(variant: &[&str]) -> CompareReport {
@@ -14,7 +14,10 @@ fn compare(variant: &[&str]) -> CompareReport {
         configuration(&path, "variant".into(), variant.iter().map(|s| s.to_string()).collect()).unwrap(),
     ];
     let speeds = default_speeds();
-    CompareReport::new(&sweep_all(configs, &speeds), &[1.0, 10.0])
+    let sweeps = sweep_all(configs, &speeds);
+    let variants = [("variant".to_string(), variant.iter().map(|s| s.to_string()).collect())];
+    let provenance = CompareProvenance::new(&sweeps, &[], &variants);
+    CompareReport::new(&sweeps, &[1.0, 10.0], provenance)
 }
 
 /// The relative added-mass form's classifier names the pitch branch
@@ -48,12 +51,12 @@ fn tied_configurations_are_not_ranked() {
     let same = format!("tether.length={}", case.tether.length);
     let r = compare(&[same.as_str()]);
     for m in &r.modes {
-        assert_eq!(
-            (m.most_damped.as_deref(), m.least_damped.as_deref()),
-            (None, None),
-            "{} {}",
-            m.block.as_str(),
-            m.name
-        );
+        if m.ranking.top.is_empty() {
+            // Nothing to rank: the mode is an unresolved harmonic (never ranked).
+            assert!(m.rows.iter().all(|r| r.unresolved && r.worst_zeta.is_none()), "{m:?}");
+            continue;
+        }
+        assert!(m.ranking.tied, "{} {}: {:?}", m.block.as_str(), m.name, m.ranking);
+        assert!(m.ranking.describe().starts_with("tied within Δζ = 0.001: "));
     }
 }

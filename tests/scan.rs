@@ -12,8 +12,16 @@ fn pitch_scan(jobs: usize) -> aerostab::scan::Scan {
         values: vec![-10.0, -7.0, -4.0, -1.0],
     }];
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().unwrap();
-    pool.install(|| run_scan(&case, &parameters, &[0.0, 1.0, 2.0, 3.0, 4.0, 6.0, 10.0], &|| {}))
-        .unwrap()
+    pool.install(|| {
+        run_scan(
+            &case,
+            aerostab::model::Provenance::in_memory(),
+            &parameters,
+            &[0.0, 1.0, 2.0, 3.0, 4.0, 6.0, 10.0],
+            &|| {},
+        )
+    })
+    .unwrap()
 }
 
 #[test]
@@ -26,10 +34,16 @@ fn scan_results_do_not_depend_on_the_number_of_jobs() {
 #[test]
 fn the_best_design_maximizes_the_worst_case_damping() {
     let scan = pitch_scan(2);
-    let best = scan.best.expect("a complete design");
+    let best = scan
+        .best
+        .expect("a complete design, ahead of the others by more than Δζ");
+    assert_eq!(scan.best_tied, [best]);
     let z = scan.points[best].worst_zeta.unwrap();
-    for p in &scan.points {
+    for (k, p) in scan.points.iter().enumerate() {
         assert!(p.worst_zeta.is_none_or(|w| w <= z));
+        if k != best {
+            assert!(p.worst_zeta.is_none_or(|w| z - w >= scan.zeta_resolution));
+        }
     }
     // The baseline pitch (−4°) has the light-wind lateral-pendulum range of its own sweep.
     let baseline = scan.points.iter().find(|p| p.design == [-4.0]).unwrap();
@@ -70,7 +84,10 @@ fn scan_command_writes_a_stability_map() {
     let svg = std::fs::read_to_string(dir.join("stability-map.svg")).unwrap();
     roxmltree::Document::parse(&svg).unwrap();
     let csv = std::fs::read_to_string(dir.join("scan.csv")).unwrap();
-    assert!(csv.starts_with("aerostat.attachment.pitch_deg,tether.length,U,min_zeta,least_damped"));
+    assert!(csv.starts_with("aerostat.attachment.pitch_deg,tether.length,wind_speed [m/s],min_zeta [-],least_damped\n"));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap();
+    assert_eq!(report["provenance"]["case_file"], "cases/baseline.json");
+    assert_eq!(report["provenance"]["overrides"], serde_json::json!([]));
     assert_eq!(csv.lines().count(), 1 + 3 * 2 * 3);
     for bad in [
         ["--param", "aerostat.attachment.pitch_deg"],

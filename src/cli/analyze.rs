@@ -5,11 +5,11 @@ use super::error::CliError;
 use super::out;
 use crate::analysis::analyze;
 use crate::budget::Estimate;
-use crate::model::{load_case, Model};
+use crate::model::{load_case_recorded, Model};
 use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
 
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
-    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
     super::check_wind(args.wind)?;
     let count = if args.fd_study {
         1.0 + crate::converge::FD_SCALES.len() as f64
@@ -19,9 +19,14 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     Estimate::sequential(case.tether.elements, count).check("analyze", args.case.allow_long)?;
     let model = Model::from_case(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
-    out(&text::render_analysis(&case.name, &a))?;
+    out(&text::render_analysis(&provenance.title(&case.name), &a))?;
     if let Some(path) = &args.json {
-        write_atomic(path, AnalyzeReport::new(&case, &a).to_json().as_bytes())?;
+        write_atomic(
+            path,
+            AnalyzeReport::recorded(&case, &a, provenance.clone())
+                .to_json()
+                .as_bytes(),
+        )?;
         out(&format!("\nJSON report: {}\n", path.display()))?;
     }
     if args.fd_study {
@@ -43,7 +48,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         out(&t)?;
     }
     if let Some(path) = &args.export_matrix {
-        let names = match npy::export_matrix(path, &a)? {
+        let names = match npy::export_matrix(path, &a, &provenance, &provenance.title(&case.name))? {
             Some(sidecar) => format!("names in {}", sidecar.display()),
             None => "streamed, no names file".into(),
         };

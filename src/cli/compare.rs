@@ -8,7 +8,7 @@ use super::speeds::parse_speeds;
 use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
 use crate::compare::{configuration, parse_variant, sweep_all};
-use crate::report::compare_files::{compare_files, CompareReport};
+use crate::report::compare_files::{compare_files, speeds_note, CompareProvenance, CompareReport};
 use crate::report::folder::write_folder;
 use crate::sweep::default_speeds;
 
@@ -27,8 +27,10 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         configs.push(crate::compare::Configuration { label, ..c });
     }
     let mut names: Vec<String> = vec![];
+    let mut variants: Vec<(String, Vec<String>)> = vec![];
     for v in &args.variants {
         let (name, sets) = parse_variant(v).map_err(CliError::BadArgument)?;
+        variants.push((name.clone(), sets.clone()));
         if names.contains(&name) {
             return Err(CliError::BadArgument(format!(
                 "--set-variant {v}: the name `{name}` is given to an earlier variant (each variant needs its own name)"
@@ -73,18 +75,25 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         .expect("at least two configurations")
         .check("compare", args.allow_long)?;
     let sweeps = with_jobs(args.jobs, || sweep_all(configs, &speeds))?;
-    let report = CompareReport::new(&sweeps, &at);
-    let dir = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("reports").join(format!("compare-{}", sweeps[0].configuration.case.name)));
+    let provenance = CompareProvenance::new(&sweeps, &args.overrides, &variants);
+    let report = CompareReport::new(&sweeps, &at, provenance);
+    // Each comparison its own folder: `compare-` + every label, + the common `--set`s.
+    let dir = args.out.clone().unwrap_or_else(|| {
+        let labels: Vec<&str> = sweeps.iter().map(|s| s.configuration.label.as_str()).collect();
+        let common = crate::model::Provenance {
+            case_file: None,
+            case_fnv1a64: None,
+            overrides: report.provenance.overrides.clone(),
+        };
+        PathBuf::from("reports").join(common.folder_name(&format!("compare-{}", labels.join("+"))))
+    });
     write_folder(&dir, &compare_files(&report)?, args.force)?;
-    let mut text = String::new();
+    let mut text = format!("{}\n", report.title);
     for c in &report.configurations {
         let r: Vec<String> = c
             .instability_ranges
             .iter()
-            .map(|x| format!("{} {} {:.2}–{:.2} m/s", x.block.as_str(), x.mode, x.from, x.to))
+            .map(|x| format!("{} {} {}", x.block.as_str(), x.mode, x.describe()))
             .collect();
         text.push_str(&format!(
             "{:<24} {}\n",
@@ -96,14 +105,31 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             }
         ));
     }
+    text.push_str(&format!(
+        "worst ζ per mode (resolved, non-neutral points above zero wind; closer than Δζ = {} is a tie):\n",
+        crate::format::fmt_num(report.zeta_resolution)
+    ));
     for m in &report.modes {
+        let unresolved: Vec<&str> = m
+            .rows
+            .iter()
+            .filter(|r| r.unresolved)
+            .map(|r| r.label.as_str())
+            .collect();
         text.push_str(&format!(
-            "{:<12} {:<20} most damped: {:<20} least damped: {}\n",
+            "{:<12} {:<20} {}{}\n",
             m.block.as_str(),
             m.name,
-            m.most_damped.as_deref().unwrap_or("– (equal)"),
-            m.least_damped.as_deref().unwrap_or("– (equal)")
+            m.ranking.describe(),
+            if unresolved.is_empty() {
+                String::new()
+            } else {
+                format!(" · unresolved in {} (those points not ranked)", unresolved.join(", "))
+            }
         ));
+        if !m.dropped_speeds.is_empty() {
+            text.push_str(&format!("{:<33} {}\n", "", speeds_note(m)));
+        }
     }
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
     out(&text)?;

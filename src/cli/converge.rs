@@ -5,7 +5,7 @@ use super::error::CliError;
 use super::out;
 use crate::budget::Estimate;
 use crate::converge::converge;
-use crate::model::load_case;
+use crate::model::load_case_recorded;
 use crate::model::validate::MAX_ELEMENTS;
 use crate::report::write::write_atomic;
 
@@ -32,7 +32,7 @@ fn cell(v: Option<f64>, d: usize) -> String {
 }
 
 pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
-    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
     super::check_wind(args.wind)?;
     let counts = parse_counts(&args.elements).map_err(CliError::BadArgument)?;
     let mut all = counts.clone();
@@ -52,7 +52,11 @@ pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
         .unwrap_or_default();
     let mut text = format!(
         "case {}, U = {} m/s: natural period τ_n [s] (ζ) against the number of elements n (case: n = {})\n{:<12} {:<18}",
-        case.name, args.wind, c.case_elements, "block", "mode"
+        provenance.title(&case.name),
+        args.wind,
+        c.case_elements,
+        "block",
+        "mode"
     );
     for n in &ns {
         text.push_str(&format!(" {:>16}", format!("n = {n}")));
@@ -89,7 +93,23 @@ pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
     text.push_str("– : the mode is not found as one mode of that name at that n (mixed, or named twice)\n");
     out(&text)?;
     if let Some(path) = &args.json {
-        write_atomic(path, serde_json::to_string_pretty(&c).expect("serializes").as_bytes())?;
+        // The table with where its case came from: `{ "provenance", "title", …the table… }`.
+        #[derive(serde::Serialize)]
+        struct Recorded<'a, T: serde::Serialize> {
+            provenance: &'a crate::model::Provenance,
+            title: String,
+            #[serde(flatten)]
+            table: &'a T,
+        }
+        let recorded = Recorded {
+            provenance: &provenance,
+            title: provenance.title(&case.name),
+            table: &c,
+        };
+        write_atomic(
+            path,
+            serde_json::to_string_pretty(&recorded).expect("serializes").as_bytes(),
+        )?;
     }
     Ok(())
 }

@@ -11,7 +11,7 @@ use super::error::CliError;
 use super::speeds::parse_speeds;
 use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
-use crate::model::load_case;
+use crate::model::load_case_recorded;
 use crate::report::folder::write_folder;
 use crate::report::scan_files::{best_summary, scan_files};
 use crate::scan::{run_scan, ScanParameter};
@@ -30,7 +30,7 @@ fn parse_parameter(text: &str) -> Result<ScanParameter, String> {
 }
 
 pub fn run(args: &ScanArgs) -> Result<(), CliError> {
-    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
     if args.params.is_empty() || args.params.len() > 2 {
         return Err(CliError::BadArgument(
             "scan takes one or two --param PATH=START:STOP:STEP".into(),
@@ -79,15 +79,19 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
         },
     );
     bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} designs, ETA {eta}").expect("valid template"));
-    let scan = with_jobs(args.jobs, || run_scan(&case, &parameters, &speeds, &|| bar.inc(1)))??;
+    let folder = format!("scan-{}", provenance.folder_name(&case.name));
+    let scan = with_jobs(args.jobs, || {
+        run_scan(&case, provenance, &parameters, &speeds, &|| bar.inc(1))
+    })??;
     bar.finish_and_clear();
     let dir = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from("reports").join(format!("scan-{}", case.name)));
+        .unwrap_or_else(|| PathBuf::from("reports").join(folder));
     write_folder(&dir, &scan_files(&case, &scan)?, args.force)?;
     out(&format!(
-        "{} designs × {} wind speeds\n{}\nreport: {}/index.html\n",
+        "case {}: {} designs × {} wind speeds\n{}\nreport: {}/index.html\n",
+        scan.title,
         total,
         speeds.len(),
         best_summary(&scan),

@@ -9,7 +9,7 @@ use super::out;
 use crate::analysis::analyze;
 use crate::budget::Estimate;
 use crate::format::fmt_num;
-use crate::model::{load_case, Model};
+use crate::model::{load_case_recorded, Model};
 use crate::report::folder::write_folder;
 use crate::report::simulation_files::{simulation_files, INTEGRATOR};
 use crate::simulate::{simulate, Perturbation, VARIABLES};
@@ -47,7 +47,7 @@ pub fn parse_perturbation(text: &str) -> Result<Perturbation, String> {
 }
 
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
-    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
     let bad = |what: &str, v: f64| {
         CliError::BadArgument(format!("--{what}: must be a finite number > 0 s, got {}", fmt_num(v)))
     };
@@ -77,14 +77,17 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let model = Model::from_case(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
     let s = simulate(&model, &a, perturbation, args.duration, args.interval)?;
-    let dir = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("reports").join(format!("{}-simulate-U{}", case.name, args.wind)));
-    write_folder(&dir, &simulation_files(&case, &s)?, args.force)?;
+    let dir = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from("reports").join(format!(
+            "{}-simulate-U{}",
+            provenance.folder_name(&case.name),
+            args.wind
+        ))
+    });
+    write_folder(&dir, &simulation_files(&case, &provenance, &s)?, args.force)?;
     let mut text = format!(
         "case {}, U = {} m/s: {} s from the trim + perturbation x = {} m, y = {} m, z = {} m, φ = {} rad, θ = {} rad, ψ = {} rad\nintegrator: {INTEGRATOR}; |λ|max = {:.1} 1/s, h = {:.3e} s\nagreement (RMS of nonlinear − linear over RMS of linear):\n",
-        case.name,
+        provenance.title(&case.name),
         args.wind,
         s.duration,
         perturbation.x,

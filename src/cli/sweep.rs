@@ -7,14 +7,14 @@ use super::error::CliError;
 use super::speeds::parse_speeds;
 use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
-use crate::model::{load_case, Model};
+use crate::model::{load_case_recorded, Model};
 use crate::report::folder::write_folder;
 use crate::report::sweep_files::{stability_summary, sweep_files};
 use crate::report::sweep_json::SweepReport;
 use crate::sweep::{default_speeds, run_sweep};
 
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
-    let case = load_case(&args.case.case, &args.case.overrides)?;
+    let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
     let speeds = match &args.wind {
         Some(w) => parse_speeds(w).map_err(CliError::BadArgument)?,
         None => case
@@ -26,15 +26,17 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     Estimate::sweep(case.tether.elements, &speeds, threads(args.jobs)).check("sweep", args.case.allow_long)?;
     let model = Model::from_case(&case);
     let sweep = with_jobs(args.jobs, || run_sweep(&model, &speeds, &case.settings))?;
-    let report = SweepReport::new(&case, &sweep);
+    let folder = provenance.folder_name(&case.name);
+    let report = SweepReport::recorded(&case, &sweep, provenance);
+    // A modified case never lands in (and replaces) the unmodified case's folder.
     let dir = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from("reports").join(&case.name));
+        .unwrap_or_else(|| PathBuf::from("reports").join(folder));
     write_folder(&dir, &sweep_files(&report, args.all_modes)?, args.force)?;
     let mut text = format!(
         "case {}: {} wind speeds from {} to {} m/s\n",
-        case.name,
+        report.title,
         speeds.len(),
         speeds[0],
         speeds[speeds.len() - 1]
@@ -44,7 +46,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     for p in report.points.iter().filter(|p| p.status != "analyzed") {
         text.push_str(&format!("{}\n", p.reason.as_deref().unwrap_or("no trim")));
     }
-    text.push_str("least damped (resolved modes):\n");
+    text.push_str("least damped (resolved modes only: an unresolved chain harmonic is never ranked):\n");
     for l in &report.least_damped {
         text.push_str(&format!(
             "  U = {:>5} m/s  {:<12} {:<22} ζ = {:.4}\n",

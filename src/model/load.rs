@@ -10,6 +10,7 @@ use std::path::Path;
 
 use super::case::Case;
 use super::error::CaseError;
+use super::provenance::Provenance;
 use super::{overrides, shape, validate};
 
 /// The largest case file read [bytes]: 4 MiB.
@@ -21,8 +22,14 @@ pub fn load_case(path: &Path, overrides: &[String]) -> Result<Case, CaseError> {
     parse_case(&text, &path.display().to_string(), overrides)
 }
 
-/// The text of a case file, at most [`MAX_CASE_BYTES`] of it: a regular file's size is
-/// checked first, anything else (a FIFO, a device) is read to one byte past the limit.
+/// Read, override and validate a case file, with its [`Provenance`] (the path, the hash of
+/// the bytes read, the overrides in order) for the reports.
+pub fn load_case_recorded(path: &Path, overrides: &[String]) -> Result<(Case, Provenance), CaseError> {
+    let text = read_case_file(path)?;
+    let case = parse_case(&text, &path.display().to_string(), overrides)?;
+    Ok((case, Provenance::from_file(path, text.as_bytes(), overrides)))
+}
+
 /// Every case file this process has read (canonical paths): a report folder that would
 /// hold one of them is never replaced, even with `--force` (`report::folder`).
 static INPUTS: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
@@ -32,6 +39,8 @@ pub fn inputs_read() -> Vec<std::path::PathBuf> {
     INPUTS.lock().map(|v| v.clone()).unwrap_or_default()
 }
 
+/// The text of a case file, at most [`MAX_CASE_BYTES`] of it: a regular file's size is
+/// checked first, anything else (a FIFO, a device) is read to one byte past the limit.
 pub fn read_case_file(path: &Path) -> Result<String, CaseError> {
     if let (Ok(canonical), Ok(mut inputs)) = (std::fs::canonicalize(path), INPUTS.lock()) {
         if !inputs.contains(&canonical) {

@@ -17,6 +17,7 @@ pub mod loads;
 pub mod magnitude;
 pub mod overrides;
 pub mod params;
+pub mod provenance;
 pub mod rhs;
 pub mod shape;
 pub mod state;
@@ -27,8 +28,9 @@ pub mod wind;
 
 pub use case::Case;
 pub use error::{CaseError, Problem};
-pub use load::{load_case, parse_case, read_case_file};
+pub use load::{load_case, load_case_recorded, parse_case, read_case_file};
 pub use params::Model;
+pub use provenance::Provenance;
 pub use rhs::{state_derivative, state_derivative_into};
 pub use state::StateLayout;
 pub use tether::ElementDamping;

@@ -412,6 +412,13 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         "settings.modes.max_neutral_uncertainty",
         s.modes.max_neutral_uncertainty,
     );
+    let r = s.report.zeta_resolution;
+    if c.finite("settings.report.zeta_resolution", r) && !(0.0..=0.1).contains(&r) {
+        c.fail(
+            "settings.report.zeta_resolution",
+            format!("must be in [0, 0.1], got {}", fmt_num(r)),
+        );
+    }
     c.positive("settings.tracking.frequency_scale", s.tracking.frequency_scale);
     for (field, v) in [
         ("settings.tracking.min_score", s.tracking.min_score),

@@ -4,20 +4,38 @@
 //! `report.json` format:
 //!
 //! ```text
-//! { "tool": {…}, "wind_speeds": [U …], "at": [U …],
-//!   "configurations": [{ "label", "overrides": ["k=v" …], "case": {…},
-//!                        "instability_ranges": [{ "block", "mode", "id", "from", "to" }],
+//! { "tool": {…}, "title": "Comparison: a · b" (+ " (modified: k = v, …)" for common --set),
+//!   "provenance": { "cases": [{ "case_file", "case_fnv1a64" }],   each case file once, in order
+//!                   "overrides": [{ "key", "value" }],            the --set of every configuration
+//!                   "variants": [{ "name", "overrides": [{ "key", "value" }] }] },
+//!   "wind_speeds": [U …], "at": [U …], "zeta_resolution": Δζ,
+//!   "configurations": [{ "label", "overrides": ["k=v" …], "provenance": {…as in analyze…},
+//!                        "case": {…},
+//!                        "instability_ranges": [{ "block", "mode", "id", "from", "to",
+//!                                                 "open_start", "open_end" }],
 //!                        "tracked_modes": [{ id, block, name, flags, points: […] }] }],
 //!   "modes": [{ "block", "name",
+//!               "compared_speeds": [U …], "dropped_speeds": [U …],
 //!               "rows": [{ "label", "branch_name": null | the configuration's branch
-//!                          when it is named otherwise (crate::compare::branch), "worst_zeta",
-//!                          "at": [{ "wind_speed", "zeta", "period_n",
+//!                          when it is named otherwise (crate::compare::branch),
+//!                          "worst_zeta": over compared_speeds | null,
+//!                          "unresolved": bool (the branch is an unresolved chain harmonic
+//!                                              somewhere: those points are not ranked),
+//!                          "at": [{ "wind_speed", "zeta", "period_n", "resolved",
 //!                                   "zeta_difference", "period_difference_pct" }] }],
-//!               "most_damped": label | null, "least_damped": label | null
-//!               (null when the configurations' worst ζ are equal, or none has the mode) }] }
+//!               "ranking": { "top": [labels within Δζ of the largest worst ζ],
+//!                            "bottom": [labels within Δζ of the smallest],
+//!                            "tied": every worst ζ within Δζ of the others,
+//!                            "resolution": Δζ } }] }
 //! ```
 //! Differences are against the first configuration; `tracked_modes` holds the compared
-//! modes' branches only.
+//! modes' branches only. Worst ζ is the smallest damping ratio of a row's rankable points
+//! (above zero wind, resolved, not neutral) at `compared_speeds`: the speeds where every
+//! configuration with the mode has such a point, the same for all of them;
+//! `dropped_speeds` are the other speeds above zero. Δζ is the largest
+//! `settings.report.zeta_resolution` of the configurations. `modes.csv` is the sweep's
+//! CSV (`crate::report::sweep_json::modes_csv`, units in its header) with a first column
+//! `config` (the label).
 
 use serde::{Deserialize, Serialize};
 
@@ -28,14 +46,80 @@ use super::plot::{curves, curves::Quantity};
 use super::sweep_files::series_of;
 use super::sweep_json::{csv_rows, RangeRecord, TrackRecord, CSV_HEADER};
 use super::ReportError;
-use crate::compare::{branch, compared_modes, worst_zeta, ConfigurationSweep};
+use crate::compare::{branch, common_speeds, compared_modes, worst_zeta, ConfigurationSweep};
 use crate::linearize::BlockKind;
-use crate::model::Case;
+use crate::model::provenance::Override;
+use crate::model::{Case, Provenance};
+use crate::ranking::{rank, Ranking};
+
+/// A case file of the comparison.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CaseFile {
+    pub case_file: Option<String>,
+    pub case_fnv1a64: Option<String>,
+}
+
+/// A `--set-variant NAME:k=v,…`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VariantRecord {
+    pub name: String,
+    pub overrides: Vec<Override>,
+}
+
+/// Where a comparison's configurations came from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CompareProvenance {
+    pub cases: Vec<CaseFile>,
+    /// The `--set`s applied to every configuration, in order.
+    pub overrides: Vec<Override>,
+    pub variants: Vec<VariantRecord>,
+}
+
+impl CompareProvenance {
+    /// From the configurations (each case file once, in order), the common `--set`s and
+    /// the variants as given (NAME, its `k=v`s).
+    pub fn new(sweeps: &[ConfigurationSweep], overrides: &[String], variants: &[(String, Vec<String>)]) -> Self {
+        let mut cases: Vec<CaseFile> = vec![];
+        for s in sweeps {
+            let p = &s.configuration.provenance;
+            let file = CaseFile {
+                case_file: p.case_file.clone(),
+                case_fnv1a64: p.case_fnv1a64.clone(),
+            };
+            if !cases.contains(&file) {
+                cases.push(file);
+            }
+        }
+        let sets = |a: &[String]| a.iter().map(|x| Override::from_argument(x)).collect();
+        Self {
+            cases,
+            overrides: sets(overrides),
+            variants: variants
+                .iter()
+                .map(|(name, o)| VariantRecord {
+                    name: name.clone(),
+                    overrides: sets(o),
+                })
+                .collect(),
+        }
+    }
+
+    /// "Comparison: a · b", with " (modified: k = v, …)" when common `--set`s apply.
+    pub fn title(&self, labels: &[&str]) -> String {
+        let common = Provenance {
+            case_file: None,
+            case_fnv1a64: None,
+            overrides: self.overrides.clone(),
+        };
+        common.title(&format!("Comparison: {}", labels.join(" · ")))
+    }
+}
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ConfigurationRecord {
     pub label: String,
     pub overrides: Vec<String>,
+    pub provenance: Provenance,
     pub case: Case,
     pub instability_ranges: Vec<RangeRecord>,
     pub tracked_modes: Vec<TrackRecord>,
@@ -46,6 +130,8 @@ pub struct AtSpeed {
     pub wind_speed: f64,
     pub zeta: Option<f64>,
     pub period_n: Option<f64>,
+    /// Null where the branch has no point at this speed.
+    pub resolved: Option<bool>,
     pub zeta_difference: Option<f64>,
     pub period_difference_pct: Option<f64>,
 }
@@ -56,7 +142,10 @@ pub struct ModeRow {
     /// The configuration's branch when it is not named like the compared mode (see
     /// [`branch`]); null when it is, or when the configuration has no such mode.
     pub branch_name: Option<String>,
+    /// Over the mode's `compared_speeds`.
     pub worst_zeta: Option<f64>,
+    /// The branch is an unresolved chain harmonic at some of its speeds (not ranked there).
+    pub unresolved: bool,
     pub at: Vec<AtSpeed>,
 }
 
@@ -64,73 +153,86 @@ pub struct ModeRow {
 pub struct ModeComparison {
     pub block: BlockKind,
     pub name: String,
+    /// The speeds worst ζ is taken over, the same for every configuration.
+    pub compared_speeds: Vec<f64>,
+    /// Speeds above zero left out because some configuration has no rankable point there.
+    pub dropped_speeds: Vec<f64>,
     pub rows: Vec<ModeRow>,
-    pub most_damped: Option<String>,
-    pub least_damped: Option<String>,
+    pub ranking: Ranking,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CompareReport {
     pub tool: ToolInfo,
+    pub title: String,
+    pub provenance: CompareProvenance,
     pub wind_speeds: Vec<f64>,
     pub at: Vec<f64>,
+    pub zeta_resolution: f64,
     pub configurations: Vec<ConfigurationRecord>,
     pub modes: Vec<ModeComparison>,
 }
 
-fn value_at(t: Option<&TrackRecord>, u: f64) -> (Option<f64>, Option<f64>) {
+fn value_at(t: Option<&TrackRecord>, u: f64) -> (Option<f64>, Option<f64>, Option<bool>) {
     let p = t.and_then(|t| t.points.iter().find(|p| p.wind_speed == u));
-    (p.and_then(|p| p.zeta), p.and_then(|p| p.period_n))
+    (
+        p.and_then(|p| p.zeta),
+        p.and_then(|p| p.period_n),
+        p.map(|p| p.resolved),
+    )
 }
 
 impl CompareReport {
-    pub fn new(sweeps: &[ConfigurationSweep], at: &[f64]) -> Self {
+    pub fn new(sweeps: &[ConfigurationSweep], at: &[f64], provenance: CompareProvenance) -> Self {
         let names = compared_modes(sweeps);
+        let speeds: Vec<f64> = sweeps.first().map(|s| s.report.wind_speeds.clone()).unwrap_or_default();
+        let resolution = sweeps
+            .iter()
+            .map(|s| s.configuration.case.settings.report.zeta_resolution)
+            .fold(0.0, f64::max);
         let modes: Vec<ModeComparison> = names
             .iter()
             .map(|(block, name)| {
                 let base: Option<&TrackRecord> = sweeps.first().and_then(|s| branch(&s.report, *block, name));
+                let branches: Vec<Option<&TrackRecord>> =
+                    sweeps.iter().map(|s| branch(&s.report, *block, name)).collect();
+                let present: Vec<&TrackRecord> = branches.iter().flatten().copied().collect();
+                let (compared_speeds, dropped_speeds) = common_speeds(&speeds, &present);
                 let rows: Vec<ModeRow> = sweeps
                     .iter()
-                    .map(|s| {
-                        let t = branch(&s.report, *block, name);
-                        ModeRow {
-                            label: s.configuration.label.clone(),
-                            branch_name: t.filter(|t| t.name != *name).map(|t| t.name.clone()),
-                            worst_zeta: t.and_then(worst_zeta),
-                            at: at
-                                .iter()
-                                .map(|&u| {
-                                    let (z, p) = value_at(t, u);
-                                    let (bz, bp) = value_at(base, u);
-                                    AtSpeed {
-                                        wind_speed: u,
-                                        zeta: z,
-                                        period_n: p,
-                                        zeta_difference: z.zip(bz).map(|(a, b)| a - b),
-                                        period_difference_pct: p.zip(bp).map(|(a, b)| 100.0 * (a - b) / b),
-                                    }
-                                })
-                                .collect(),
-                        }
+                    .zip(&branches)
+                    .map(|(s, &t)| ModeRow {
+                        label: s.configuration.label.clone(),
+                        branch_name: t.filter(|t| t.name != *name).map(|t| t.name.clone()),
+                        worst_zeta: t.and_then(|t| worst_zeta(t, &compared_speeds)),
+                        unresolved: t.is_some_and(|t| t.points.iter().any(|p| !p.resolved)),
+                        at: at
+                            .iter()
+                            .map(|&u| {
+                                let (z, p, resolved) = value_at(t, u);
+                                let (bz, bp, _) = value_at(base, u);
+                                AtSpeed {
+                                    wind_speed: u,
+                                    zeta: z,
+                                    period_n: p,
+                                    resolved,
+                                    zeta_difference: z.zip(bz).map(|(a, b)| a - b),
+                                    period_difference_pct: p.zip(bp).map(|(a, b)| 100.0 * (a - b) / b),
+                                }
+                            })
+                            .collect(),
                     })
                     .collect();
-                let zetas: Vec<(&ModeRow, f64)> = rows.iter().filter_map(|r| r.worst_zeta.map(|z| (r, z))).collect();
-                // A tie (the worst ζ of every configuration equal, e.g. all at U = 0 where the
-                // setting compared does not act) has no most or least damped configuration.
-                let tied = zetas.windows(2).all(|w| w[0].1 == w[1].1);
-                let ranked = |best: bool| {
-                    zetas
-                        .iter()
-                        .filter(|_| zetas.len() < 2 || !tied)
-                        .max_by(|a, b| if best { a.1.total_cmp(&b.1) } else { b.1.total_cmp(&a.1) })
-                        .map(|(r, _)| r.label.clone())
-                };
+                let zetas: Vec<(String, f64)> = rows
+                    .iter()
+                    .filter_map(|r| r.worst_zeta.map(|z| (r.label.clone(), z)))
+                    .collect();
                 ModeComparison {
                     block: *block,
                     name: name.clone(),
-                    most_damped: ranked(true),
-                    least_damped: ranked(false),
+                    compared_speeds,
+                    dropped_speeds,
+                    ranking: rank(&zetas, resolution),
                     rows,
                 }
             })
@@ -140,6 +242,7 @@ impl CompareReport {
             .map(|s| ConfigurationRecord {
                 label: s.configuration.label.clone(),
                 overrides: s.configuration.overrides.clone(),
+                provenance: s.configuration.provenance.clone(),
                 case: s.configuration.case.clone(),
                 instability_ranges: s.report.instability_ranges.clone(),
                 tracked_modes: names
@@ -148,10 +251,14 @@ impl CompareReport {
                     .collect(),
             })
             .collect();
+        let labels: Vec<&str> = sweeps.iter().map(|s| s.configuration.label.as_str()).collect();
         Self {
             tool: ToolInfo::current(),
-            wind_speeds: sweeps.first().map(|s| s.report.wind_speeds.clone()).unwrap_or_default(),
+            title: provenance.title(&labels),
+            provenance,
+            wind_speeds: speeds,
             at: at.to_vec(),
+            zeta_resolution: resolution,
             configurations,
             modes,
         }
@@ -226,9 +333,8 @@ pub fn compare_files(r: &CompareReport) -> Result<Files, ReportError> {
 }
 
 fn html(r: &CompareReport) -> String {
-    let labels: Vec<&str> = r.configurations.iter().map(|c| c.label.as_str()).collect();
-    let mut page = Page::new(&format!("aerostab comparison — {}", labels.join(", ")));
-    page.h1(&format!("Comparison: {}", labels.join(" · ")));
+    let mut page = Page::new(&format!("aerostab — {}", r.title));
+    page.h1(&r.title);
     page.raw(&format!(
         "<p class=\"note\">{} {} · data: <a href=\"report.json\">report.json</a>, <a href=\"modes.csv\">modes.csv</a></p>",
         esc(&r.tool.name),
@@ -242,7 +348,7 @@ fn html(r: &CompareReport) -> String {
             let ranges: Vec<String> = c
                 .instability_ranges
                 .iter()
-                .map(|x| format!("{} {} {:.2}–{:.2} m/s", x.block.as_str(), x.mode, x.from, x.to))
+                .map(|x| format!("{} {} {}", x.block.as_str(), x.mode, x.describe()))
                 .collect();
             vec![
                 c.label.clone(),
@@ -261,14 +367,14 @@ fn html(r: &CompareReport) -> String {
     page.image(COMPARE_PLOTS[0], "damping ratio per mode and configuration");
     page.image(COMPARE_PLOTS[1], "natural period per mode and configuration");
     page.h2("At selected wind speeds");
-    page.p("Δ against the first configuration; worst ζ is the smallest damping ratio over the sweep's speeds above zero (as in a scan). A configuration whose branch is named otherwise (its classifier names the mode differently at most speeds) shows that branch's name.");
+    page.p(&format!("Δ against the first configuration; worst ζ is the smallest damping ratio over the speeds above zero where every configuration has the mode resolved and not neutral (the same speeds for all; the speeds dropped are listed). Worst ζ closer than Δζ = {} (settings.report.zeta_resolution) are tied. (unresolved) marks a chain harmonic the element count does not resolve: it is not ranked. A configuration whose branch is named otherwise (its classifier names the mode differently at most speeds) shows that branch's name.", crate::format::fmt_num(r.zeta_resolution)));
     for m in &r.modes {
         page.raw(&format!(
-            "<h3>{} {}</h3><p class=\"note\">most damped: {} · least damped: {}</p>",
+            "<h3>{} {}</h3><p class=\"note\">{} · {}</p>",
             esc(m.block.as_str()),
             esc(&m.name),
-            esc(m.most_damped.as_deref().unwrap_or("– (equal)")),
-            esc(m.least_damped.as_deref().unwrap_or("– (equal)"))
+            esc(&m.ranking.describe()),
+            esc(&speeds_note(m))
         ));
         let mut header: Vec<String> = vec!["configuration".into(), "worst ζ".into()];
         for u in &r.at {
@@ -283,14 +389,18 @@ fn html(r: &CompareReport) -> String {
             .rows
             .iter()
             .map(|row| {
-                let label = match &row.branch_name {
+                let mut label = match &row.branch_name {
                     Some(b) => format!("{} (branch `{b}`)", row.label),
                     None => row.label.clone(),
                 };
+                if row.unresolved {
+                    label.push_str(" (unresolved)");
+                }
                 let mut cells = vec![label, num(row.worst_zeta, 4)];
                 for a in &row.at {
+                    let flag = if a.resolved == Some(false) { " (unresolved)" } else { "" };
                     cells.extend([
-                        num(a.zeta, 4),
+                        format!("{}{flag}", num(a.zeta, 4)),
                         num(a.zeta_difference, 4),
                         num(a.period_n, 3),
                         num(a.period_difference_pct, 1),
@@ -303,4 +413,26 @@ fn html(r: &CompareReport) -> String {
         page.table(&header, &rows);
     }
     page.finish()
+}
+
+/// "worst ζ over U = 1, 2, … m/s; dropped: 0.5 m/s (…)".
+pub fn speeds_note(m: &ModeComparison) -> String {
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|u| crate::format::fmt_num(*u))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut s = if m.compared_speeds.is_empty() {
+        "no speed where every configuration has the mode resolved and not neutral".to_string()
+    } else {
+        format!("worst ζ over U = {} m/s", list(&m.compared_speeds))
+    };
+    if !m.dropped_speeds.is_empty() {
+        s.push_str(&format!(
+            "; dropped (not analysed, unresolved or neutral in some configuration): {} m/s",
+            list(&m.dropped_speeds)
+        ));
+    }
+    s
 }

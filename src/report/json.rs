@@ -4,6 +4,9 @@
 //! ```text
 //! {
 //!   "tool": { "name": "aerostab", "version": "…" },
+//!   "provenance": { "case_file": path | null, "case_fnv1a64": 16 hex digits | null,
+//!                   "overrides": [{ "key", "value" } …] },            every --set, in order
+//!   "title": "baseline" | "baseline (modified: aerostat.fins.area = 20)",
 //!   "case": { …the case as run, after --set… },
 //!   "settings": { …numerical settings used… },
 //!   "wind_speed": U,                                   m/s
@@ -27,7 +30,8 @@
 //!               "zeta", "period_n", "period_d", "time_to_half", "time_to_double",
 //!               "stability": "stable" | "neutral" | "unstable", "energy_shares": {…},
 //!               "confidence", "harmonic", "fd_uncertainty": |λ(h/2) − λ(h)|,
-//!               "condition": κ = 1/|wᴴv| | null (defective), "resolved": bool,
+//!               "condition": κ = 1/|wᴴv| | null (defective),
+//!               "resolved": false for a chain harmonic k > n/4 (never least damped),
 //!               "reference": {…} | null }],
 //!   "stable": bool,
 //!   "references": [{ "block", "mode", "point_mass", "lumped_chain", "heavy_spring",
@@ -39,7 +43,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::analysis::Analysis;
 use crate::linearize::{Coupling, StepErrorEstimate};
-use crate::model::Case;
+use crate::model::{Case, Provenance};
 use crate::modes::{reference::Reference, Mode};
 use crate::settings::Settings;
 use crate::trim::{outcome::ConvexStageRecord, Trim, TrimStatus, TrimSummary};
@@ -116,6 +120,8 @@ pub struct Blocks<'a> {
 #[derive(Debug, Serialize)]
 pub struct AnalyzeReport<'a> {
     pub tool: ToolInfo,
+    pub provenance: Provenance,
+    pub title: String,
     pub case: &'a Case,
     pub settings: &'a Settings,
     pub wind_speed: f64,
@@ -142,9 +148,18 @@ fn block_report(b: &crate::analysis::BlockAnalysis) -> BlockReport<'_> {
 }
 
 impl<'a> AnalyzeReport<'a> {
+    /// The report of a case built in memory; a case read from a file:
+    /// [`AnalyzeReport::recorded`].
     pub fn new(case: &'a Case, a: &'a Analysis) -> Self {
+        Self::recorded(case, a, Provenance::in_memory())
+    }
+
+    /// The report of `case`, whose origin is `provenance`.
+    pub fn recorded(case: &'a Case, a: &'a Analysis, provenance: Provenance) -> Self {
         Self {
             tool: ToolInfo::current(),
+            title: provenance.title(&case.name),
+            provenance,
             case,
             settings: &case.settings,
             wind_speed: a.wind_speed,

@@ -1,6 +1,14 @@
-//! State-matrix export for NumPy/MATLAB users: `FILE.npy` holds A (float64, C order,
-//! (6n+6)×(6n+6)), `FILE.states.json` the state names in row/column order, the
-//! longitudinal and lateral index lists (0-based) and the wind speed.
+//! State-matrix export for NumPy/MATLAB users: `FILE.npy` holds A = ∂f/∂X at the trim
+//! (float64, C order, (6n+6)×(6n+6)); `FILE.states.json` says what its rows and columns are:
+//!
+//! ```text
+//! { "provenance": {…}, "title", "wind_speed": U [m/s],
+//!   "states": [names], "units": [unit of each state: "m" | "m/s" | "rad" | "rad/s"],
+//!   "matrix_units": "A[i][j] is in units[i] / (units[j]·s)",
+//!   "frames": { "inertial": …, "body": …, "euler": … },
+//!   "trim_state": [X* in the same order and units],
+//!   "longitudinal": [0-based indices], "lateral": [0-based indices] }
+//! ```
 //!
 //! Check in Python: `A = np.load("a.npy"); meta = json.load(open("a.states.json"))`,
 //! `np.linalg.eigvals(A[np.ix_(meta["longitudinal"], meta["longitudinal"])])`.
@@ -17,11 +25,33 @@ use serde::Serialize;
 use super::write::{write_atomic, Delivery};
 use super::ReportError;
 use crate::analysis::Analysis;
+use crate::model::state::{StateKind, StateLayout};
+use crate::model::Provenance;
+
+#[derive(Serialize)]
+struct Frames {
+    inertial: &'static str,
+    body: &'static str,
+    euler: &'static str,
+}
+
+/// The frames of the state (MODEL.md section 1), in words.
+const FRAMES: Frames = Frames {
+    inertial: "origin at the anchor, x and y horizontal (the wind blows toward -x), z up; node and aerostat positions [m] and velocities [m/s]",
+    body: "aerostat body axes: x to the nose, y to port, z up; body rates p, q, r [rad/s]",
+    euler: "Z-Y-X Euler angles phi, theta, psi [rad] from the inertial to the body frame (positive theta is nose-down)",
+};
 
 #[derive(Serialize)]
 struct Sidecar<'a> {
+    provenance: &'a Provenance,
+    title: String,
     wind_speed: f64,
     states: &'a [String],
+    units: Vec<&'static str>,
+    matrix_units: &'static str,
+    frames: Frames,
+    trim_state: &'a [f64],
     longitudinal: &'a [usize],
     lateral: &'a [usize],
 }
@@ -33,7 +63,13 @@ pub fn sidecar_path(npy: &Path) -> PathBuf {
 
 /// Write A to `path` and, when that is a regular file, the sidecar; returns the sidecar's
 /// path if one was written.
-pub fn export_matrix(path: &Path, a: &Analysis) -> Result<Option<PathBuf>, ReportError> {
+/// `title` names the case ([`Provenance::title`]).
+pub fn export_matrix(
+    path: &Path,
+    a: &Analysis,
+    provenance: &Provenance,
+    title: &str,
+) -> Result<Option<PathBuf>, ReportError> {
     let m = &a.state_matrix.a;
     let (rows, cols) = m.shape();
     let mut bytes = vec![];
@@ -58,9 +94,24 @@ pub fn export_matrix(path: &Path, a: &Analysis) -> Result<Option<PathBuf>, Repor
     if write_atomic(path, &bytes)? == Delivery::Stream {
         return Ok(None);
     }
+    let layout = StateLayout::new((a.state_matrix.names.len() - 6) / 6);
+    let units = (0..layout.len())
+        .map(|i| match layout.kind(i) {
+            StateKind::Position => "m",
+            StateKind::Velocity => "m/s",
+            StateKind::Angle => "rad",
+            StateKind::Rate => "rad/s",
+        })
+        .collect();
     let sidecar = Sidecar {
+        provenance,
+        title: title.to_string(),
         wind_speed: a.wind_speed,
         states: &a.state_matrix.names,
+        units,
+        matrix_units: "A[i][j] is in units[i] / (units[j]·s)",
+        frames: FRAMES,
+        trim_state: &a.trim.state,
         longitudinal: &a.blocks[0].indices,
         lateral: &a.blocks[1].indices,
     };

@@ -1,6 +1,8 @@
 //! The files of a design scan: `report.json` (the [`Scan`] record with the case and tool),
-//! `scan.csv` (one row per design point and wind speed: the parameters, `U`, `min_zeta`,
-//! `least_damped`), `stability-map.svg` and `index.html`.
+//! `scan.csv` (one row per design point and wind speed: the parameters in the case file's
+//! units, `wind_speed [m/s]`, `min_zeta [-]` (the smallest ζ over the resolved, non-neutral
+//! modes at that speed) and `least_damped` (`block mode`)), `stability-map.svg` and
+//! `index.html`.
 //!
 //! One parameter: the map is parameter × wind speed, coloured by the smallest ζ, with each
 //! design's instability ranges drawn as black segments. Two parameters: parameter ×
@@ -24,40 +26,9 @@ struct ScanReport<'a> {
     scan: &'a Scan,
 }
 
-/// The best design in words.
+/// The best design in words ([`Scan::best_summary`]).
 pub fn best_summary(scan: &Scan) -> String {
-    match scan.best {
-        Some(k) => {
-            let p = &scan.points[k];
-            let values: Vec<String> = scan
-                .parameters
-                .iter()
-                .zip(&p.design)
-                .map(|(par, v)| format!("{} = {v}", par.path))
-                .collect();
-            let edge = scan
-                .parameters
-                .iter()
-                .zip(&p.design)
-                .any(|(par, v)| par.values.len() > 1 && (*v == par.values[0] || Some(v) == par.values.last()));
-            format!(
-                "best design: {} (worst-case ζ over U > 0: {:.4}{}){}",
-                values.join(", "),
-                p.worst_zeta.unwrap_or(f64::NAN),
-                if p.instability_ranges.is_empty() {
-                    ", no unstable range"
-                } else {
-                    ", but unstable in part of the range"
-                },
-                if edge {
-                    "; it lies on the edge of the scanned range: widen the range to find the optimum"
-                } else {
-                    ""
-                }
-            )
-        }
-        None => "no design has a trim at every wind speed".into(),
-    }
+    scan.best_summary()
 }
 
 pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
@@ -66,7 +37,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
         csv.push_str(&p.path);
         csv.push(',');
     }
-    csv.push_str("U,min_zeta,least_damped\n");
+    csv.push_str("wind_speed [m/s],min_zeta [-],least_damped\n");
     for point in &scan.points {
         for (k, u) in scan.wind_speeds.iter().enumerate() {
             for v in &point.design {
@@ -82,7 +53,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
     let map = if scan.parameters.len() == 1 {
         let xs = &scan.parameters[0].values;
         Map {
-            title: format!("{}: smallest damping ratio", case.name),
+            title: format!("{}: smallest damping ratio", scan.title),
             x_label: scan.parameters[0].path.clone(),
             y_label: "wind speed U [m/s]".into(),
             xs,
@@ -98,7 +69,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
     } else {
         let (xs, ys) = (&scan.parameters[0].values, &scan.parameters[1].values);
         Map {
-            title: format!("{}: worst-case damping ratio over U > 0", case.name),
+            title: format!("{}: worst ζ over U > 0", scan.title),
             x_label: scan.parameters[0].path.clone(),
             y_label: scan.parameters[1].path.clone(),
             xs,
@@ -123,8 +94,8 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
         case,
         scan,
     };
-    let mut page = Page::new(&format!("aerostab scan — {}", case.name));
-    page.h1(&format!("Design scan: {}", case.name));
+    let mut page = Page::new(&format!("aerostab scan — {}", scan.title));
+    page.h1(&format!("Design scan: {}", scan.title));
     page.raw(&format!("<p><b>{}</b></p>", esc(&best_summary(scan))));
     page.raw("<p class=\"note\">data: <a href=\"report.json\">report.json</a>, <a href=\"scan.csv\">scan.csv</a></p>");
     page.image("stability-map.svg", "stability map");
@@ -143,7 +114,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
             r.push(
                 p.instability_ranges
                     .iter()
-                    .map(|x| format!("{} {} {:.2}–{:.2}", x.block.as_str(), x.mode, x.from, x.to))
+                    .map(|x| format!("{} {} {}", x.block.as_str(), x.mode, x.describe()))
                     .collect::<Vec<_>>()
                     .join("; "),
             );

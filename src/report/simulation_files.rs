@@ -1,8 +1,12 @@
 //! The files of a `simulate` run: `report.json` (settings, step, agreement, validity),
-//! `response.csv` (t, then each variable's linear and nonlinear deviation) and
-//! `response.svg`.
+//! `response.csv` and `response.svg`.
 //!
-//! `report.json` format: `{ "tool", "case", "wind_speed", "perturbation": {x, y, z, phi,
+//! `response.csv`: header `t [s]`, then for each aerostat variable `V` of x, y, z [m]
+//! (inertial frame, anchor at the origin, z up) and phi, theta, psi [rad] (Z-Y-X Euler
+//! angles) the two columns `V_linear [unit]` and `V_nonlinear [unit]`: the deviation from
+//! the trim, one row per output time.
+//!
+//! `report.json` format: `{ "tool", "provenance", "title", "case", "wind_speed", "perturbation": {x, y, z, phi,
 //! theta, psi}, "duration", "output_interval", "step", "fastest_eigenvalue",
 //! "integrator", "agreement": {x: nrms | null, …}, "validity_warnings": [] }` — the
 //! agreement is the RMS of (nonlinear − linear) over the RMS of the linear response.
@@ -13,12 +17,14 @@ use super::folder::Files;
 use super::json::ToolInfo;
 use super::plot::response::{draw, ResponsePanel};
 use super::ReportError;
-use crate::model::Case;
+use crate::model::{Case, Provenance};
 use crate::simulate::{Perturbation, Simulation, VARIABLES};
 
 #[derive(Serialize)]
 struct SimulationReport<'a> {
     tool: ToolInfo,
+    provenance: &'a Provenance,
+    title: String,
     case: &'a Case,
     wind_speed: f64,
     perturbation: Perturbation,
@@ -33,7 +39,10 @@ struct SimulationReport<'a> {
 
 pub const INTEGRATOR: &str = "fixed-step RK4, h = Δt_out / ceil(Δt_out·|λ|max) (h|λ|max ≤ 1); linear: exp(A Δt_out)";
 
-pub fn simulation_files(case: &Case, s: &Simulation) -> Result<Files, ReportError> {
+/// The unit of each of [`VARIABLES`].
+pub const UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
+
+pub fn simulation_files(case: &Case, provenance: &Provenance, s: &Simulation) -> Result<Files, ReportError> {
     let agreement = VARIABLES
         .iter()
         .zip(s.agreement)
@@ -46,6 +55,8 @@ pub fn simulation_files(case: &Case, s: &Simulation) -> Result<Files, ReportErro
         .collect();
     let report = SimulationReport {
         tool: ToolInfo::current(),
+        provenance,
+        title: provenance.title(&case.name),
         case,
         wind_speed: s.wind_speed,
         perturbation: s.perturbation,
@@ -57,9 +68,9 @@ pub fn simulation_files(case: &Case, s: &Simulation) -> Result<Files, ReportErro
         agreement,
         validity_warnings: &s.validity_warnings,
     };
-    let mut csv = String::from("t");
-    for v in VARIABLES {
-        csv.push_str(&format!(",{v}_linear,{v}_nonlinear"));
+    let mut csv = String::from("t [s]");
+    for (v, unit) in VARIABLES.iter().zip(UNITS) {
+        csv.push_str(&format!(",{v}_linear [{unit}],{v}_nonlinear [{unit}]"));
     }
     csv.push('\n');
     for (k, t) in s.times.iter().enumerate() {
@@ -69,7 +80,7 @@ pub fn simulation_files(case: &Case, s: &Simulation) -> Result<Files, ReportErro
         }
         csv.push('\n');
     }
-    let units = ["m", "m", "m", "rad", "rad", "rad"];
+    let units = UNITS;
     let labels = ["x", "y", "z", "φ", "θ", "ψ"];
     let panels: Vec<ResponsePanel> = (0..6)
         .map(|v| ResponsePanel {
@@ -81,7 +92,8 @@ pub fn simulation_files(case: &Case, s: &Simulation) -> Result<Files, ReportErro
         .collect();
     let title = format!(
         "{}: response at U = {} m/s, linear (solid) and nonlinear (dashed)",
-        case.name, s.wind_speed
+        provenance.title(&case.name),
+        s.wind_speed
     );
     let svg = draw(&title, &s.times, &panels).map_err(|message| ReportError::Plot {
         plot: "response.svg".into(),

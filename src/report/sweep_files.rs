@@ -75,7 +75,7 @@ fn plot_error(plot: &str) -> impl Fn(String) -> ReportError + '_ {
 pub fn sweep_files(report: &SweepReport, all_modes: bool) -> Result<Files, ReportError> {
     let long = block_series(report, BlockKind::Longitudinal, all_modes);
     let lat = block_series(report, BlockKind::Lateral, all_modes);
-    let name = &report.case.name;
+    let name = &report.title;
     let mut files: Files = vec![
         ("report.json".into(), report.to_json().into_bytes()),
         ("modes.csv".into(), modes_csv(report).into_bytes()),
@@ -141,23 +141,14 @@ pub fn stability_summary(report: &SweepReport) -> String {
     let ranges: Vec<String> = report
         .instability_ranges
         .iter()
-        .map(|r| {
-            format!(
-                "{} {} (#{}) from {:.2} to {:.2} m/s",
-                r.block.as_str(),
-                r.mode,
-                r.id,
-                r.from,
-                r.to
-            )
-        })
+        .map(|r| format!("{} {} (#{}) {}", r.block.as_str(), r.mode, r.id, r.describe()))
         .collect();
     format!("UNSTABLE: {}{missing}.", ranges.join("; "))
 }
 
 fn index_html(r: &SweepReport, all_modes: bool) -> String {
-    let mut page = Page::new(&format!("aerostab — {}", r.case.name));
-    page.h1(&format!("Stability report: {}", r.case.name));
+    let mut page = Page::new(&format!("aerostab — {}", r.title));
+    page.h1(&format!("Stability report: {}", r.title));
     page.p(&r.case.description);
     let verdict = stability_summary(r);
     let class = if r.instability_ranges.is_empty() { "ok" } else { "bad" };
@@ -190,8 +181,8 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
                 vec![
                     x.block.as_str().into(),
                     format!("#{} {}", x.id, x.mode),
-                    format!("{:.2}", x.from),
-                    format!("{:.2}", x.to),
+                    format!("{:.2}{}", x.from, if x.open_start { " (start of sweep)" } else { "" }),
+                    format!("{:.2}{}", x.to, if x.open_end { " (end of sweep)" } else { "" }),
                 ]
             })
             .collect();

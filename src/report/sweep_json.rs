@@ -4,10 +4,14 @@
 //! ```text
 //! {
 //!   "tool": { "name", "version" },
+//!   "provenance": { "case_file", "case_fnv1a64", "overrides": [{ "key", "value" }] },
+//!   "title": "baseline" | "baseline (modified: k = v, …)",
 //!   "case": { …as run, after --set… }, "settings": { … },
 //!   "wind_speeds": [U …],
-//!   "instability_ranges": [{ "block", "mode", "id", "from", "to" }],   m/s; [] when stable
-//!   "least_damped": [{ "wind_speed", "block", "mode", "zeta" }],       one per analysed speed
+//!   "instability_ranges": [{ "block", "mode", "id", "from", "to",      m/s; [] when stable
+//!                            "open_start", "open_end" }],
+//!   "least_damped": [{ "wind_speed", "block", "mode", "zeta" }],       one per analysed speed,
+//!                                                                      resolved modes only
 //!   "points": [{ "wind_speed", "status": "analyzed" | "failed", "reason": null | "…",
 //!                "trim": { "status", "residual", "pitch_deg", "aerostat_position",
 //!                          "top_tension", "safety_factor", "blow_down_deg",
@@ -17,9 +21,15 @@
 //!   "tracked_modes": [{ "id", "block", "name", "flags": ["…"],
 //!                       "points": [{ "wind_speed", "name", "sigma", "omega_d", "omega_n",
 //!                                    "zeta", "period_n", "period_d", "confidence", "mac",
-//!                                    "stability" }] }]
+//!                                    "stability", "resolved" }] }]
 //! }
 //! ```
+//!
+//! `open_start`: the mode is already unstable at the first speed of its branch, so `from`
+//! is that speed, not a crossing; `open_end`: still unstable at the branch's last speed
+//! (`to` is that speed: the range goes on past the sweep). `resolved` is false for a
+//! chain harmonic the element count does not resolve ([`crate::modes::Mode::resolved`]):
+//! such a point is never ranked as least damped.
 //!
 //! Tracked modes keep one id and one name (the name given most often along the branch);
 //! the per-speed names are kept in their points and differences are listed in `flags`.
@@ -28,7 +38,7 @@ use serde::{Deserialize, Serialize};
 
 use super::json::ToolInfo;
 use crate::linearize::BlockKind;
-use crate::model::Case;
+use crate::model::{Case, Provenance};
 use crate::modes::Stability;
 use crate::settings::Settings;
 use crate::sweep::{InstabilityRange, LeastDamped, PointOutcome, Sweep};
@@ -40,6 +50,23 @@ pub struct RangeRecord {
     pub id: usize,
     pub from: f64,
     pub to: f64,
+    /// Unstable from the branch's first speed on: `from` is no crossing.
+    pub open_start: bool,
+    /// Unstable to the branch's last speed: `to` is no crossing.
+    pub open_end: bool,
+}
+
+impl RangeRecord {
+    /// "1.37–3.34 m/s", "≥ 1.95 m/s, to the end of the sweep", "≤ 3.10 m/s, from the
+    /// start of the sweep", or "over the whole sweep (0.00–20.00 m/s)".
+    pub fn describe(&self) -> String {
+        match (self.open_start, self.open_end) {
+            (false, false) => format!("{:.2}–{:.2} m/s", self.from, self.to),
+            (false, true) => format!("≥ {:.2} m/s, to the end of the sweep", self.from),
+            (true, false) => format!("≤ {:.2} m/s, from the start of the sweep", self.to),
+            (true, true) => format!("over the whole sweep ({:.2}–{:.2} m/s)", self.from, self.to),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -91,6 +118,8 @@ pub struct TrackPointRecord {
     pub confidence: f64,
     pub mac: Option<f64>,
     pub stability: Stability,
+    /// False for a chain harmonic the element count does not resolve.
+    pub resolved: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -105,6 +134,9 @@ pub struct TrackRecord {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepReport {
     pub tool: ToolInfo,
+    pub provenance: Provenance,
+    /// The case name, with the overrides when there are any ([`Provenance::title`]).
+    pub title: String,
     pub case: Case,
     pub settings: Settings,
     pub wind_speeds: Vec<f64>,
@@ -119,7 +151,14 @@ fn eigen(values: &[nalgebra::Complex<f64>]) -> Vec<[f64; 2]> {
 }
 
 impl SweepReport {
+    /// The report of a case built in memory ([`Provenance::in_memory`]); a case read from
+    /// a file: [`SweepReport::recorded`].
     pub fn new(case: &Case, sweep: &Sweep) -> Self {
+        Self::recorded(case, sweep, Provenance::in_memory())
+    }
+
+    /// The report of `case`, whose origin is `provenance`.
+    pub fn recorded(case: &Case, sweep: &Sweep, provenance: Provenance) -> Self {
         let points = sweep
             .points
             .iter()
@@ -177,16 +216,23 @@ impl SweepReport {
                         confidence: p.confidence,
                         mac: p.mac,
                         stability: p.metrics.stability,
+                        resolved: point_resolved(sweep, t.block, p.point, p.mode),
                     })
                     .collect(),
             })
             .collect();
         Self {
             tool: ToolInfo::current(),
+            title: provenance.title(&case.name),
+            provenance,
             case: case.clone(),
             settings: case.settings.clone(),
             wind_speeds: sweep.points.iter().map(|p| p.wind_speed).collect(),
-            instability_ranges: sweep.instability_ranges.iter().map(range_record).collect(),
+            instability_ranges: sweep
+                .instability_ranges
+                .iter()
+                .map(|r| range_record(r, sweep))
+                .collect(),
             least_damped: sweep.least_damped.iter().map(least_record).collect(),
             points,
             tracked_modes,
@@ -198,13 +244,33 @@ impl SweepReport {
     }
 }
 
-fn range_record(r: &InstabilityRange) -> RangeRecord {
+/// Whether the mode `mode` of `block` at sweep point `point` is resolved (false only for
+/// an unresolved chain harmonic; a point without an analysis has no modes to track).
+fn point_resolved(sweep: &Sweep, block: BlockKind, point: usize, mode: usize) -> bool {
+    sweep
+        .points
+        .get(point)
+        .and_then(|p| p.analysis())
+        .and_then(|a| a.blocks.iter().find(|b| b.kind == block))
+        .and_then(|b| b.modes.get(mode))
+        .is_none_or(|m| m.resolved)
+}
+
+/// A range, open at an end where its branch is unstable at its first or last point (the
+/// range then starts or ends with the branch, not at a crossing).
+fn range_record(r: &InstabilityRange, sweep: &Sweep) -> RangeRecord {
+    let track = sweep.tracks.iter().find(|t| t.id == r.id && t.block == r.block);
+    let unstable_at = |p: Option<&crate::sweep::TrackedPoint>, u: f64| {
+        p.is_some_and(|p| p.wind_speed == u && p.metrics.stability == Stability::Unstable)
+    };
     RangeRecord {
         block: r.block,
         mode: r.mode.clone(),
         id: r.id,
         from: r.from,
         to: r.to,
+        open_start: unstable_at(track.and_then(|t| t.points.first()), r.from),
+        open_end: unstable_at(track.and_then(|t| t.points.last()), r.to),
     }
 }
 
@@ -217,9 +283,13 @@ fn least_record(l: &LeastDamped) -> LeastDampedRecord {
     }
 }
 
-/// `modes.csv`: one row per (speed, tracked mode), header
-/// `block,id,name,U,sigma,omega_d,omega_n,zeta,period_n,period_d,stable`; empty cells
-/// where a quantity is undefined; `stable` is `true`, `false`, `neutral` or `undetermined`.
+/// `modes.csv`: one row per (tracked mode, speed), header [`CSV_HEADER`]:
+/// `block` (longitudinal | lateral), `id` (the branch), `name` (the branch's name),
+/// `wind_speed [m/s]`, `sigma [1/s]` (Re λ), `omega_d [rad/s]` (Im λ), `omega_n [rad/s]`,
+/// `zeta [-]`, `period_n [s]`, `period_d [s]`, `stability` (`stable`, `neutral`,
+/// `unstable` or `undetermined`, as `stability` in the JSON) and `resolved` (`true`, or
+/// `false` for a chain harmonic the element count does not resolve); empty cells where a
+/// quantity is undefined.
 pub fn modes_csv(report: &SweepReport) -> String {
     format!("{CSV_HEADER}\n{}", csv_rows(&report.tracked_modes, None))
 }
@@ -230,9 +300,9 @@ pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
     let opt = |v: Option<f64>| v.map(|x| format!("{x}")).unwrap_or_default();
     for t in tracks {
         for p in &t.points {
-            let stable = match p.stability {
-                Stability::Stable => "true",
-                Stability::Unstable => "false",
+            let stability = match p.stability {
+                Stability::Stable => "stable",
+                Stability::Unstable => "unstable",
                 Stability::Neutral => "neutral",
                 Stability::Undetermined => "undetermined",
             };
@@ -241,7 +311,7 @@ pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
                 s.push(',');
             }
             s.push_str(&format!(
-                "{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 t.block.as_str(),
                 t.id,
                 t.name,
@@ -252,11 +322,12 @@ pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
                 opt(p.zeta),
                 opt(p.period_n),
                 opt(p.period_d),
-                stable
+                stability,
+                p.resolved
             ));
         }
     }
     s
 }
 
-pub const CSV_HEADER: &str = "block,id,name,U,sigma,omega_d,omega_n,zeta,period_n,period_d,stable";
+pub const CSV_HEADER: &str = "block,id,name,wind_speed [m/s],sigma [1/s],omega_d [rad/s],omega_n [rad/s],zeta [-],period_n [s],period_d [s],stability,resolved";
