@@ -1,0 +1,211 @@
+//! Issue 11: rankings decided by noise are ties, worst ζ is taken over the same speeds for
+//! every configuration, unresolved modes are marked and never ranked, and instability
+//! ranges that run into an end of the sweep say so.
+
+mod common;
+
+use aerostab::compare::{common_speeds, configuration, sweep_all, worst_zeta};
+use aerostab::linearize::BlockKind;
+use aerostab::model::Provenance;
+use aerostab::modes::Stability;
+use aerostab::report::compare_files::{CompareProvenance, CompareReport};
+use aerostab::report::sweep_json::{modes_csv, SweepReport, TrackPointRecord, TrackRecord, CSV_HEADER};
+use aerostab::scan::{run_scan, ScanParameter};
+use aerostab::sweep::run_sweep;
+
+fn sweep_report(speeds: &[f64]) -> SweepReport {
+    let (case, model) = common::baseline(&[]);
+    SweepReport::new(&case, &run_sweep(&model, speeds, &case.settings))
+}
+
+/// A hair's change of the aerostat mass moves every worst ζ by far less than 1e-3: the
+/// configurations are tied (before: one was named most damped, another least damped).
+#[test]
+fn differences_below_the_resolution_are_ties_in_compare() {
+    let path = common::case_path("baseline.json");
+    let (case, _) = common::baseline(&[]);
+    let nudged = format!("aerostat.mass={}", case.aerostat.mass * 1.0001);
+    let configs = vec![
+        configuration(&path, "baseline".into(), vec![]).unwrap(),
+        configuration(&path, "nudged".into(), vec![nudged.clone()]).unwrap(),
+    ];
+    let sweeps = sweep_all(configs, &[0.0, 1.0, 2.0, 4.0, 8.0]);
+    let provenance = CompareProvenance::new(&sweeps, &[], &[("nudged".into(), vec![nudged])]);
+    let r = CompareReport::new(&sweeps, &[4.0], provenance);
+    assert_eq!(r.zeta_resolution, 1e-3);
+    let mut differing = 0;
+    for m in r.modes.iter().filter(|m| !m.ranking.top.is_empty()) {
+        let (a, b) = (m.rows[0].worst_zeta.unwrap(), m.rows[1].worst_zeta.unwrap());
+        assert!((a - b).abs() < 1e-3, "{} {}: {a} vs {b}", m.block.as_str(), m.name);
+        differing += usize::from(a != b);
+        assert!(m.ranking.tied, "{} {}: {:?}", m.block.as_str(), m.name, m.ranking);
+        assert!(
+            m.ranking.describe().starts_with("tied within Δζ = 0.001: "),
+            "{}",
+            m.ranking.describe()
+        );
+    }
+    assert!(
+        differing > 0,
+        "the nudge changes some worst ζ (else this tests nothing)"
+    );
+}
+
+/// Worst ζ is compared over the speeds where every configuration has the mode: a speed one
+/// configuration lacks is dropped for all, and said to be.
+#[test]
+fn worst_zeta_uses_the_same_speeds_for_every_configuration() {
+    let point = |u: f64, zeta: f64| TrackPointRecord {
+        wind_speed: u,
+        name: "pendulum".into(),
+        sigma: -zeta,
+        omega_d: 1.0,
+        omega_n: 1.0,
+        zeta: Some(zeta),
+        period_n: Some(6.0),
+        period_d: Some(6.0),
+        confidence: 1.0,
+        mac: None,
+        stability: Stability::Stable,
+        resolved: true,
+    };
+    let track = |points: Vec<TrackPointRecord>| TrackRecord {
+        id: 0,
+        block: BlockKind::Lateral,
+        name: "pendulum".into(),
+        flags: vec![],
+        points,
+    };
+    // A has its weakest damping at 2 m/s, where B has no analysis.
+    let a = track(vec![
+        point(0.0, 0.0),
+        point(1.0, 0.05),
+        point(2.0, 0.01),
+        point(3.0, 0.04),
+    ]);
+    let b = track(vec![point(0.0, 0.0), point(1.0, 0.045), point(3.0, 0.035)]);
+    let (compared, dropped) = common_speeds(&[0.0, 1.0, 2.0, 3.0], &[&a, &b]);
+    assert_eq!(
+        (compared.as_slice(), dropped.as_slice()),
+        ([1.0, 3.0].as_slice(), [2.0].as_slice())
+    );
+    assert_eq!(worst_zeta(&a, &compared), Some(0.04));
+    assert_eq!(worst_zeta(&b, &compared), Some(0.035));
+    // An unresolved point is not ranked, and its speed is dropped for all.
+    let mut c = a.clone();
+    c.points[3].resolved = false;
+    let (compared, dropped) = common_speeds(&[0.0, 1.0, 2.0, 3.0], &[&c, &b]);
+    assert_eq!(
+        (compared.as_slice(), dropped.as_slice()),
+        ([1.0].as_slice(), [2.0, 3.0].as_slice())
+    );
+}
+
+/// The break strength does not enter the dynamics: every design has the same worst ζ, so
+/// there is no best design (before: the scan picked one).
+#[test]
+fn a_scan_without_a_difference_has_no_single_best_design() {
+    let (case, _) = common::baseline(&[]);
+    let parameters = vec![ScanParameter {
+        path: "tether.break_strength".into(),
+        values: vec![30000.0, 35000.0, 40000.0],
+    }];
+    let scan = run_scan(&case, Provenance::in_memory(), &parameters, &[1.0, 4.0], &|| {}).unwrap();
+    assert_eq!(scan.best, None);
+    assert_eq!(scan.best_tied, [0, 1, 2]);
+    let summary = scan.best_summary();
+    assert!(
+        summary.starts_with("no single best design: tied within Δζ = 0.001: tether.break_strength = 30000; "),
+        "{summary}"
+    );
+}
+
+/// Every tracked point says whether the chain resolves it (harmonic k ≤ n/4), in the JSON
+/// record and the CSV; the least-damped list never names an unresolved mode.
+#[test]
+fn unresolved_modes_are_marked_in_json_and_csv_and_never_least_damped() {
+    let r = sweep_report(&[1.0, 5.0]);
+    let n = r.case.tether.elements;
+    let mut unresolved = 0;
+    for t in &r.tracked_modes {
+        for p in &t.points {
+            let k = p
+                .name
+                .strip_prefix("tether_harmonic_")
+                .or_else(|| p.name.strip_prefix("axial_harmonic_"))
+                .map(|k| k.parse::<usize>().unwrap());
+            assert_eq!(
+                p.resolved,
+                k.is_none_or(|k| 4 * k <= n),
+                "{} at {}",
+                p.name,
+                p.wind_speed
+            );
+            unresolved += usize::from(!p.resolved);
+        }
+    }
+    assert!(unresolved > 0, "the baseline (n = {n}) has unresolved harmonics");
+    let json: serde_json::Value = serde_json::from_str(&r.to_json()).unwrap();
+    assert!(json["tracked_modes"][0]["points"][0]["resolved"].is_boolean());
+    let csv = modes_csv(&r);
+    assert_eq!(
+        CSV_HEADER,
+        "block,id,name,wind_speed [m/s],sigma [1/s],omega_d [rad/s],omega_n [rad/s],zeta [-],period_n [s],period_d [s],stability,resolved"
+    );
+    assert_eq!(csv.lines().filter(|l| l.ends_with(",false")).count(), unresolved);
+    for line in csv.lines().skip(1) {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert!(
+            ["stable", "neutral", "unstable", "undetermined"].contains(&cells[10]),
+            "{line}"
+        );
+    }
+    for l in &r.least_damped {
+        let t = r
+            .tracked_modes
+            .iter()
+            .flat_map(|t| t.points.iter())
+            .find(|p| p.wind_speed == l.wind_speed && p.name == l.mode)
+            .unwrap();
+        assert!(t.resolved, "{l:?}");
+    }
+}
+
+/// The baseline's lateral pendulum is unstable over 1.37–3.34 m/s: swept over 1…3 m/s the
+/// range runs to the end of the sweep, over 2…4 m/s it starts with it, and neither end is
+/// worded as a crossing.
+#[test]
+fn ranges_that_reach_an_end_of_the_sweep_are_open() {
+    let r = sweep_report(&[1.0, 2.0, 3.0]);
+    let [range] = r.instability_ranges.as_slice() else {
+        panic!("{:?}", r.instability_ranges)
+    };
+    assert!((range.from - 1.37).abs() < 0.02 && range.to == 3.0, "{range:?}");
+    assert!(!range.open_start && range.open_end);
+    assert_eq!(
+        range.describe(),
+        format!("≥ {:.2} m/s, to the end of the sweep", range.from)
+    );
+    let json: serde_json::Value = serde_json::from_str(&r.to_json()).unwrap();
+    assert_eq!(json["instability_ranges"][0]["open_end"], true);
+    let summary = aerostab::report::sweep_files::stability_summary(&r);
+    assert!(summary.contains("to the end of the sweep"), "{summary}");
+
+    let r = sweep_report(&[2.0, 3.0, 4.0]);
+    let [range] = r.instability_ranges.as_slice() else {
+        panic!("{:?}", r.instability_ranges)
+    };
+    assert!(range.from == 2.0 && (range.to - 3.34).abs() < 0.02, "{range:?}");
+    assert!(range.open_start && !range.open_end);
+    assert_eq!(
+        range.describe(),
+        format!("≤ {:.2} m/s, from the start of the sweep", range.to)
+    );
+
+    let r = sweep_report(&[1.0, 2.0, 4.0]);
+    let [range] = r.instability_ranges.as_slice() else {
+        panic!("{:?}", r.instability_ranges)
+    };
+    assert!(!range.open_start && !range.open_end, "{range:?}");
+    assert_eq!(range.describe(), format!("{:.2}–{:.2} m/s", range.from, range.to));
+}
