@@ -376,13 +376,13 @@ fn html(r: &CompareReport) -> String {
             esc(&m.ranking.describe()),
             esc(&speeds_note(m))
         ));
-        let mut header: Vec<String> = vec!["configuration".into(), "worst ζ".into()];
+        let mut header: Vec<String> = vec!["configuration".into(), "worst ζ [-]".into()];
         for u in &r.at {
             header.extend([
-                format!("ζ @ {u}"),
-                format!("Δζ @ {u}"),
-                format!("τ_n @ {u} [s]"),
-                format!("Δτ @ {u} [%]"),
+                format!("ζ [-] @ U = {u} m/s"),
+                format!("Δζ [-] @ U = {u} m/s"),
+                format!("τ_n [s] @ U = {u} m/s"),
+                format!("Δτ [%] @ U = {u} m/s"),
             ]);
         }
         let rows: Vec<Vec<String>> = m

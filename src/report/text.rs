@@ -139,9 +139,15 @@ fn render_block(s: &mut String, b: &BlockAnalysis) {
             )
         })
         .unwrap_or_default();
+    let unresolved = b.modes.iter().filter(|m| !m.resolved).count();
+    let not_ranked = if unresolved > 0 {
+        format!(" (among resolved modes; {unresolved} marked (unresolved) below are not ranked)")
+    } else {
+        String::new()
+    };
     let _ = writeln!(
         s,
-        "{} block ({} states): {verdict}{least}",
+        "{} block ({} states): {verdict}{least}{not_ranked}",
         title(b.kind.as_str()),
         b.states.len()
     );
@@ -155,7 +161,7 @@ fn render_block(s: &mut String, b: &BlockAnalysis) {
     let _ = writeln!(
         s,
         "  {:<width$} {:>11} {:>11} {:>11} {:>9} {:>10} {:>10} {:>12} {:>12} {:>5}  reference τ_n [s]: point mass / lumped / continuum",
-        "mode", "σ [1/s]", "ω_d [rad/s]", "ω_n [rad/s]", "ζ", "τ_n [s]", "τ_d [s]", "t½|t×2 [s]", "stability", "conf"
+        "mode", "σ [1/s]", "ω_d [rad/s]", "ω_n [rad/s]", "ζ [-]", "τ_n [s]", "τ_d [s]", "t½|t×2 [s]", "stability", "conf"
     );
     for m in &b.modes {
         let _ = writeln!(s, "{}", mode_row(m, width));
