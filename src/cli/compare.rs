@@ -127,7 +127,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
                 format!(" · unresolved in {} (those points not ranked)", unresolved.join(", "))
             }
         ));
-        if !m.dropped_speeds.is_empty() {
+        if !m.dropped_speeds.is_empty() && !m.ranking.top.is_empty() {
             text.push_str(&format!("{:<33} {}\n", "", speeds_note(m)));
         }
     }
