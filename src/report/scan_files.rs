@@ -1,6 +1,8 @@
 //! The files of a design scan: `report.json` (the [`Scan`] record with the case and tool),
-//! `scan.csv` (one row per design point and wind speed: the parameters, `U`, `min_zeta`,
-//! `least_damped`), `stability-map.svg` and `index.html` (the SVGs inlined).
+//! `scan.csv` (one row per design point and wind speed: the parameters in the case file's
+//! units, `wind_speed [m/s]`, `min_zeta [-]` (the smallest ζ over the resolved, non-neutral
+//! modes at that speed) and `least_damped` (`block mode`)), `stability-map.svg` and
+//! `index.html` (the SVGs inlined).
 //!
 //! One parameter: the map is parameter × wind speed, coloured by the smallest ζ, with each
 //! design's instability ranges drawn as black segments and × on the best design at the
@@ -9,7 +11,7 @@
 //! by the worst-case ζ over the wind range, × on the best design. Axis labels carry the
 //! field's unit from the case reference ([`units::label`]). An instability range that
 //! reaches the end (or the start) of the sweep is open-ended and said so
-//! ([`range_words`]).
+//! ([`RangeRecord::describe`](super::sweep_json::RangeRecord::describe)).
 
 use serde::Serialize;
 
@@ -32,54 +34,9 @@ struct ScanReport<'a> {
     scan: &'a Scan,
 }
 
-/// The best design in words.
+/// The best design in words ([`Scan::best_summary`]).
 pub fn best_summary(scan: &Scan) -> String {
-    match scan.best {
-        Some(k) => {
-            let p = &scan.points[k];
-            let values: Vec<String> = scan
-                .parameters
-                .iter()
-                .zip(&p.design)
-                .map(|(par, v)| format!("{} = {v}", par.path))
-                .collect();
-            let edge = scan
-                .parameters
-                .iter()
-                .zip(&p.design)
-                .any(|(par, v)| par.values.len() > 1 && (*v == par.values[0] || Some(v) == par.values.last()));
-            format!(
-                "best design: {} (worst-case ζ over U > 0: {:.4}{}){}",
-                values.join(", "),
-                p.worst_zeta.unwrap_or(f64::NAN),
-                if p.instability_ranges.is_empty() {
-                    ", no unstable range"
-                } else {
-                    ", but unstable in part of the range"
-                },
-                if edge {
-                    "; it lies on the edge of the scanned range: widen the range to find the optimum"
-                } else {
-                    ""
-                }
-            )
-        }
-        None => "no design has a trim at every wind speed".into(),
-    }
-}
-
-/// An instability range in words, open-ended where it reaches an end of the sweep `speeds`:
-/// "1.37–3.34 m/s", "≥ 1.95 m/s, to the end of the sweep", "≤ 2.00 m/s, from the start of
-/// the sweep", "over the whole sweep".
-pub fn range_words(from: f64, to: f64, speeds: &[f64]) -> String {
-    let first = speeds.first().is_some_and(|u| from <= *u);
-    let last = speeds.last().is_some_and(|u| to >= *u);
-    match (first, last) {
-        (true, true) => format!("over the whole sweep ({from:.2}–{to:.2} m/s)"),
-        (false, true) => format!("≥ {from:.2} m/s, to the end of the sweep"),
-        (true, false) => format!("≤ {to:.2} m/s, from the start of the sweep"),
-        (false, false) => format!("{from:.2}–{to:.2} m/s"),
-    }
+    scan.best_summary()
 }
 
 /// The speed above zero where a design's smallest ζ is smallest (its worst-case speed).
@@ -94,7 +51,7 @@ fn worst_speed(scan: &Scan, k: usize) -> Option<f64> {
 }
 
 /// `worst-zeta.svg` of a one-parameter scan: worst-case ζ over U > 0 against the parameter.
-fn worst_zeta_plot(case: &Case, scan: &Scan) -> Result<String, String> {
+fn worst_zeta_plot(scan: &Scan) -> Result<String, String> {
     let par = &scan.parameters[0];
     let points: Vec<(f64, f64)> = scan
         .points
@@ -111,7 +68,7 @@ fn worst_zeta_plot(case: &Case, scan: &Scan) -> Result<String, String> {
         .into_iter()
         .collect();
     lines::draw(
-        &format!("{}: worst-case damping ratio over U > 0", case.name),
+        &format!("{}: worst-case damping ratio over U > 0", scan.title),
         &units::label(&par.path),
         &[LinePanel {
             title: "worst-case ζ per design".into(),
@@ -138,7 +95,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
         csv.push_str(&p.path);
         csv.push(',');
     }
-    csv.push_str("U,min_zeta,least_damped\n");
+    csv.push_str("wind_speed [m/s],min_zeta [-],least_damped\n");
     for point in &scan.points {
         for (k, u) in scan.wind_speeds.iter().enumerate() {
             for v in &point.design {
@@ -154,7 +111,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
     let map = if scan.parameters.len() == 1 {
         let xs = &scan.parameters[0].values;
         Map {
-            title: format!("{}: smallest damping ratio", case.name),
+            title: format!("{}: smallest damping ratio", scan.title),
             x_label: units::label(&scan.parameters[0].path),
             y_label: "wind speed U [m/s]".into(),
             colour_label: "smallest ζ [–]".into(),
@@ -173,7 +130,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
     } else {
         let (xs, ys) = (&scan.parameters[0].values, &scan.parameters[1].values);
         Map {
-            title: format!("{}: worst-case damping ratio over U > 0", case.name),
+            title: format!("{}: worst-case damping ratio over U > 0", scan.title),
             x_label: units::label(&scan.parameters[0].path),
             y_label: units::label(&scan.parameters[1].path),
             colour_label: "worst-case ζ over U > 0 [–]".into(),
@@ -199,8 +156,8 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
         case,
         scan,
     };
-    let mut page = Page::new(&format!("aerostab scan — {}", case.name));
-    page.h1(&format!("Design scan: {}", case.name));
+    let mut page = Page::new(&format!("aerostab scan — {}", scan.title));
+    page.h1(&format!("Design scan: {}", scan.title));
     page.raw(&format!("<p><b>{}</b></p>", esc(&best_summary(scan))));
     page.raw("<p class=\"note\">data: <a href=\"report.json\">report.json</a>, <a href=\"scan.csv\">scan.csv</a></p>");
     let one = scan.parameters.len() == 1;
@@ -211,7 +168,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
     };
     page.svg("stability-map.svg", &svg, &map_caption);
     let worst = if one {
-        let w = worst_zeta_plot(case, scan).map_err(|message| ReportError::Plot {
+        let w = worst_zeta_plot(scan).map_err(|message| ReportError::Plot {
             plot: "worst-zeta.svg".into(),
             message,
         })?;
@@ -235,14 +192,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
             r.push(
                 p.instability_ranges
                     .iter()
-                    .map(|x| {
-                        format!(
-                            "{} {} {}",
-                            x.block.as_str(),
-                            x.mode,
-                            range_words(x.from, x.to, &scan.wind_speeds)
-                        )
-                    })
+                    .map(|x| format!("{} {} {}", x.block.as_str(), x.mode, x.describe()))
                     .collect::<Vec<_>>()
                     .join("; "),
             );

@@ -116,7 +116,7 @@ pub fn sweep_files_with_shapes(
 fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) -> Result<Files, ReportError> {
     let long = block_series(report, BlockKind::Longitudinal, all_modes);
     let lat = block_series(report, BlockKind::Lateral, all_modes);
-    let name = &report.case.name;
+    let name = &report.title;
     let mut figures: Vec<Figure> = vec![];
     let mut add = |section, file: &str, svg: Result<String, String>, caption: String| -> Result<(), ReportError> {
         figures.push(Figure {
@@ -232,16 +232,7 @@ pub fn stability_summary(report: &SweepReport) -> String {
     let ranges: Vec<String> = report
         .instability_ranges
         .iter()
-        .map(|r| {
-            format!(
-                "{} {} (#{}) from {:.2} to {:.2} m/s",
-                r.block.as_str(),
-                r.mode,
-                r.id,
-                r.from,
-                r.to
-            )
-        })
+        .map(|r| format!("{} {} (#{}) {}", r.block.as_str(), r.mode, r.id, r.describe()))
         .collect();
     format!("UNSTABLE: {}{missing}.", ranges.join("; "))
 }
@@ -260,8 +251,8 @@ pub fn warnings(r: &SweepReport) -> Vec<(f64, &'static str, &str)> {
 }
 
 fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
-    let mut page = Page::new(&format!("aerostab — {}", r.case.name));
-    page.h1(&format!("Stability report: {}", r.case.name));
+    let mut page = Page::new(&format!("aerostab — {}", r.title));
+    page.h1(&format!("Stability report: {}", r.title));
     page.p(&r.case.description);
     let verdict = stability_summary(r);
     let class = if r.instability_ranges.is_empty() { "ok" } else { "bad" };
@@ -315,8 +306,8 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
                 vec![
                     x.block.as_str().into(),
                     format!("#{} {}", x.id, x.mode),
-                    format!("{:.2}", x.from),
-                    format!("{:.2}", x.to),
+                    format!("{:.2}{}", x.from, if x.open_start { " (start of sweep)" } else { "" }),
+                    format!("{:.2}{}", x.to, if x.open_end { " (end of sweep)" } else { "" }),
                 ]
             })
             .collect();
