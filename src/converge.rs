@@ -5,9 +5,13 @@
 //!   harmonic frequencies err by `1 − sin(kπ/2n)/(kπ/2n) ≈ (kπ/2n)²/6` (order 2); the
 //!   modes dominated by the aerostat converge more slowly (order ≈ 1, the lumped top mass
 //!   and tether inertia). The order p observed from the three finest counts is used when
-//!   it lies in [0.5, 4], else 2: `T∞ = T₂ + (T₂ − T₁)/((n₂/n₁)^p − 1)` from the two finest. The discretization error
-//!   of the case's own n is `|T(n) − T∞|/T∞`. Tether harmonics with k > n/2 are above the
-//!   chain's resolution and are flagged.
+//!   it lies in [0.5, 4], else 2: `T∞ = T₂ + (T₂ − T₁)/((n₂/n₁)^p − 1)` from the two finest
+//!   (ζ∞ likewise, with the same order). The discretization error of the case's own n is
+//!   `|T(n) − T∞|/T∞` and `(ζ(n) − ζ∞)/ζ∞`, beside the error the chain is expected to have
+//!   there ([`crate::modes::discretization`]); a harmonic whose expected error exceeds
+//!   `settings.modes.max_discretization_error` is flagged unresolved. The study runs once
+//!   per drag lumping asked for (`tether.drag_lumping`: the two converge to the same limit
+//!   from opposite sides for the harmonics' ζ).
 //! - [`fd_study`]: the low modes' eigenvalues for FD steps h·{4, 2, 1, 1/2, 1/4}; a
 //!   plateau (changes at round-off level between neighbours) shows where truncation and
 //!   round-off balance.
@@ -16,8 +20,10 @@ use nalgebra::Complex;
 use serde::Serialize;
 
 use crate::analysis::{analyze, Analysis};
+use crate::model::case::DragLumping;
 use crate::model::state::BlockKind::{self, Lateral, Longitudinal};
 use crate::model::{Case, Model};
+use crate::modes::discretization::{assess, DiscretizationError};
 
 /// The modes a study follows.
 pub const STUDIED: [(BlockKind, &str); 11] = [
@@ -55,22 +61,45 @@ pub struct ConvergenceRow {
     pub order_used: f64,
     /// |τ_n(n_case) − τ∞| / τ∞.
     pub case_period_error: Option<f64>,
-    /// A harmonic above n/2 for the case's n.
+    /// (ζ(n_case) − ζ∞) / ζ∞ (signed: negative is under-damped).
+    pub case_zeta_error: Option<f64>,
+    /// The error expected at the case's n (chain harmonics only).
+    pub expected_error: Option<DiscretizationError>,
+    /// A harmonic whose expected error at the case's n exceeds
+    /// `settings.modes.max_discretization_error`.
     pub unresolved: bool,
+}
+
+/// The study with one drag lumping.
+#[derive(Debug, Clone, Serialize)]
+pub struct LumpingStudy {
+    pub drag_lumping: DragLumping,
+    pub rows: Vec<ConvergenceRow>,
+    /// Element counts whose analysis failed, with the reason.
+    pub failures: Vec<(usize, String)>,
 }
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Convergence {
     pub wind_speed: f64,
     pub case_elements: usize,
-    pub rows: Vec<ConvergenceRow>,
-    /// Element counts whose analysis failed, with the reason.
-    pub failures: Vec<(usize, String)>,
+    /// The case's own lumping.
+    pub case_drag_lumping: DragLumping,
+    /// One study per lumping asked for, in the order asked.
+    pub studies: Vec<LumpingStudy>,
 }
 
-fn with_elements(case: &Case, n: usize) -> Case {
+impl Convergence {
+    /// The study of one lumping, when it was run.
+    pub fn study(&self, lumping: DragLumping) -> Option<&LumpingStudy> {
+        self.studies.iter().find(|s| s.drag_lumping == lumping)
+    }
+}
+
+fn with_elements(case: &Case, n: usize, lumping: DragLumping) -> Case {
     let mut c = case.clone();
     c.tether.elements = n;
+    c.tether.drag_lumping = lumping;
     c
 }
 
@@ -87,17 +116,27 @@ fn richardson(n1: usize, v1: f64, n2: usize, v2: f64, p: f64) -> f64 {
     v2 + (v2 - v1) / ((n2 as f64 / n1 as f64).powf(p) - 1.0)
 }
 
-pub fn converge(case: &Case, wind_speed: f64, elements: &[usize]) -> Convergence {
+/// The study at `elements` (and the case's own n) for each lumping of `lumpings`.
+pub fn converge(case: &Case, wind_speed: f64, elements: &[usize], lumpings: &[DragLumping]) -> Convergence {
     let mut counts: Vec<usize> = elements.to_vec();
     if !counts.contains(&case.tether.elements) {
         counts.push(case.tether.elements);
     }
     counts.sort_unstable();
     counts.dedup();
+    Convergence {
+        wind_speed,
+        case_elements: case.tether.elements,
+        case_drag_lumping: case.tether.drag_lumping,
+        studies: lumpings.iter().map(|&l| study(case, wind_speed, &counts, l)).collect(),
+    }
+}
+
+fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -> LumpingStudy {
     let mut analyses = vec![];
     let mut failures = vec![];
-    for &n in &counts {
-        let c = with_elements(case, n);
+    for &n in counts {
+        let c = with_elements(case, n, lumping);
         match analyze(&Model::from_case(&c), wind_speed, &c.settings) {
             Ok(a) => analyses.push((n, a)),
             Err(e) => failures.push((n, e.to_string())),
@@ -135,12 +174,15 @@ pub fn converge(case: &Case, wind_speed: f64, elements: &[usize]) -> Convergence
                 ),
                 _ => (None, None),
             };
-            let case_period = known.iter().find(|k| k.0 == case.tether.elements).map(|k| k.1);
-            let case_period_error = case_period.zip(period_limit).map(|(t, l)| (t - l).abs() / l);
-            let unresolved = mode
-                .strip_prefix("tether_harmonic_")
-                .and_then(|k| k.parse::<usize>().ok())
-                .is_some_and(|k| 2 * k > case.tether.elements);
+            let case_point = known.iter().find(|k| k.0 == case.tether.elements);
+            let case_period_error = case_point.zip(period_limit).map(|(k, l)| (k.1 - l).abs() / l);
+            let case_zeta_error = case_point.and_then(|k| k.2).zip(zeta_limit).map(|(z, l)| (z - l) / l);
+            let (expected_error, resolved) = assess(
+                mode,
+                case.tether.elements,
+                lumping,
+                case.settings.modes.max_discretization_error,
+            );
             ConvergenceRow {
                 block,
                 mode: mode.to_string(),
@@ -150,13 +192,14 @@ pub fn converge(case: &Case, wind_speed: f64, elements: &[usize]) -> Convergence
                 observed_order,
                 order_used,
                 case_period_error,
-                unresolved,
+                case_zeta_error,
+                expected_error,
+                unresolved: !resolved,
             }
         })
         .collect();
-    Convergence {
-        wind_speed,
-        case_elements: case.tether.elements,
+    LumpingStudy {
+        drag_lumping: lumping,
         rows,
         failures,
     }

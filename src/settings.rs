@@ -102,6 +102,13 @@ pub struct ModeSettings {
     /// `undetermined` otherwise — never stable or unstable (`modes/metrics.rs`).
     /// Default 1e-4.
     pub max_neutral_uncertainty: f64,
+    /// A chain harmonic is resolved (ranked as least damped, reported without
+    /// `(unresolved)`) when its expected relative discretization error of ω and ζ — from the
+    /// chain's frequency ratio sin(kπ/2n)/(kπ/2n) and, for transverse harmonics, the drag
+    /// lumping's damping factor (`modes/discretization.rs`) — is at most this. In (0, 1].
+    /// Default 0.05: with `element_mean` drag at n = 10 only harmonic 1 is resolved
+    /// (harmonic 2's ζ is 8 % low), with `node` drag harmonics 1–3.
+    pub max_discretization_error: f64,
 }
 
 impl Default for ModeSettings {
@@ -110,6 +117,7 @@ impl Default for ModeSettings {
             dominance: 0.5,
             neutral_rate: 1e-6,
             max_neutral_uncertainty: 1e-4,
+            max_discretization_error: 0.05,
         }
     }
 }

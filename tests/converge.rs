@@ -14,7 +14,8 @@ use aerostab::linearize::BlockKind::{Lateral, Longitudinal};
 #[test]
 fn harmonics_converge_at_order_two_to_the_continuum() {
     let (case, model) = common::baseline(&["aerostat.freeze_rotation=true"]);
-    let c = converge(&case, 0.0, &[10, 20, 40, 80]);
+    let c = converge(&case, 0.0, &[10, 20, 40, 80], &[case.tether.drag_lumping]);
+    let c = &c.studies[0];
     assert!(c.failures.is_empty(), "{:?}", c.failures);
     let a = aerostab::analysis::analyze(&model, 0.0, &case.settings).unwrap();
     let t = &a.summary.element_tensions;
@@ -34,12 +35,15 @@ fn harmonics_converge_at_order_two_to_the_continuum() {
             );
         }
     }
-    // Flagging: with n = 10, harmonics above 5 are unresolved; 3 is resolved.
-    assert!(c
-        .rows
-        .iter()
-        .filter(|r| r.mode == "tether_harmonic_3")
-        .all(|r| !r.unresolved));
+    // Flagging from the expected error (5 % by default): with element_mean drag at n = 10,
+    // harmonic 1 is resolved (2.0 %), 2 is not (8.0 %).
+    for (mode, unresolved) in [("tether_harmonic_1", false), ("tether_harmonic_2", true)] {
+        assert!(c
+            .rows
+            .iter()
+            .filter(|r| r.mode == mode)
+            .all(|r| r.unresolved == unresolved));
+    }
 }
 
 #[test]

@@ -174,6 +174,10 @@ pub struct ConvergeArgs {
     /// Element counts, comma separated (each doubling the last is best for Richardson).
     #[arg(long, default_value = "5,10,20,40,80")]
     pub elements: String,
+    /// Tether drag lumping(s) to study: `both` (default: one table each), `element_mean`
+    /// or `node` (the case's `tether.drag_lumping` is ignored here).
+    #[arg(long, value_name = "both|element_mean|node", default_value = "both")]
+    pub drag_lumping: String,
     /// Write the table as JSON here.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,

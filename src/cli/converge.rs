@@ -1,10 +1,12 @@
-//! `aerostab converge CASE --wind U [--elements 5,10,20,40,80] [--json FILE] [--set k=v]…`
+//! `aerostab converge CASE --wind U [--elements 5,10,20,40,80] [--drag-lumping both|element_mean|node]
+//! [--json FILE] [--set k=v]…`: one table per drag lumping.
 
 use super::args::ConvergeArgs;
 use super::error::CliError;
 use super::out;
 use crate::budget::Estimate;
-use crate::converge::converge;
+use crate::converge::{converge, LumpingStudy};
+use crate::model::case::DragLumping;
 use crate::model::load_case;
 use crate::model::validate::MAX_ELEMENTS;
 use crate::report::write::write_atomic;
@@ -27,6 +29,18 @@ fn parse_counts(text: &str) -> Result<Vec<usize>, String> {
     Ok(counts)
 }
 
+fn parse_lumpings(text: &str) -> Result<Vec<DragLumping>, String> {
+    match text {
+        "both" => Ok(vec![DragLumping::ElementMean, DragLumping::Node]),
+        "element_mean" => Ok(vec![DragLumping::ElementMean]),
+        "node" => Ok(vec![DragLumping::Node]),
+        _ => Err(format!(
+            "--drag-lumping {}: must be `both`, `element_mean` or `node`",
+            crate::model::error::clip(text)
+        )),
+    }
+}
+
 fn cell(v: Option<f64>, d: usize) -> String {
     v.map(|x| format!("{x:.d$}")).unwrap_or_else(|| "–".into())
 }
@@ -35,33 +49,60 @@ pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
     let case = load_case(&args.case.case, &args.case.overrides)?;
     super::check_wind(args.wind)?;
     let counts = parse_counts(&args.elements).map_err(CliError::BadArgument)?;
+    let lumpings = parse_lumpings(&args.drag_lumping).map_err(CliError::BadArgument)?;
     let mut all = counts.clone();
     all.push(case.tether.elements);
     all.sort_unstable();
     all.dedup();
     all.iter()
-        .map(|&n| Estimate::sequential(n, 1.0))
+        .map(|&n| Estimate::sequential(n, lumpings.len() as f64))
         .reduce(Estimate::then)
         .expect("at least two counts")
         .check("converge", args.case.allow_long)?;
-    let c = converge(&case, args.wind, &counts);
-    let ns: Vec<usize> = c
+    let c = converge(&case, args.wind, &counts, &lumpings);
+    let mut text = String::new();
+    for st in &c.studies {
+        text.push_str(&format!(
+            "case {}, U = {} m/s, tether.drag_lumping = {}{}: natural period τ_n [s] (ζ) against the number of elements n (case: n = {})\n",
+            case.name,
+            args.wind,
+            st.drag_lumping.as_str(),
+            if st.drag_lumping == c.case_drag_lumping { " (the case's)" } else { "" },
+            c.case_elements
+        ));
+        table(&mut text, st);
+        text.push('\n');
+    }
+    text.push_str("– : the mode is not found as one mode of that name at that n (mixed, or named twice)\n");
+    text.push_str(
+        "error at case n: |τ_n − τ∞|/τ∞, (ζ − ζ∞)/ζ∞; expected: the chain's error bound for a harmonic (ω, ζ; modes/discretization.rs)\n",
+    );
+    out(&text)?;
+    if let Some(path) = &args.json {
+        write_atomic(path, serde_json::to_string_pretty(&c).expect("serializes").as_bytes())?;
+    }
+    Ok(())
+}
+
+fn percent(v: Option<f64>) -> String {
+    v.map(|e| format!("{:.2} %", 100.0 * e)).unwrap_or_else(|| "–".into())
+}
+
+fn table(text: &mut String, st: &LumpingStudy) {
+    let ns: Vec<usize> = st
         .rows
         .first()
         .map(|r| r.points.iter().map(|p| p.elements).collect())
         .unwrap_or_default();
-    let mut text = format!(
-        "case {}, U = {} m/s: natural period τ_n [s] (ζ) against the number of elements n (case: n = {})\n{:<12} {:<18}",
-        case.name, args.wind, c.case_elements, "block", "mode"
-    );
+    text.push_str(&format!("{:<12} {:<18}", "block", "mode"));
     for n in &ns {
         text.push_str(&format!(" {:>16}", format!("n = {n}")));
     }
     text.push_str(&format!(
-        " {:>16} {:>7} {:>12}\n",
-        "limit (Richardson)", "order", "error at case n"
+        " {:>18} {:>6} {:>20} {:>18}\n",
+        "limit (Richardson)", "order", "error at case n τ, ζ", "expected ω, ζ"
     ));
-    for r in &c.rows {
+    for r in &st.rows {
         text.push_str(&format!("{:<12} {:<18}", r.block.as_str(), r.mode));
         for p in &r.points {
             text.push_str(&format!(
@@ -70,26 +111,21 @@ pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
             ));
         }
         text.push_str(&format!(
-            " {:>16} {:>7} {:>12}{}\n",
+            " {:>18} {:>6} {:>20} {:>18}{}\n",
             format!("{} ({})", cell(r.period_limit, 4), cell(r.zeta_limit, 4)),
             cell(r.observed_order, 2),
-            r.case_period_error
-                .map(|e| format!("{:.3} %", 100.0 * e))
+            format!("{}, {}", percent(r.case_period_error), percent(r.case_zeta_error)),
+            r.expected_error
+                .map(|e| format!("{}, {}", percent(Some(e.omega)), percent(e.zeta)))
                 .unwrap_or_else(|| "–".into()),
             if r.unresolved {
-                "  above the chain's resolution (k > n/2)"
+                "  unresolved (expected error above settings.modes.max_discretization_error)"
             } else {
                 ""
             }
         ));
     }
-    for (n, why) in &c.failures {
+    for (n, why) in &st.failures {
         text.push_str(&format!("n = {n}: no analysis: {why}\n"));
     }
-    text.push_str("– : the mode is not found as one mode of that name at that n (mixed, or named twice)\n");
-    out(&text)?;
-    if let Some(path) = &args.json {
-        write_atomic(path, serde_json::to_string_pretty(&c).expect("serializes").as_bytes())?;
-    }
-    Ok(())
 }

@@ -258,6 +258,9 @@ pub struct TetherSpec {
     /// Which mass the damping ratio refers to (MODEL.md section 4).
     #[serde(default)]
     pub damping_rule: DampingRule,
+    /// Where element drag is evaluated and applied (MODEL.md section 4, [`DragLumping`]).
+    #[serde(default)]
+    pub drag_lumping: DragLumping,
     /// Normal drag coefficient C_dn [-] (on d_t l).
     pub normal_drag: f64,
     /// Tangential drag coefficient C_dt [-] (on π d_t l).
@@ -274,6 +277,29 @@ pub struct TetherSpec {
 
 fn default_strain_limit() -> f64 {
     0.04
+}
+
+/// How the tether's aerodynamic drag is lumped onto the nodes.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum DragLumping {
+    /// The thesis' form: each element's drag from the mean of its two end velocities, half
+    /// to each end. Harmonic k keeps only cos²(kπ/2n) of its drag damping.
+    #[default]
+    ElementMean,
+    /// Lumped-mass mooring codes' form (MoorDyn): each end node's half of an element
+    /// feels drag from that node's own velocity (and the wind at its height); a node's
+    /// drag is over its tributary length, the aerostat's over the top half-element.
+    Node,
+}
+
+impl DragLumping {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::ElementMean => "element_mean",
+            Self::Node => "node",
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]

@@ -10,13 +10,14 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::case::DragLumping;
 use super::fins::{fin_load, FinLoad};
 use super::frames::body_to_inertial;
 use super::hull::hull_load;
 use super::params::Model;
 use super::state::{StateLayout, EULER, POSITION, RATES, VELOCITY};
 use super::statics::gravity_buoyancy;
-use super::tether::{element_load, ElementDamping, ElementLoad};
+use super::tether::{element_load_in, ElementDamping, ElementLoad, ElementWind};
 
 /// The aerostat's kinematic state, unpacked.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -162,18 +163,36 @@ pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &
         .resize(n.saturating_sub(1), Vector3::new(0.0, 0.0, -model.tether.node_mass * g));
     out.elements.clear();
     let mut bottom = node(0);
+    let node_wind = model.tether.drag_lumping == DragLumping::Node;
+    let mut wind_bottom = if node_wind {
+        model.wind.velocity(wind_speed, 0.0)
+    } else {
+        Vector3::zeros()
+    };
     for e in 1..=n {
         let top = node(e);
         let z_mid = (bottom.0.z + top.0.z) / 2.0;
-        let wind_mid = model.wind.velocity(wind_speed, z_mid);
-        let load = element_load(
+        let mid = model.wind.velocity(wind_speed, z_mid);
+        // The ends' wind only where the lumping uses it.
+        let wind_top = if node_wind {
+            model.wind.velocity(wind_speed, top.0.z)
+        } else {
+            mid
+        };
+        let wind = ElementWind {
+            bottom: if node_wind { wind_bottom } else { mid },
+            mid,
+            top: wind_top,
+        };
+        let load = element_load_in(
             &model.tether,
             damping.0[e - 1],
             model.rho,
             (&bottom.0, &top.0),
             (&bottom.1, &top.1),
-            &wind_mid,
+            &wind,
         );
+        wind_bottom = wind_top;
         if e >= 2 {
             out.node_forces[e - 2] += load.force_on_bottom;
         }

@@ -7,7 +7,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::added_inertia::lamb_added_inertia;
 use super::attachment::attachment_x_for_pitch;
-use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule};
+use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule, DragLumping};
 use super::wind::WindProfile;
 
 #[derive(Debug, Clone)]
@@ -104,6 +104,7 @@ pub struct Tether {
     pub node_mass: f64,
     pub damping_ratio: f64,
     pub damping_rule: DampingRule,
+    pub drag_lumping: DragLumping,
     pub normal_drag: f64,
     pub tangential_drag: f64,
     pub break_strength: f64,
@@ -133,6 +134,7 @@ impl Model {
             node_mass: linear_density * element_length,
             damping_ratio: t.damping_ratio,
             damping_rule: t.damping_rule,
+            drag_lumping: t.drag_lumping,
             normal_drag: t.normal_drag,
             tangential_drag: t.tangential_drag,
             break_strength: t.break_strength,

@@ -3,15 +3,27 @@
 //! - stretch `l = |r_top − r_bot|`, unit vector `t̂ = (r_top − r_bot)/l`;
 //! - tension-only: `T = k (l − ℓ₀) + b l̇` for `l > ℓ₀`, else 0, with `k = E A_t/ℓ₀`,
 //!   `l̇ = t̂·(v_top − v_bot)`; b comes from [`ElementDamping`];
-//! - drag from the midpoint relative velocity `v_rel = (v_top + v_bot)/2 − w(z_mid)`:
-//!   `F_n = −½ ρ C_dn d_t l |v_n| v_n`, `F_t = −½ ρ C_dt π d_t l |v_t| v_t`, half to each end.
+//! - drag, `F_n = −½ ρ C_dn d_t l' |v_n| v_n`, `F_t = −½ ρ C_dt π d_t l' |v_t| v_t`, with
+//!   `v_t = (v_rel·t̂) t̂`, `v_n = v_rel − v_t`, lumped by the tether's [`DragLumping`]:
+//!   - `element_mean` (the thesis): `v_rel = (v_top + v_bot)/2 − w(z_mid)` over the whole
+//!     element, `l' = l`, half of the force to each end. On a sine shape the mean velocity
+//!     of harmonic k is cos(kπ/2n) of the nodes', so the chain keeps only cos²(kπ/2n) of
+//!     that harmonic's linearized drag damping;
+//!   - `node` (lumped-mass mooring codes such as MoorDyn): each end's half-element,
+//!     `l' = l/2`, from that end's own `v_rel = v_end − w(z_end)`, applied to that end. A
+//!     free node so collects the drag of its tributary length (half of each adjacent
+//!     element), the attachment point that of the top half-element; the linearized drag
+//!     is diagonal over the nodes, like the lumped masses, and damps every harmonic as the
+//!     continuum does.
+//!
+//!   With the tether at rest (the trim) in uniform wind both give the same forces.
 //!
 //! Forces in N. The element pulls its top end down the chain (`−T t̂`) and its bottom end
 //! up (`+T t̂`).
 
 use nalgebra::Vector3;
 
-use super::case::DampingRule;
+use super::case::{DampingRule, DragLumping};
 use super::params::Tether;
 
 /// Loads of one element on its two end nodes.
@@ -23,21 +35,67 @@ pub struct ElementLoad {
     pub length: f64,
     /// t̂, bottom → top (zero for a zero-length element).
     pub tangent: Vector3<f64>,
-    /// Aerodynamic drag on the whole element [N].
+    /// Aerodynamic drag on the whole element [N] (`drag_on_bottom + drag_on_top`).
     pub drag: Vector3<f64>,
+    /// The part of the drag applied at the bottom end [N].
+    pub drag_on_bottom: Vector3<f64>,
+    /// The part of the drag applied at the top end [N].
+    pub drag_on_top: Vector3<f64>,
     pub force_on_top: Vector3<f64>,
     pub force_on_bottom: Vector3<f64>,
 }
 
+/// The wind [m/s] at an element's bottom end, midpoint and top end.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementWind {
+    pub bottom: Vector3<f64>,
+    pub mid: Vector3<f64>,
+    pub top: Vector3<f64>,
+}
+
+impl ElementWind {
+    /// One wind for the whole element (its ends included).
+    pub fn uniform(w: Vector3<f64>) -> Self {
+        Self {
+            bottom: w,
+            mid: w,
+            top: w,
+        }
+    }
+}
+
+/// Drag [N] on a straight piece of tether of length `length` along `tangent`, moving at
+/// `v_rel` relative to the air.
+fn drag_force(tether: &Tether, rho: f64, length: f64, tangent: &Vector3<f64>, v_rel: &Vector3<f64>) -> Vector3<f64> {
+    let v_t = tangent * v_rel.dot(tangent);
+    let v_n = v_rel - v_t;
+    let d = tether.diameter;
+    -0.5 * rho * tether.normal_drag * d * length * v_n.norm() * v_n
+        - 0.5 * rho * tether.tangential_drag * std::f64::consts::PI * d * length * v_t.norm() * v_t
+}
+
 /// Loads of one element, given its ends, its damping b [N·s/m], the wind at its midpoint
-/// and the air density.
+/// (taken for its ends too: see [`element_load_in`]) and the air density.
 pub fn element_load(
+    tether: &Tether,
+    damping: f64,
+    rho: f64,
+    ends: (&Vector3<f64>, &Vector3<f64>),
+    velocities: (&Vector3<f64>, &Vector3<f64>),
+    wind_mid: &Vector3<f64>,
+) -> ElementLoad {
+    element_load_in(tether, damping, rho, ends, velocities, &ElementWind::uniform(*wind_mid))
+}
+
+/// Loads of one element, given its ends, its damping b [N·s/m], the wind at its ends and
+/// midpoint, and the air density; the drag lumped by `tether.drag_lumping`.
+pub fn element_load_in(
     tether: &Tether,
     damping: f64,
     rho: f64,
     (r_bot, r_top): (&Vector3<f64>, &Vector3<f64>),
     (v_bot, v_top): (&Vector3<f64>, &Vector3<f64>),
-    wind_mid: &Vector3<f64>,
+    wind: &ElementWind,
 ) -> ElementLoad {
     let chord = r_top - r_bot;
     let length = chord.norm();
@@ -50,19 +108,25 @@ pub fn element_load(
     } else {
         0.0
     };
-    let v_rel = (v_top + v_bot) / 2.0 - wind_mid;
-    let v_t = tangent * v_rel.dot(&tangent);
-    let v_n = v_rel - v_t;
-    let d = tether.diameter;
-    let drag = -0.5 * rho * tether.normal_drag * d * length * v_n.norm() * v_n
-        - 0.5 * rho * tether.tangential_drag * std::f64::consts::PI * d * length * v_t.norm() * v_t;
+    let (drag_on_bottom, drag_on_top) = match tether.drag_lumping {
+        DragLumping::ElementMean => {
+            let half = drag_force(tether, rho, length, &tangent, &((v_top + v_bot) / 2.0 - wind.mid)) / 2.0;
+            (half, half)
+        }
+        DragLumping::Node => (
+            drag_force(tether, rho, length / 2.0, &tangent, &(v_bot - wind.bottom)),
+            drag_force(tether, rho, length / 2.0, &tangent, &(v_top - wind.top)),
+        ),
+    };
     ElementLoad {
         tension,
         length,
         tangent,
-        drag,
-        force_on_top: -tension * tangent + drag / 2.0,
-        force_on_bottom: tension * tangent + drag / 2.0,
+        drag: drag_on_bottom + drag_on_top,
+        drag_on_bottom,
+        drag_on_top,
+        force_on_top: -tension * tangent + drag_on_top,
+        force_on_bottom: tension * tangent + drag_on_bottom,
     }
 }
 

@@ -407,6 +407,13 @@ pub fn problems(case: &Case) -> Vec<Problem> {
             format!("must be in (0, 1], got {}", fmt_num(d)),
         );
     }
+    let e = s.modes.max_discretization_error;
+    if c.finite("settings.modes.max_discretization_error", e) && !(e > 0.0 && e <= 1.0) {
+        c.fail(
+            "settings.modes.max_discretization_error",
+            format!("must be in (0, 1], got {}", fmt_num(e)),
+        );
+    }
     c.non_negative("settings.modes.neutral_rate", s.modes.neutral_rate);
     c.non_negative(
         "settings.modes.max_neutral_uncertainty",

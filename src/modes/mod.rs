@@ -4,6 +4,7 @@
 
 pub mod assignment;
 pub mod classify;
+pub mod discretization;
 pub mod eigen;
 pub mod energy;
 pub mod error;
@@ -47,9 +48,12 @@ pub struct Mode {
     /// perturbation E of the block moves λ by at most κ‖E‖ to first order. ∞ (null in
     /// JSON) for a defective eigenvalue.
     pub condition: f64,
-    /// False for a chain harmonic k > n/4: the lumped chain misplaces its frequency by
-    /// (kπ/2n)²/6 and, because element drag sees the mean of its two end velocities, damps
-    /// it by only cos²(kπ/2n) of the continuum value (50 % at k = n/2).
+    /// Expected relative error of ω and ζ from the chain's discretization, for a chain
+    /// harmonic or a mix of two ([`discretization`]); None for the other modes.
+    pub discretization_error: Option<discretization::DiscretizationError>,
+    /// False for a chain harmonic whose `discretization_error` exceeds
+    /// `settings.modes.max_discretization_error`, and for a harmonic mixed with a body
+    /// mode or with an unresolved harmonic ([`discretization::assess`]).
     pub resolved: bool,
     /// The matching analytic reference, when there is one.
     pub reference: Option<Reference>,
@@ -117,6 +121,12 @@ pub fn analyze_block(
                 .iter()
                 .find(|r| r.block == block.kind && r.mode == c.name)
                 .cloned();
+            let (discretization_error, resolved) = discretization::assess(
+                &c.name,
+                model.tether.elements,
+                model.tether.drag_lumping,
+                settings.max_discretization_error,
+            );
             Mode {
                 block: block.kind,
                 name: c.name,
@@ -127,7 +137,8 @@ pub fn analyze_block(
                 harmonic: c.harmonic,
                 fd_uncertainty,
                 condition: p.condition,
-                resolved: c.harmonic.is_none_or(|k| 4 * k <= model.tether.elements),
+                discretization_error,
+                resolved,
                 reference,
                 vector: p.vector,
             }

@@ -27,7 +27,10 @@
 //!               "zeta", "period_n", "period_d", "time_to_half", "time_to_double",
 //!               "stability": "stable" | "neutral" | "unstable", "energy_shares": {…},
 //!               "confidence", "harmonic", "fd_uncertainty": |λ(h/2) − λ(h)|,
-//!               "condition": κ = 1/|wᴴv| | null (defective), "resolved": bool,
+//!               "condition": κ = 1/|wᴴv| | null (defective),
+//!               "discretization_error": { "omega", "zeta": f | null } | null  expected
+//!                 relative errors of a chain harmonic (modes/discretization.rs),
+//!               "resolved": bool (that error ≤ settings.modes.max_discretization_error),
 //!               "reference": {…} | null }],
 //!   "stable": bool,
 //!   "references": [{ "block", "mode", "point_mass", "lumped_chain", "heavy_spring",
