@@ -34,6 +34,8 @@ fn claimant() -> impl Strategy<Value = Classification> {
             runner_up: NAMES[r].to_string(),
             heading_participation: heading,
             oscillatory,
+            rate: confidence,
+            yaw_share: heading,
         },
     )
 }

@@ -148,8 +148,8 @@ fn report_files_are_complete_and_consistent() {
                     .descendants()
                     .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(stroke.as_str()))
                     .count();
-                assert!(series >= 1, "{name}: no series for #{} {}", t.id, t.name);
-                let label = format!("#{} {}", t.id, t.name);
+                assert!(series >= 1, "{name}: no series for {}", t.key);
+                let label = t.key.clone();
                 assert!(
                     doc.descendants().any(|n| n.text().is_some_and(|x| x.trim() == label)),
                     "{name}: no legend `{label}`"

@@ -42,6 +42,10 @@ pub struct Classification {
     pub heading_participation: f64,
     /// Complex eigenvalue (an oscillation), not a real (aperiodic) one.
     pub oscillatory: bool,
+    /// |λ| [1/s]: orders the two real roots of an overdamped swing.
+    pub rate: f64,
+    /// The aerostat's yaw share of the kinetic energy: a mode named `yaw` must have some.
+    pub yaw_share: f64,
 }
 
 /// `|yaw| · L / |lateral displacement of the attachment point|` (∞ without lateral motion).
@@ -124,6 +128,8 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
             runner_up,
             heading_participation: heading,
             oscillatory: e.eigenvalue.im != 0.0,
+            rate: e.eigenvalue.norm(),
+            yaw_share: e.shares.yaw,
         };
     }
     Classification {
@@ -133,12 +139,25 @@ pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {
         runner_up,
         heading_participation: heading,
         oscillatory: e.eigenvalue.im != 0.0,
+        rate: e.eigenvalue.norm(),
+        yaw_share: e.shares.yaw,
     }
 }
 
 /// A swing mode whose heading participation is at least this multiple of the pendulum's
 /// is the weathervane (yaw) branch of the same sway–heading pair.
 pub const WEATHERVANE_HEADING_RATIO: f64 = 2.0;
+
+/// A swing claimant renamed `yaw` must hold at least this share of its kinetic energy in
+/// the aerostat's yaw. Yawing about the c.m. moves little mass, so the weathervane root's
+/// share is small (baseline: 0.5 % at 5–10 m/s, 43 % at 1 m/s) but never zero; with the
+/// rotation frozen it is exactly 0 and no root is a yaw.
+pub const MIN_YAW_SHARE: f64 = 1e-3;
+
+/// The names of the two real roots of one overdamped swing (`pendulum`): the slower
+/// (smaller |λ|) and the faster.
+pub const OVERDAMPED_SLOW: &str = "pendulum.slow";
+pub const OVERDAMPED_FAST: &str = "pendulum.fast";
 
 /// Make names unique within a block.
 ///
@@ -147,10 +166,21 @@ pub const WEATHERVANE_HEADING_RATIO: f64 = 2.0;
 /// pendulum the heading moves least per metre of sway). Another claimant is the
 /// directional (weathervane) root and is named `yaw` when it is aperiodic (a real
 /// eigenvalue) while the keeper oscillates, or when its heading participation is at least
-/// [`WEATHERVANE_HEADING_RATIO`] times the keeper's: its energy is mostly sway, because
-/// yawing about the c.m. moves little mass, but its heading swings far more. Every other
-/// name: the most confident claimant keeps it. A claimant that does not keep a name
-/// becomes `mixed:<name>+<runner-up>`.
+/// [`WEATHERVANE_HEADING_RATIO`] times the keeper's — and, either way, only when its
+/// eigenvector supports it: heading participation above 0 and a yaw energy share of at
+/// least [`MIN_YAW_SHARE`]. Its energy is mostly sway, because yawing about the c.m. moves
+/// little mass, but its heading swings far more.
+///
+/// Overdamped swing: when the keeper and another `pendulum` claimant (of either block) are
+/// both real and the claimant is no supported yaw, they are the two real roots of one
+/// swing whose damping exceeds critical (e.g. the lateral pendulum with the rotation
+/// frozen, U = 5 m/s). Both keep the swing's name with a suffix: the smaller |λ| is
+/// [`OVERDAMPED_SLOW`] (`pendulum.slow`, the root that lingers), the larger
+/// [`OVERDAMPED_FAST`] (ties: the earlier claimant in the order below is slow). The
+/// suffix depends only on the eigenvalues, so the same root has the same name at any n.
+///
+/// Every other name: the most confident claimant keeps it. A claimant that does not keep a
+/// name becomes `mixed:<name>+<runner-up>`.
 pub fn resolve_duplicates(classes: &mut [Classification], lateral: bool) {
     let is_swing = |c: &Classification| lateral && c.name == "pendulum";
     // Claimants of different names never interact, so the order is by name first; within
@@ -169,21 +199,43 @@ pub fn resolve_duplicates(classes: &mut [Classification], lateral: bool) {
         };
         ca.name.cmp(&cb.name).then(within).then(a.cmp(&b))
     });
-    let mut kept: Vec<(String, f64, bool)> = vec![];
+    struct Keeper {
+        name: String,
+        index: usize,
+        heading: f64,
+        oscillates: bool,
+        paired: bool,
+    }
+    let mut kept: Vec<Keeper> = vec![];
     for i in order {
-        let c = &classes[i];
-        let Some((_, keeper_heading, keeper_oscillates)) = kept.iter().find(|(n, _, _)| *n == c.name).cloned() else {
-            kept.push((c.name.clone(), c.heading_participation, c.oscillatory));
+        let Some(k) = kept.iter_mut().find(|k| k.name == classes[i].name) else {
+            let c = &classes[i];
+            kept.push(Keeper {
+                name: c.name.clone(),
+                index: i,
+                heading: c.heading_participation,
+                oscillates: c.oscillatory,
+                paired: false,
+            });
             continue;
         };
-        let swing = is_swing(c);
-        let c = &mut classes[i];
-        let directional = (keeper_oscillates && !c.oscillatory)
-            || c.heading_participation >= WEATHERVANE_HEADING_RATIO * keeper_heading;
-        if swing && directional {
+        let c = &classes[i];
+        let directional =
+            (k.oscillates && !c.oscillatory) || c.heading_participation >= WEATHERVANE_HEADING_RATIO * k.heading;
+        let yaw_supported = c.heading_participation > 0.0 && c.yaw_share >= MIN_YAW_SHARE;
+        let overdamped = c.name == "pendulum" && !k.oscillates && !c.oscillatory && !k.paired;
+        if is_swing(c) && directional && yaw_supported {
+            let c = &mut classes[i];
             c.name = "yaw".into();
             c.harmonic = None;
+        } else if overdamped {
+            k.paired = true;
+            let keeper_slow = classes[k.index].rate.total_cmp(&c.rate).is_le();
+            let (slow, fast) = if keeper_slow { (k.index, i) } else { (i, k.index) };
+            classes[slow].name = OVERDAMPED_SLOW.into();
+            classes[fast].name = OVERDAMPED_FAST.into();
         } else if !c.name.starts_with("mixed:") {
+            let c = &mut classes[i];
             c.name = format!("mixed:{}+{}", c.name, c.runner_up);
             c.harmonic = None;
         }

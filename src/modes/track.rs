@@ -2,7 +2,11 @@
 //!
 //! Between neighbouring speeds, modes are matched by the modal assurance criterion of their
 //! eigenvectors, `MAC(v, w) = |vᴴw|² / (|v|² |w|²)`, weighted by frequency closeness
-//! `exp(−|ln((ω_a + ω₀)/(ω_b + ω₀))| / s)` (ω₀ = 1e-3 rad/s keeps λ = 0 finite), and the
+//! `exp(−|ln((ω_a + ω₀)/(ω_b + ω₀))| / s)` (ω₀ = 1e-3 rad/s keeps λ = 0 finite), and by
+//! [`NAME_MISMATCH`] when the two modes' names differ (the classifier's names come from the
+//! same eigenvectors' energies, so between two candidates of similar MAC the one that is
+//! still the same motion wins: at U = 0 → 1 m/s the baseline's lateral pendulum matches
+//! the pendulum, not the weathervane root that inherits its sway), and the
 //! matching is solved as an assignment problem (Hungarian method: the best total, not a
 //! greedy pick), where a pair scoring below the minimum is left unmatched: its
 //! predecessor's branch ends and a new branch starts (e.g. a complex pair that splits into
@@ -19,7 +23,14 @@ use super::Mode;
 pub trait Trackable {
     fn eigenvalue(&self) -> Complex<f64>;
     fn shape(&self) -> &DVector<Complex<f64>>;
+    /// The classifier's name, when the mode has one (a bisection probe has none).
+    fn name(&self) -> Option<&str> {
+        None
+    }
 }
+
+/// Factor on the score of a pair whose names differ (both named).
+pub const NAME_MISMATCH: f64 = 0.5;
 
 impl Trackable for Mode {
     fn eigenvalue(&self) -> Complex<f64> {
@@ -27,6 +38,16 @@ impl Trackable for Mode {
     }
     fn shape(&self) -> &DVector<Complex<f64>> {
         &self.vector
+    }
+    fn name(&self) -> Option<&str> {
+        Some(&self.name)
+    }
+}
+
+fn name_factor<A: Trackable, B: Trackable>(a: &A, b: &B) -> f64 {
+    match (a.name(), b.name()) {
+        (Some(x), Some(y)) if x != y => NAME_MISMATCH,
+        _ => 1.0,
     }
 }
 
@@ -132,7 +153,7 @@ impl Scorer {
             None => (0.0, 0.0),
             Some(c) => {
                 let m = mac_from(a.shape().dotc(b.shape()), pa.norm_sqr, pb.norm_sqr);
-                (m * c, m)
+                (m * c * name_factor(a, b), m)
             }
         }
     }
@@ -153,7 +174,7 @@ impl Scorer {
                         None => (0.0, 0.0),
                         Some(c) => {
                             let m = mac_from(gram[(i, j)], pa.norm_sqr, pb.norm_sqr);
-                            (m * c, m)
+                            (m * c * name_factor(&prev[i], &now[j]), m)
                         }
                     })
                     .collect()

@@ -61,7 +61,7 @@ fn block_series(report: &SweepReport, block: BlockKind, all: bool) -> Vec<Series
     plotted_tracks(report, block, all)
         .into_iter()
         .enumerate()
-        .map(|(k, t)| series_of(t, k, format!("#{} {}", t.id, t.name)))
+        .map(|(k, t)| series_of(t, k, t.key.clone()))
         .collect()
 }
 
@@ -143,10 +143,10 @@ pub fn stability_summary(report: &SweepReport) -> String {
         .iter()
         .map(|r| {
             format!(
-                "{} {} (#{}) from {:.2} to {:.2} m/s",
+                "{} {} (`{}`) from {:.2} to {:.2} m/s",
                 r.block.as_str(),
                 r.mode,
-                r.id,
+                r.key,
                 r.from,
                 r.to
             )
@@ -189,7 +189,7 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
             .map(|x| {
                 vec![
                     x.block.as_str().into(),
-                    format!("#{} {}", x.id, x.mode),
+                    x.key.clone(),
                     format!("{:.2}", x.from),
                     format!("{:.2}", x.to),
                 ]
@@ -266,8 +266,8 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
         let tracks = plotted_tracks(r, block, all_modes);
         let mut header: Vec<String> = vec!["U [m/s]".into()];
         for t in &tracks {
-            header.push(format!("#{} {} ζ", t.id, t.name));
-            header.push(format!("#{} τ_n [s]", t.id));
+            header.push(format!("{} ζ", t.key));
+            header.push(format!("{} τ_n [s]", t.key));
         }
         let rows: Vec<Vec<String>> = r
             .wind_speeds
@@ -286,7 +286,7 @@ fn index_html(r: &SweepReport, all_modes: bool) -> String {
         page.table(&header, &rows);
         let flags: Vec<String> = tracks
             .iter()
-            .flat_map(|t| t.flags.iter().map(move |f| format!("#{} {}: {f}", t.id, t.name)))
+            .flat_map(|t| t.flags.iter().map(move |f| format!("{}: {f}", t.key)))
             .collect();
         if !flags.is_empty() {
             page.raw(&format!(

@@ -6,7 +6,7 @@
 //!   "tool": { "name", "version" },
 //!   "case": { …as run, after --set… }, "settings": { … },
 //!   "wind_speeds": [U …],
-//!   "instability_ranges": [{ "block", "mode", "id", "from", "to" }],   m/s; [] when stable
+//!   "instability_ranges": [{ "block", "mode", "key", "id", "from", "to" }], m/s; [] when stable
 //!   "least_damped": [{ "wind_speed", "block", "mode", "zeta" }],       one per analysed speed
 //!   "points": [{ "wind_speed", "status": "analyzed" | "failed", "reason": null | "…",
 //!                "trim": { "status", "residual", "pitch_deg", "aerostat_position",
@@ -14,15 +14,17 @@
 //!                          "validity_warnings" } | null,
 //!                "coupling": relative coupling | null,
 //!                "eigenvalues": { "longitudinal": [[re, im] …], "lateral": […] } | null }],
-//!   "tracked_modes": [{ "id", "block", "name", "flags": ["…"],
+//!   "tracked_modes": [{ "key", "id", "block", "name", "flags": ["…"],
 //!                       "points": [{ "wind_speed", "name", "sigma", "omega_d", "omega_n",
 //!                                    "zeta", "period_n", "period_d", "confidence", "mac",
 //!                                    "stability" }] }]
 //! }
 //! ```
 //!
-//! Tracked modes keep one id and one name (the name given most often along the branch);
-//! the per-speed names are kept in their points and differences are listed in `flags`.
+//! A tracked mode has one name at every speed it covers (a branch whose name changes is
+//! split, the pieces linked in `flags`) and a stable `key`, `<block>.<name>[.<k>]`, the
+//! same for any wind-speed grid (`src/sweep/tracks.rs`); `id` is an internal index that
+//! changes with the grid. The CSV's second column is the key.
 
 use serde::{Deserialize, Serialize};
 
@@ -37,6 +39,7 @@ use crate::sweep::{InstabilityRange, LeastDamped, PointOutcome, Sweep};
 pub struct RangeRecord {
     pub block: BlockKind,
     pub mode: String,
+    pub key: String,
     pub id: usize,
     pub from: f64,
     pub to: f64,
@@ -95,6 +98,7 @@ pub struct TrackPointRecord {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrackRecord {
+    pub key: String,
     pub id: usize,
     pub block: BlockKind,
     pub name: String,
@@ -158,6 +162,7 @@ impl SweepReport {
             .tracks
             .iter()
             .map(|t| TrackRecord {
+                key: t.key.clone(),
                 id: t.id,
                 block: t.block,
                 name: t.name.clone(),
@@ -202,6 +207,7 @@ fn range_record(r: &InstabilityRange) -> RangeRecord {
     RangeRecord {
         block: r.block,
         mode: r.mode.clone(),
+        key: r.key.clone(),
         id: r.id,
         from: r.from,
         to: r.to,
@@ -218,7 +224,7 @@ fn least_record(l: &LeastDamped) -> LeastDampedRecord {
 }
 
 /// `modes.csv`: one row per (speed, tracked mode), header
-/// `block,id,name,U,sigma,omega_d,omega_n,zeta,period_n,period_d,stable`; empty cells
+/// `block,key,name,U,sigma,omega_d,omega_n,zeta,period_n,period_d,stable`; empty cells
 /// where a quantity is undefined; `stable` is `true`, `false`, `neutral` or `undetermined`.
 pub fn modes_csv(report: &SweepReport) -> String {
     format!("{CSV_HEADER}\n{}", csv_rows(&report.tracked_modes, None))
@@ -243,7 +249,7 @@ pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
             s.push_str(&format!(
                 "{},{},{},{},{},{},{},{},{},{},{}\n",
                 t.block.as_str(),
-                t.id,
+                t.key,
                 t.name,
                 p.wind_speed,
                 p.sigma,
@@ -259,4 +265,4 @@ pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
     s
 }
 
-pub const CSV_HEADER: &str = "block,id,name,U,sigma,omega_d,omega_n,zeta,period_n,period_d,stable";
+pub const CSV_HEADER: &str = "block,key,name,U,sigma,omega_d,omega_n,zeta,period_n,period_d,stable";

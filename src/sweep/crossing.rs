@@ -71,6 +71,7 @@ pub(super) fn instability_ranges(
                 ranges.push(InstabilityRange {
                     block: t.block,
                     mode: t.name.clone(),
+                    key: t.key.clone(),
                     id: t.id,
                     from: start.take().unwrap_or(t.points[0].wind_speed),
                     to: speed,
@@ -81,6 +82,7 @@ pub(super) fn instability_ranges(
             ranges.push(InstabilityRange {
                 block: t.block,
                 mode: t.name.clone(),
+                key: t.key.clone(),
                 id: t.id,
                 from,
                 to: t.points.last().map(|p| p.wind_speed).unwrap_or(from),

@@ -68,12 +68,16 @@ pub struct TrackedPoint {
 /// One mode followed across the sweep.
 #[derive(Debug, Clone, Serialize)]
 pub struct TrackedMode {
+    /// Internal index, unique within the sweep; changes with the grid: show `key`.
     pub id: usize,
+    /// Stable identifier, `<block>.<name>[.<k>]` (`tracks.rs`): the same for any grid.
+    pub key: String,
     pub block: BlockKind,
-    /// The name given most often along the branch.
+    /// The classifier's name at every point of the track (a branch whose name changes is
+    /// split: see `flags`).
     pub name: String,
     pub points: Vec<TrackedPoint>,
-    /// Low-confidence matches, name changes and crossings, in words.
+    /// Splits, low-confidence matches and crossings, in words.
     pub flags: Vec<String>,
 }
 
@@ -90,6 +94,9 @@ impl TrackedMode {
 pub struct InstabilityRange {
     pub block: BlockKind,
     pub mode: String,
+    /// The track's stable key ([`TrackedMode::key`]).
+    pub key: String,
+    /// The track's internal index.
     pub id: usize,
     /// [m/s]; bisected to [`CROSSING_RESOLUTION`] where the range starts inside the sweep.
     pub from: f64,
