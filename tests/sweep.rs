@@ -34,37 +34,48 @@ fn named_modes_are_tracked_over_the_whole_sweep() {
         "every baseline speed trims"
     );
     for (block, name) in NAMED {
-        let branch = sweep
+        // The track keyed `<block>.<name>`, and the pieces it is split into where the
+        // classifier's name changes (linked by their `split: continued by` flags).
+        let key = format!("{}.{name}", block.as_str());
+        let mut piece = sweep
             .tracks
             .iter()
-            .filter(|t| t.block == block && t.name == name)
-            .max_by_key(|t| t.points.len())
-            .unwrap_or_else(|| panic!("no {block:?} `{name}` branch"));
-        let speeds: Vec<f64> = branch.points.iter().map(|p| p.wind_speed).collect();
+            .find(|t| t.key == key)
+            .unwrap_or_else(|| panic!("no `{key}` track"));
+        let mut speeds: Vec<f64> = vec![];
+        loop {
+            // One name per track.
+            for p in &piece.points {
+                assert_eq!(
+                    p.name, piece.name,
+                    "{}: `{}` at U = {}",
+                    piece.key, p.name, p.wind_speed
+                );
+            }
+            // Eigenvalue continuity: a 1 m/s step moves |λ| by less than a quarter.
+            for w in piece.points.windows(2).filter(|w| w[0].wind_speed >= 1.0) {
+                let (a, b) = (w[0].metrics.omega_n, w[1].metrics.omega_n);
+                assert!(
+                    (a - b).abs() < 0.25 * a.max(b),
+                    "{block:?} {name}: |λ| {a} → {b} at U = {}",
+                    w[1].wind_speed
+                );
+            }
+            speeds.extend(piece.points.iter().map(|p| p.wind_speed));
+            let next = piece
+                .flags
+                .iter()
+                .find_map(|f| f.strip_prefix("split: continued by `"))
+                .and_then(|f| f.split('`').next());
+            match next {
+                Some(k) => piece = sweep.tracks.iter().find(|t| t.key == k).expect("linked track"),
+                None => break,
+            }
+        }
         for u in 1..=20 {
             assert!(
                 speeds.contains(&(u as f64)),
                 "{block:?} {name}: missing U = {u} in {speeds:?}"
-            );
-        }
-        // No label jumps: the per-speed name is the branch's name, or the change is flagged.
-        for p in branch.points.iter().filter(|p| p.wind_speed >= 1.0) {
-            if p.name != name {
-                assert!(
-                    branch.flags.iter().any(|f| f.contains(&format!("named `{}`", p.name))),
-                    "{block:?} {name}: unflagged name `{}` at {}",
-                    p.name,
-                    p.wind_speed
-                );
-            }
-        }
-        // Eigenvalue continuity: a 1 m/s step moves |λ| by less than a quarter.
-        for w in branch.points.windows(2).filter(|w| w[0].wind_speed >= 1.0) {
-            let (a, b) = (w[0].metrics.omega_n, w[1].metrics.omega_n);
-            assert!(
-                (a - b).abs() < 0.25 * a.max(b),
-                "{block:?} {name}: |λ| {a} → {b} at U = {}",
-                w[1].wind_speed
             );
         }
     }
