@@ -31,7 +31,9 @@
 //!               "stability": "stable" | "neutral" | "unstable", "energy_shares": {…},
 //!               "confidence", "harmonic", "fd_uncertainty": |λ(h/2) − λ(h)|,
 //!               "condition": κ = 1/|wᴴv| | null (defective),
-//!               "resolved": false for a chain harmonic k > n/4 (never least damped),
+//!               "discretization_error": { "omega", "zeta": f | null } | null  expected
+//!                 relative errors of a chain harmonic (modes/discretization.rs),
+//!               "resolved": bool (that error ≤ settings.modes.max_discretization_error),
 //!               "reference": {…} | null }],
 //!   "stable": bool,
 //!   "references": [{ "block", "mode", "point_mass", "lumped_chain", "heavy_spring",

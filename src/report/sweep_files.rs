@@ -68,7 +68,7 @@ fn block_series(report: &SweepReport, block: BlockKind, all: bool) -> Vec<Series
     plotted_tracks(report, block, all)
         .into_iter()
         .enumerate()
-        .map(|(k, t)| series_of(t, k, format!("#{} {}", t.id, t.name)))
+        .map(|(k, t)| series_of(t, k, t.key.clone()))
         .collect()
 }
 
@@ -232,7 +232,7 @@ pub fn stability_summary(report: &SweepReport) -> String {
     let ranges: Vec<String> = report
         .instability_ranges
         .iter()
-        .map(|r| format!("{} {} (#{}) {}", r.block.as_str(), r.mode, r.id, r.describe()))
+        .map(|r| format!("{} {} (`{}`) {}", r.block.as_str(), r.mode, r.key, r.describe()))
         .collect();
     format!("UNSTABLE: {}{missing}.", ranges.join("; "))
 }
@@ -305,7 +305,7 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
             .map(|x| {
                 vec![
                     x.block.as_str().into(),
-                    format!("#{} {}", x.id, x.mode),
+                    x.key.clone(),
                     format!("{:.2}{}", x.from, if x.open_start { " (start of sweep)" } else { "" }),
                     format!("{:.2}{}", x.to, if x.open_end { " (end of sweep)" } else { "" }),
                 ]
@@ -384,8 +384,8 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
         let tracks = plotted_tracks(r, block, all_modes);
         let mut header: Vec<String> = vec!["U [m/s]".into()];
         for t in &tracks {
-            header.push(format!("#{} {} ζ", t.id, t.name));
-            header.push(format!("#{} τ_n [s]", t.id));
+            header.push(format!("{} ζ", t.key));
+            header.push(format!("{} τ_n [s]", t.key));
         }
         let rows: Vec<Vec<String>> = r
             .wind_speeds
@@ -404,7 +404,7 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
         page.table(&header, &rows);
         let flags: Vec<String> = tracks
             .iter()
-            .flat_map(|t| t.flags.iter().map(move |f| format!("#{} {}: {f}", t.id, t.name)))
+            .flat_map(|t| t.flags.iter().map(move |f| format!("{}: {f}", t.key)))
             .collect();
         if !flags.is_empty() {
             page.raw(&format!(

@@ -8,7 +8,7 @@
 //!   "title": "baseline" | "baseline (modified: k = v, …)",
 //!   "case": { …as run, after --set… }, "settings": { … },
 //!   "wind_speeds": [U …],
-//!   "instability_ranges": [{ "block", "mode", "id", "from", "to",      m/s; [] when stable
+//!   "instability_ranges": [{ "block", "mode", "key", "id", "from", "to", m/s; [] when stable
 //!                            "open_start", "open_end" }],
 //!   "least_damped": [{ "wind_speed", "block", "mode", "zeta" }],       one per analysed speed,
 //!                                                                      resolved modes only
@@ -18,7 +18,7 @@
 //!                          "validity_warnings" } | null,
 //!                "coupling": relative coupling | null,
 //!                "eigenvalues": { "longitudinal": [[re, im] …], "lateral": […] } | null }],
-//!   "tracked_modes": [{ "id", "block", "name", "flags": ["…"],
+//!   "tracked_modes": [{ "key", "id", "block", "name", "flags": ["…"],
 //!                       "points": [{ "wind_speed", "name", "sigma", "omega_d", "omega_n",
 //!                                    "zeta", "period_n", "period_d", "confidence", "mac",
 //!                                    "stability", "resolved" }] }]
@@ -27,12 +27,14 @@
 //!
 //! `open_start`: the mode is already unstable at the first speed of its branch, so `from`
 //! is that speed, not a crossing; `open_end`: still unstable at the branch's last speed
-//! (`to` is that speed: the range goes on past the sweep). `resolved` is false for a
-//! chain harmonic the element count does not resolve ([`crate::modes::Mode::resolved`]):
-//! such a point is never ranked as least damped.
+//! (`to` is that speed: the range goes on past the sweep). `resolved` is false for a mode
+//! the chain does not resolve ([`crate::modes::Mode::resolved`]): such a point is never
+//! ranked as least damped.
 //!
-//! Tracked modes keep one id and one name (the name given most often along the branch);
-//! the per-speed names are kept in their points and differences are listed in `flags`.
+//! A tracked mode has one name at every speed it covers (a branch whose name changes is
+//! split, the pieces linked in `flags`) and a stable `key`, `<block>.<name>[.<k>]`, the
+//! same for any wind-speed grid (`src/sweep/tracks.rs`); `id` is an internal index that
+//! changes with the grid. The CSV's second column is the key.
 
 use serde::{Deserialize, Serialize};
 
@@ -47,6 +49,7 @@ use crate::sweep::{InstabilityRange, LeastDamped, PointOutcome, Sweep};
 pub struct RangeRecord {
     pub block: BlockKind,
     pub mode: String,
+    pub key: String,
     pub id: usize,
     pub from: f64,
     pub to: f64,
@@ -124,6 +127,7 @@ pub struct TrackPointRecord {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrackRecord {
+    pub key: String,
     pub id: usize,
     pub block: BlockKind,
     pub name: String,
@@ -197,6 +201,7 @@ impl SweepReport {
             .tracks
             .iter()
             .map(|t| TrackRecord {
+                key: t.key.clone(),
                 id: t.id,
                 block: t.block,
                 name: t.name.clone(),
@@ -266,6 +271,7 @@ fn range_record(r: &InstabilityRange, sweep: &Sweep) -> RangeRecord {
     RangeRecord {
         block: r.block,
         mode: r.mode.clone(),
+        key: r.key.clone(),
         id: r.id,
         from: r.from,
         to: r.to,
@@ -284,12 +290,11 @@ fn least_record(l: &LeastDamped) -> LeastDampedRecord {
 }
 
 /// `modes.csv`: one row per (tracked mode, speed), header [`CSV_HEADER`]:
-/// `block` (longitudinal | lateral), `id` (the branch), `name` (the branch's name),
-/// `wind_speed [m/s]`, `sigma [1/s]` (Re λ), `omega_d [rad/s]` (Im λ), `omega_n [rad/s]`,
+/// `block` (longitudinal | lateral), `key` (the branch's stable key), `name` (the branch's
+/// name), `wind_speed [m/s]`, `sigma [1/s]` (Re λ), `omega_d [rad/s]` (Im λ), `omega_n [rad/s]`,
 /// `zeta [-]`, `period_n [s]`, `period_d [s]`, `stability` (`stable`, `neutral`,
 /// `unstable` or `undetermined`, as `stability` in the JSON) and `resolved` (`true`, or
-/// `false` for a chain harmonic the element count does not resolve); empty cells where a
-/// quantity is undefined.
+/// `false` for a mode the chain does not resolve); empty cells where a quantity is undefined.
 pub fn modes_csv(report: &SweepReport) -> String {
     format!("{CSV_HEADER}\n{}", csv_rows(&report.tracked_modes, None))
 }
@@ -313,7 +318,7 @@ pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
             s.push_str(&format!(
                 "{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 t.block.as_str(),
-                t.id,
+                t.key,
                 t.name,
                 p.wind_speed,
                 p.sigma,
@@ -330,4 +335,4 @@ pub fn csv_rows(tracks: &[TrackRecord], prefix: Option<&str>) -> String {
     s
 }
 
-pub const CSV_HEADER: &str = "block,id,name,wind_speed [m/s],sigma [1/s],omega_d [rad/s],omega_n [rad/s],zeta [-],period_n [s],period_d [s],stability,resolved";
+pub const CSV_HEADER: &str = "block,key,name,wind_speed [m/s],sigma [1/s],omega_d [rad/s],omega_n [rad/s],zeta [-],period_n [s],period_d [s],stability,resolved";
