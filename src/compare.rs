@@ -99,23 +99,55 @@ pub fn compared_modes(sweeps: &[ConfigurationSweep]) -> Vec<(BlockKind, String)>
     out
 }
 
-/// A configuration's branch for a named mode: the longest branch with that name. When no
-/// branch carries the name — the classifier of that configuration names the branch
-/// otherwise at most speeds, e.g. the relative added-mass form's pitch branch is
-/// `mixed:axial_spring+pitch` above 13 m/s — the branch with the most points named so
-/// (then the longest); none when no point of the block has the name.
-pub fn branch<'a>(report: &'a SweepReport, block: BlockKind, name: &str) -> Option<&'a TrackRecord> {
+/// A configuration's branch for a named mode: the longest track with that name, joined
+/// with the tracks it continues and is continued by ([`whole_branch`]: a branch is split
+/// where its classifier name changes, e.g. the relative added-mass form's pitch branch is
+/// `mixed:axial_spring+pitch` above 13 m/s); none when no track of the block has the name.
+pub fn branch(report: &SweepReport, block: BlockKind, name: &str) -> Option<TrackRecord> {
     let in_block = || report.tracked_modes.iter().filter(move |t| t.block == block);
-    in_block()
-        .filter(|t| t.name == name)
-        .max_by_key(|t| t.points.len())
-        .or_else(|| {
-            in_block()
-                .map(|t| (t.points.iter().filter(|p| p.name == name).count(), t))
-                .filter(|(named, _)| *named > 0)
-                .max_by_key(|(named, t)| (*named, t.points.len()))
-                .map(|(_, t)| t)
+    let seed = in_block().filter(|t| t.name == name).max_by_key(|t| t.points.len())?;
+    Some(whole_branch(report, seed))
+}
+
+/// A track joined with the tracks it continues and is continued by (a branch split where
+/// its name changes, `continues`/`continued_by`), named by the name most of its points
+/// carry (ties: the seed's); its key and flags are the seed's.
+fn whole_branch(report: &SweepReport, seed: &TrackRecord) -> TrackRecord {
+    let by_key = |key: &Option<String>| {
+        key.as_ref().and_then(|k| {
+            report
+                .tracked_modes
+                .iter()
+                .find(|t| t.block == seed.block && &t.key == k)
         })
+    };
+    let mut pieces = vec![seed];
+    let mut at = seed;
+    while let Some(before) = by_key(&at.continues).filter(|t| !pieces.iter().any(|p| std::ptr::eq(*p, *t))) {
+        pieces.insert(0, before);
+        at = before;
+    }
+    at = seed;
+    while let Some(after) = by_key(&at.continued_by).filter(|t| !pieces.iter().any(|p| std::ptr::eq(*p, *t))) {
+        pieces.push(after);
+        at = after;
+    }
+    let mut points: Vec<TrackPointRecord> = pieces.iter().flat_map(|t| t.points.iter().cloned()).collect();
+    points.sort_by(|a, b| a.wind_speed.total_cmp(&b.wind_speed));
+    let count = |n: &str| points.iter().filter(|p| p.name == n).count();
+    let name = pieces
+        .iter()
+        .map(|t| t.name.as_str())
+        .max_by(|a, b| count(a).cmp(&count(b)).then((*a == seed.name).cmp(&(*b == seed.name))))
+        .unwrap_or(&seed.name)
+        .to_string();
+    TrackRecord {
+        name,
+        continues: None,
+        continued_by: None,
+        points,
+        ..seed.clone()
+    }
 }
 
 /// Whether a branch point counts for worst ζ: above zero wind (at U = 0 nothing is damped

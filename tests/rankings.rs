@@ -71,9 +71,12 @@ fn worst_zeta_uses_the_same_speeds_for_every_configuration() {
     };
     let track = |points: Vec<TrackPointRecord>| TrackRecord {
         id: 0,
+        key: "lateral.pendulum".into(),
         block: BlockKind::Lateral,
         name: "pendulum".into(),
         flags: vec![],
+        continues: None,
+        continued_by: None,
         points,
     };
     // A has its weakest damping at 2 m/s, where B has no analysis.

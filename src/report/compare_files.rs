@@ -193,15 +193,16 @@ impl CompareReport {
         let modes: Vec<ModeComparison> = names
             .iter()
             .map(|(block, name)| {
-                let base: Option<&TrackRecord> = sweeps.first().and_then(|s| branch(&s.report, *block, name));
-                let branches: Vec<Option<&TrackRecord>> =
+                let branches: Vec<Option<TrackRecord>> =
                     sweeps.iter().map(|s| branch(&s.report, *block, name)).collect();
-                let present: Vec<&TrackRecord> = branches.iter().flatten().copied().collect();
+                let base: Option<&TrackRecord> = branches.first().and_then(Option::as_ref);
+                let present: Vec<&TrackRecord> = branches.iter().flatten().collect();
                 let (compared_speeds, dropped_speeds) = common_speeds(&speeds, &present);
                 let rows: Vec<ModeRow> = sweeps
                     .iter()
                     .zip(&branches)
-                    .map(|(s, &t)| ModeRow {
+                    .map(|(s, t)| (s, t.as_ref()))
+                    .map(|(s, t)| ModeRow {
                         label: s.configuration.label.clone(),
                         branch_name: t.filter(|t| t.name != *name).map(|t| t.name.clone()),
                         worst_zeta: t.and_then(|t| worst_zeta(t, &compared_speeds)),
@@ -245,10 +246,7 @@ impl CompareReport {
                 provenance: s.configuration.provenance.clone(),
                 case: s.configuration.case.clone(),
                 instability_ranges: s.report.instability_ranges.clone(),
-                tracked_modes: names
-                    .iter()
-                    .filter_map(|(b, n)| branch(&s.report, *b, n).cloned())
-                    .collect(),
+                tracked_modes: names.iter().filter_map(|(b, n)| branch(&s.report, *b, n)).collect(),
             })
             .collect();
         let labels: Vec<&str> = sweeps.iter().map(|s| s.configuration.label.as_str()).collect();

@@ -132,6 +132,12 @@ pub struct TrackRecord {
     pub block: BlockKind,
     pub name: String,
     pub flags: Vec<String>,
+    /// Key of the track this one continues (the same branch, named otherwise before it).
+    #[serde(default)]
+    pub continues: Option<String>,
+    /// Key of the track that continues this one.
+    #[serde(default)]
+    pub continued_by: Option<String>,
     pub points: Vec<TrackPointRecord>,
 }
 
@@ -206,6 +212,8 @@ impl SweepReport {
                 block: t.block,
                 name: t.name.clone(),
                 flags: t.flags.clone(),
+                continues: t.continues.clone(),
+                continued_by: t.continued_by.clone(),
                 points: t
                     .points
                     .iter()

@@ -79,6 +79,10 @@ pub struct TrackedMode {
     pub points: Vec<TrackedPoint>,
     /// Splits, low-confidence matches and crossings, in words.
     pub flags: Vec<String>,
+    /// Key of the track this one continues (the same branch, named otherwise before).
+    pub continues: Option<String>,
+    /// Key of the track that continues this one (the same branch, named otherwise after).
+    pub continued_by: Option<String>,
 }
 
 impl TrackedMode {

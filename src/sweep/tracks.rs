@@ -117,6 +117,11 @@ pub(super) fn track_block(
                 name: piece.name.clone(),
                 points: piece.points.clone(),
                 flags,
+                continues: piece.previous.map(|prev| keys[prev].clone()),
+                continued_by: pieces
+                    .iter()
+                    .position(|p| p.previous == Some(k))
+                    .map(|next| keys[next].clone()),
             }
         })
         .collect();
