@@ -135,8 +135,14 @@ fn sweep_page_has_the_new_plots_inlined_and_the_warnings() {
 
     // Mode shapes: the named modes at the lowest, middle and highest speed.
     let lateral = texts(&read(out.join("mode-shapes-lateral.svg")));
-    for name in ["pendulum", "roll", "yaw"] {
-        for u in [0, 10, 20] {
+    // The weathervane (yaw) root exists up to about 14 m/s in the baseline; above, the
+    // classifier names no lateral mode `yaw` (the yaw motion is in `mixed:roll+yaw`).
+    for (name, speeds) in [
+        ("pendulum", [0, 10, 20].as_slice()),
+        ("roll", &[0, 10, 20]),
+        ("yaw", &[0, 10]),
+    ] {
+        for &u in speeds {
             let title = format!(", U = {u} m/s");
             assert!(
                 lateral.iter().any(|x| x.contains(name) && x.ends_with(&title)),

@@ -188,7 +188,11 @@ fn analyze_json_the_matrix_sidecar_simulate_and_converge_record_the_overrides() 
     assert!(stdout.starts_with(&format!("case {title}, U = 5 m/s")), "{stdout}");
     let c = json_file(&conv);
     assert_eq!(c["provenance"], provenance);
-    assert!(c["rows"].is_array(), "the table is still there");
+    let studies = c["studies"].as_array().expect("one study per drag lumping");
+    assert!(
+        studies.iter().all(|st| st["rows"].is_array()),
+        "the tables are still there"
+    );
 }
 
 #[test]
