@@ -274,3 +274,21 @@ fn inlined_svg_ids_are_made_unique() {
     assert!(a.contains("id=\"damping-c\"") && a.contains("url(#damping-c)") && a.contains("href=\"#damping-c\""));
     assert!(!a.contains("id=\"c\""));
 }
+
+/// Plots mark the tracks the chain does not resolve: at n = 10 with the element-mean drag
+/// lumping the 2nd harmonic's ζ errs by 8 % (> 5 %), so its legend entry says so; the
+/// pendulum's does not.
+#[test]
+fn plot_legends_mark_unresolved_tracks() {
+    let (case, model) = common::baseline(&[]);
+    let sweep = aerostab::sweep::run_sweep(&model, &[1.0, 5.0], &case.settings);
+    let report = aerostab::report::sweep_json::SweepReport::new(&case, &sweep);
+    let files = aerostab::report::sweep_files::sweep_files(&report, false).unwrap();
+    let svg = files
+        .iter()
+        .find(|(name, _)| name == "root-locus-longitudinal.svg")
+        .map(|(_, bytes)| String::from_utf8(bytes.clone()).unwrap())
+        .unwrap();
+    assert!(svg.contains("longitudinal.tether_harmonic_2 (unresolved)"), "{svg}");
+    assert!(!svg.contains("longitudinal.pendulum (unresolved"));
+}

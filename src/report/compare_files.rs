@@ -376,7 +376,7 @@ fn html(r: &CompareReport, svgs: &[String]) -> String {
         "Natural period τ_n [s] (log scale) of each compared mode against wind speed U [m/s], one panel per mode, one curve per configuration.",
     );
     page.h2("At selected wind speeds");
-    page.p(&format!("Δ against the first configuration; worst ζ is the smallest damping ratio over the speeds above zero where every configuration has the mode resolved and not neutral (the same speeds for all; the speeds dropped are listed). Worst ζ closer than Δζ = {} (settings.report.zeta_resolution) are tied. (unresolved) marks a chain harmonic the element count does not resolve: it is not ranked. A configuration whose branch is named otherwise (its classifier names the mode differently at most speeds) shows that branch's name.", crate::format::fmt_num(r.zeta_resolution)));
+    page.p(&format!("Δ against the first configuration; worst ζ is the smallest damping ratio over the speeds above zero where every configuration has the mode resolved and not neutral (the same speeds for all; the speeds dropped are listed). Worst ζ closer than Δζ = {} (settings.report.zeta_resolution) are tied. (unresolved) marks a mode the element count does not resolve (its expected discretization error is above settings.modes.max_discretization_error, or it mixes a harmonic with a body mode): it is not ranked. A configuration whose branch is named otherwise (its classifier names the mode differently at most speeds) shows that branch's name.", crate::format::fmt_num(r.zeta_resolution)));
     for m in &r.modes {
         page.raw(&format!(
             "<h3>{} {}</h3><p class=\"note\">{} · {}</p>",

@@ -14,6 +14,7 @@ use super::plot::{
 };
 use super::sweep_json::{modes_csv, SweepReport, TrackRecord};
 use super::ReportError;
+use crate::format::fmt_num;
 use crate::linearize::BlockKind;
 
 /// How many of each block's lowest modes the plots show (unless all are asked for).
@@ -68,8 +69,19 @@ fn block_series(report: &SweepReport, block: BlockKind, all: bool) -> Vec<Series
     plotted_tracks(report, block, all)
         .into_iter()
         .enumerate()
-        .map(|(k, t)| series_of(t, k, t.key.clone()))
+        .map(|(k, t)| series_of(t, k, format!("{}{}", t.key, unresolved_mark(t))))
         .collect()
+}
+
+/// The legend's mark for a track the chain does not resolve: " (unresolved)" when no point
+/// is resolved, " (unresolved at U = a–b m/s)" when some are not.
+pub fn unresolved_mark(t: &TrackRecord) -> String {
+    let speeds: Vec<f64> = t.points.iter().filter(|p| !p.resolved).map(|p| p.wind_speed).collect();
+    match (speeds.first(), speeds.last()) {
+        _ if speeds.len() == t.points.len() && !speeds.is_empty() => " (unresolved)".into(),
+        (Some(a), Some(b)) => format!(" (unresolved at U = {}–{} m/s)", fmt_num(*a), fmt_num(*b)),
+        _ => String::new(),
+    }
 }
 
 fn plot_error(plot: &str) -> impl Fn(String) -> ReportError + '_ {
@@ -370,7 +382,7 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
         })
         .collect();
     page.table(&["U [m/s]", "block", "mode", "ζ"], &rows);
-    page.p("Chain harmonics above n/4 are left out here: the lumped chain misplaces their frequency and, because element drag sees the mean of the two end velocities, under-damps them by cos²(kπ/2n).");
+    page.p("Unresolved modes are left out here: a chain harmonic whose expected discretization error (in ω or ζ: src/modes/discretization.rs) is above settings.modes.max_discretization_error, or a mode that mixes a harmonic with a body mode. With the element-mean drag lumping the chain under-damps harmonic k by about cos²(kπ/2n); see `aerostab converge`.");
     let mut section = "";
     for f in figures {
         if f.section != section {

@@ -169,7 +169,7 @@ fn render_block(s: &mut String, b: &BlockAnalysis) {
     if b.modes.iter().any(|m| !m.resolved) {
         let _ = writeln!(
             s,
-            "  (unresolved): a chain harmonic the element count does not resolve (see `aerostab converge`); not ranked as least damped"
+            "  (unresolved): the element count does not resolve it (expected discretization error above settings.modes.max_discretization_error, or a harmonic mixed with a body mode; see `aerostab converge`); not ranked as least damped"
         );
     }
     for name in duplicate_names(b) {
