@@ -60,3 +60,20 @@ fn tied_configurations_are_not_ranked() {
         assert!(m.ranking.describe().starts_with("tied within Δζ = 0.001: "));
     }
 }
+
+/// The comparison's plot legends mark the branches the chain does not resolve (the 2nd
+/// harmonic at n = 10: its ζ errs by 8 % with the element-mean lumping).
+#[test]
+fn compare_plots_mark_unresolved_branches() {
+    let r = compare(&["aerostat.added_mass.form=relative"]);
+    let files = aerostab::report::compare_files::compare_files(&r).unwrap();
+    let damping = files
+        .iter()
+        .find(|(name, _)| name == "compare-damping.svg")
+        .map(|(_, bytes)| String::from_utf8_lossy(bytes).into_owned())
+        .unwrap();
+    assert!(
+        damping.contains("(unresolved)"),
+        "no unresolved mark in compare-damping.svg"
+    );
+}

@@ -44,6 +44,7 @@ use super::html::{esc, num, Page};
 use super::json::ToolInfo;
 use super::plot::{curves, curves::Quantity};
 use super::sweep_files::series_of;
+use super::sweep_files::unresolved_mark;
 use super::sweep_json::{csv_rows, RangeRecord, TrackRecord, CSV_HEADER};
 use super::ReportError;
 use crate::compare::{branch, common_speeds, compared_modes, worst_zeta, ConfigurationSweep};
@@ -297,7 +298,7 @@ pub fn compare_files(r: &CompareReport) -> Result<Files, ReportError> {
                     c.tracked_modes
                         .iter()
                         .find(|t| t.block == m.block && t.name == wanted)
-                        .map(|t| series_of(t, k, label))
+                        .map(|t| series_of(t, k, format!("{label}{}", unresolved_mark(t))))
                 })
                 .collect();
             (format!("{} {}", m.block.as_str(), m.name), series)
