@@ -7,22 +7,7 @@ mod common;
 use aerostab::report::plot::{hex, DATA_AREA_FILL, LEGEND_FILL, UNSTABLE_FILL};
 use common::{case_path, run_binary, TempDir};
 
-type Box4 = (f64, f64, f64, f64);
-
-fn attr(n: &roxmltree::Node, a: &str) -> f64 {
-    n.attribute(a).and_then(|v| v.parse().ok()).unwrap_or(0.0)
-}
-
-fn rects(svg: &str, fill: &str) -> Vec<Box4> {
-    let doc = roxmltree::Document::parse(svg).unwrap();
-    doc.descendants()
-        .filter(|n| n.has_tag_name("rect") && n.attribute("fill") == Some(fill))
-        .map(|n| {
-            let (x, y) = (attr(&n, "x"), attr(&n, "y"));
-            (x, y, x + attr(&n, "width"), y + attr(&n, "height"))
-        })
-        .collect()
-}
+use common::svg::{attr, rects, Box4};
 
 fn circles(svg: &str, fill: &str) -> Vec<(f64, f64)> {
     let doc = roxmltree::Document::parse(svg).unwrap();

@@ -1,6 +1,8 @@
 //! Shared helpers for the integration tests.
 #![allow(dead_code)]
 
+pub mod svg;
+
 use std::path::PathBuf;
 
 use aerostab::analysis::{analyze, Analysis};
