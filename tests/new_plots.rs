@@ -277,3 +277,51 @@ fn plot_legends_mark_unresolved_tracks() {
     assert!(svg.contains("longitudinal.tether_harmonic_2 (unresolved)"), "{svg}");
     assert!(!svg.contains("longitudinal.pendulum (unresolved"));
 }
+
+/// The report of a case whose weathervane branch the classifier names in several ways
+/// (θ₀ = −1°: split into short pieces): the long tracks (roll, the tether harmonics) are
+/// still plotted; the root-locus zoom never picks an unresolved branch as the critical
+/// one; the page's mode table and the mode shapes show stable keys and mark unresolved
+/// modes.
+#[test]
+fn short_split_pieces_do_not_hide_tracks_and_unresolved_modes_are_never_critical() {
+    let dir = TempDir::new("new-plots-pieces");
+    for (case, name) in [("pitch-1deg.json", "p1"), ("baseline.json", "base")] {
+        let out = dir.0.join(name);
+        run(&[
+            "sweep",
+            case_path(case).to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let damping = read(out.join("damping.svg"));
+        for key in ["lateral.pendulum", "lateral.roll", "lateral.tether_harmonic_1"] {
+            assert!(damping.lines().any(|l| l.trim() == key), "{case}: {key} not plotted");
+        }
+        for block in ["longitudinal", "lateral"] {
+            let locus = read(out.join(format!("root-locus-{block}.svg")));
+            let zoom = locus
+                .lines()
+                .skip_while(|l| !l.contains("zoom: critical branch"))
+                .take(1)
+                .collect::<String>();
+            assert!(!zoom.contains("unresolved"), "{case} {block}: {zoom}");
+        }
+        let html = read(out.join("index.html"));
+        assert!(
+            html.contains("tether_harmonic_2 (unresolved) ζ [-]"),
+            "{case}: the mode table marks unresolved modes"
+        );
+        let shapes = read(out.join("mode-shapes-lateral.svg"));
+        assert!(
+            shapes.contains("lateral.pendulum, U = 0 m/s"),
+            "{case}: mode shapes titled by key"
+        );
+        assert!(
+            !shapes
+                .lines()
+                .any(|l| l.starts_with('#') && l[1..].starts_with(|c: char| c.is_ascii_digit())),
+            "{case}: no internal ids (#35) in mode-shape titles"
+        );
+    }
+}

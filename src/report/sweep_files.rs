@@ -40,7 +40,18 @@ pub fn plotted_tracks(report: &SweepReport, block: BlockKind, all: bool) -> Vec<
         .iter()
         .filter(|t| t.block == block && t.points.len() >= 2 && t.points.iter().any(|p| p.zeta.is_some()))
         .collect();
-    tracks.sort_by(|a, b| median(a).total_cmp(&median(b)));
+    // A branch whose classifier name changes is split into pieces (`continues`): short
+    // pieces of a badly named branch must not push the long tracks (roll, the harmonics)
+    // off the plot, so tracks covering fewer than a quarter of the analysed speeds come
+    // after the others.
+    let analysed = report.points.iter().filter(|p| p.trim.is_some()).count();
+    let short = |t: &TrackRecord| 4 * t.points.len() < analysed;
+    tracks.sort_by(|a, b| {
+        short(a)
+            .cmp(&short(b))
+            .then(median(a).total_cmp(&median(b)))
+            .then(a.key.cmp(&b.key))
+    });
     if !all {
         tracks.truncate(PLOTTED_MODES);
     }
@@ -60,6 +71,7 @@ pub fn series_of(track: &TrackRecord, color: usize, label: String) -> Series {
                 omega_d: p.omega_d,
                 zeta: p.zeta,
                 period: p.period_n,
+                resolved: p.resolved,
             })
             .collect(),
     }
@@ -396,8 +408,8 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
         let tracks = plotted_tracks(r, block, all_modes);
         let mut header: Vec<String> = vec!["U [m/s]".into()];
         for t in &tracks {
-            header.push(format!("{} ζ", t.key));
-            header.push(format!("{} τ_n [s]", t.key));
+            header.push(format!("{}{} ζ [-]", t.key, unresolved_mark(t)));
+            header.push(format!("{}{} τ_n [s]", t.key, unresolved_mark(t)));
         }
         let rows: Vec<Vec<String>> = r
             .wind_speeds

@@ -49,6 +49,9 @@ pub struct SeriesPoint {
     pub omega_d: f64,
     pub zeta: Option<f64>,
     pub period: Option<f64>,
+    /// Whether the chain resolves the mode here (`Mode::resolved`): an unresolved point is
+    /// drawn but never makes its branch the critical one.
+    pub resolved: bool,
 }
 
 /// Tableau-10 qualitative colours: distinct in print and for most colour-blind readers.

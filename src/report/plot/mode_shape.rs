@@ -17,7 +17,12 @@ const BARS: [&str; 6] = ["x", "y", "z", "ℓφ", "ℓθ", "ℓψ"];
 fn cell(area: &DrawingArea<SVGBackend, Shift>, m: &ModeShape, k: usize) -> Result<(), String> {
     let area = area
         .titled(
-            &format!("#{} {}, U = {} m/s", m.id, m.name, m.wind_speed),
+            &format!(
+                "{}{}, U = {} m/s",
+                m.key,
+                if m.resolved { "" } else { " (unresolved)" },
+                m.wind_speed
+            ),
             ("sans-serif", 18),
         )
         .map_err(err)?;

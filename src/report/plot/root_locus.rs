@@ -55,9 +55,16 @@ fn full_range(series: &[Series]) -> Range {
     }
 }
 
-/// The index of the critical branch: the smallest ζ over its points (first on ties).
+/// The index of the critical branch: the smallest ζ over its resolved points (first on
+/// ties); none when no branch has a resolved point with a ζ.
 pub fn critical(series: &[Series]) -> Option<usize> {
-    let worst = |s: &Series| s.points.iter().filter_map(|p| p.zeta).fold(f64::INFINITY, f64::min);
+    let worst = |s: &Series| {
+        s.points
+            .iter()
+            .filter(|p| p.resolved)
+            .filter_map(|p| p.zeta)
+            .fold(f64::INFINITY, f64::min)
+    };
     (0..series.len())
         .filter(|&k| worst(&series[k]).is_finite())
         .min_by(|&a, &b| worst(&series[a]).total_cmp(&worst(&series[b])).then(a.cmp(&b)))

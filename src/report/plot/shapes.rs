@@ -48,9 +48,10 @@ pub struct TetherShape {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeShape {
     pub block: BlockKind,
-    /// The tracked mode's name and id.
+    /// The tracked mode's name and stable key, and whether the chain resolves it there.
     pub name: String,
-    pub id: usize,
+    pub key: String,
+    pub resolved: bool,
     pub wind_speed: f64,
     /// Displacement amplitude at nodes 0 … n, against s/L = i/n.
     pub envelope: Vec<(f64, f64)>,
@@ -105,12 +106,23 @@ impl SweepShapes {
         for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
             for name in SHAPE_MODES {
                 for &u in &mode_speeds {
-                    // The first track of that name with a point at this speed (a name can
-                    // label several branches, e.g. one that starts above zero wind).
-                    let Some((track, tp)) = sweep
+                    // The track of that name with a point at this speed: the main one
+                    // (key `<block>.<name>`) first, then the longest (a name can label
+                    // several pieces of split branches).
+                    let main_key = format!("{}.{name}", block.as_str());
+                    let mut candidates: Vec<&crate::sweep::TrackedMode> = sweep
                         .tracks
                         .iter()
                         .filter(|t| t.block == block && t.name == name)
+                        .collect();
+                    candidates.sort_by(|a, b| {
+                        (b.key == main_key)
+                            .cmp(&(a.key == main_key))
+                            .then(b.points.len().cmp(&a.points.len()))
+                            .then(a.key.cmp(&b.key))
+                    });
+                    let Some((track, tp)) = candidates
+                        .into_iter()
                         .find_map(|t| t.points.iter().find(|p| p.wind_speed == u).map(|p| (t, p)))
                     else {
                         continue;
@@ -128,7 +140,8 @@ impl SweepShapes {
                         modes.push(ModeShape {
                             block,
                             name: name.to_string(),
-                            id: track.id,
+                            key: track.key.clone(),
+                            resolved: mode.resolved,
                             wind_speed: u,
                             envelope: shape.0,
                             aerostat: shape.1,
