@@ -71,7 +71,7 @@ pub fn series_of(track: &TrackRecord, color: usize, label: String) -> Series {
                 omega_d: p.omega_d,
                 zeta: p.zeta,
                 period: p.period_n,
-                resolved: p.resolved,
+                ranked: p.resolved && p.stability != crate::modes::Stability::Neutral,
             })
             .collect(),
     }

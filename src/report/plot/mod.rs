@@ -49,9 +49,11 @@ pub struct SeriesPoint {
     pub omega_d: f64,
     pub zeta: Option<f64>,
     pub period: Option<f64>,
-    /// Whether the chain resolves the mode here (`Mode::resolved`): an unresolved point is
-    /// drawn but never makes its branch the critical one.
-    pub resolved: bool,
+    /// Whether the point counts for the least-damped choice, as in the reports' ranking:
+    /// resolved by the chain (`Mode::resolved`) and not neutral (at U = 0 every mode is
+    /// undamped aerodynamically). Other points are drawn but never make their branch the
+    /// critical one.
+    pub ranked: bool,
 }
 
 /// Tableau-10 qualitative colours: distinct in print and for most colour-blind readers.

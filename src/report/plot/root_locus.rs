@@ -55,13 +55,13 @@ fn full_range(series: &[Series]) -> Range {
     }
 }
 
-/// The index of the critical branch: the smallest ζ over its resolved points (first on
-/// ties); none when no branch has a resolved point with a ζ.
+/// The index of the critical branch: the smallest ζ over its ranked points (resolved, not
+/// neutral; first on ties); none when no branch has a ranked point with a ζ.
 pub fn critical(series: &[Series]) -> Option<usize> {
     let worst = |s: &Series| {
         s.points
             .iter()
-            .filter(|p| p.resolved)
+            .filter(|p| p.ranked)
             .filter_map(|p| p.zeta)
             .fold(f64::INFINITY, f64::min)
     };
