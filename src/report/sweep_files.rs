@@ -198,7 +198,7 @@ fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) ->
         "Trim against wind speed",
         TRIM_FILE,
         trim_plot::draw(report),
-        "Trim against wind speed U [m/s]: pitch θ [deg] (positive nose-down); blow-down [deg], the angle of the aerostat's c.m. from the vertical above the anchor; c.m. position x, z [m] (anchor at the origin, wind toward −x); top-element tension [N]; safety factor = break strength / largest element tension [–], with SF = 1 dashed and the region below it shaded.".into(),
+        "Trim against wind speed U [m/s]: pitch θ [deg] (positive nose-down); blow-down [deg], the angle of the tether's attachment point from the vertical above the anchor (the table's blow-down; the `blow_down` warning is beyond 60°); the c.m.'s downwind position x [m] (wind toward −x) and height z [m] (anchor at the origin); top-element tension [N]; safety factor = break strength / largest element tension [–], with SF = 1 dashed and the region below it shaded.".into(),
     )?;
     if let Some(shapes) = shapes {
         add(

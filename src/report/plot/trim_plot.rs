@@ -1,7 +1,9 @@
 //! The trim against wind speed U [m/s], from a sweep report's analysed points, in panels
 //! ([`super::lines`]): pitch θ [deg] (positive nose-down); blow-down [deg], the angle of
-//! the aerostat's c.m. from the vertical above the anchor, atan2(√(x² + y²), z); the c.m.
-//! position x and z [m] (inertial, anchor at the origin); the top element's tension [N];
+//! the tether's attachment point from the vertical above the anchor, atan2(√(x² + y²), z)
+//! (the report's `blow_down_deg`, the one the `blow_down` warning tests; zero at zero wind);
+//! the c.m. downwind position x and height z [m] in two panels (inertial, anchor at the
+//! origin); the top element's tension [N];
 //! and the safety factor (the report's: break strength / largest element tension [-]) with
 //! the line SF = 1 and the region below it shaded.
 
@@ -9,11 +11,6 @@ use super::lines::{self, Floor, Line, LinePanel};
 use super::style::Dash;
 use super::{color, PlotResult};
 use crate::report::sweep_json::SweepReport;
-
-/// The blow-down angle of a c.m. position [deg].
-pub fn blow_down_deg(p: [f64; 3]) -> f64 {
-    p[0].hypot(p[1]).atan2(p[2]).to_degrees()
-}
 
 fn line(label: &str, k: usize, points: Vec<(f64, f64)>) -> Line {
     Line {
@@ -51,19 +48,22 @@ pub fn draw(report: &SweepReport) -> PlotResult {
             "blow-down from the vertical",
             "blow-down [deg]",
             vec![line(
-                "c.m. from vertical",
+                "attachment point from vertical",
                 1,
-                series(&|t| blow_down_deg(t.aerostat_position)),
+                series(&|t| t.blow_down_deg),
             )],
             None,
         ),
         panel(
-            "aerostat c.m. position",
-            "position [m]",
-            vec![
-                line("x", 2, series(&|t| t.aerostat_position[0])),
-                line("z (height)", 3, series(&|t| t.aerostat_position[2])),
-            ],
+            "aerostat c.m. downwind position",
+            "x [m] (wind toward −x)",
+            vec![line("c.m. x", 2, series(&|t| t.aerostat_position[0]))],
+            None,
+        ),
+        panel(
+            "aerostat c.m. height",
+            "z [m]",
+            vec![line("c.m. z", 3, series(&|t| t.aerostat_position[2]))],
             None,
         ),
         panel(
@@ -83,20 +83,9 @@ pub fn draw(report: &SweepReport) -> PlotResult {
         ),
     ];
     lines::draw(
-        &format!("{}: trim against wind speed", report.case.name),
+        &format!("{}: trim against wind speed", report.title),
         "wind speed U [m/s]",
         &panels,
         3,
     )
-}
-
-#[cfg(test)]
-mod tests {
-    use super::blow_down_deg;
-
-    #[test]
-    fn blow_down_is_measured_from_the_vertical() {
-        assert!(blow_down_deg([0.0, 0.0, 300.0]).abs() < 1e-12);
-        assert!((blow_down_deg([-100.0, 0.0, 100.0]) - 45.0).abs() < 1e-12);
-    }
 }
