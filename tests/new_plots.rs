@@ -95,9 +95,9 @@ fn sweep_page_has_the_new_plots_inlined_and_the_warnings() {
     assert!(texts(&campbell).iter().any(|t| t.contains("ω_n [rad/s]")));
     legends_outside(&campbell, "campbell");
 
-    // Trim: five panels, SF = 1 and the region below shaded, the quantities with units.
+    // Trim: six panels (x and z apart), SF = 1 and the region below shaded, the quantities with units.
     let trim = read(out.join("trim.svg"));
-    assert_eq!(rects(&trim, &hex(&DATA_AREA_FILL)).len(), 5);
+    assert_eq!(rects(&trim, &hex(&DATA_AREA_FILL)).len(), 6);
     assert_eq!(rects(&trim, &hex(&UNSTABLE_FILL)).len(), 1);
     let t = texts(&trim);
     for label in [
