@@ -9,18 +9,23 @@ use plotters::prelude::*;
 use super::legend::{self, Entry};
 use super::shapes::TetherShape;
 use super::style::{draw_line, Dash};
-use super::{color, err, ticks, PlotResult, DATA_AREA_FILL};
+use super::{err, ticks, PlotResult, DATA_AREA_FILL};
 
 const PLOT: (u32, u32) = (820, 820);
 const MARGIN: u32 = 14;
 const X_AREA: u32 = 52;
 const Y_AREA: u32 = 80;
 
-/// Colour and dash of the k-th speed: the palette, then its dash patterns.
-pub fn style(k: usize) -> (RGBColor, Dash) {
+/// Colour and dash of the k-th of `n` speeds: a sequential scale from blue (lowest U) to
+/// red (highest U), so that no two speeds share a colour and the order reads at a glance;
+/// dashes alternate to tell neighbours apart.
+pub fn style(k: usize, n: usize) -> (RGBColor, Dash) {
+    let t = if n > 1 { k as f64 / (n - 1) as f64 } else { 0.0 };
+    let mix = |a: u8, b: u8| (f64::from(a) + t * (f64::from(b) - f64::from(a))).round() as u8;
+    let (low, high) = ((31u8, 90u8, 200u8), (200u8, 30u8, 40u8));
     (
-        color(k),
-        [Dash::Solid, Dash::Dashed, Dash::Dotted][(k / super::PALETTE.len()) % 3],
+        RGBColor(mix(low.0, high.0), mix(low.1, high.1), mix(low.2, high.2)),
+        [Dash::Solid, Dash::Dashed][k % 2],
     )
 }
 
@@ -92,12 +97,12 @@ pub fn draw(title: &str, shapes: &[TetherShape]) -> PlotResult {
         chart
             .draw_series(LineSeries::new(
                 vec![(x0, 0.0), (x1, 0.0)],
-                RGBColor(120, 90, 60).stroke_width(2),
+                RGBColor(90, 90, 90).stroke_width(2),
             ))
             .map_err(err)?;
         let mut entries: Vec<Entry> = vec![];
         for (k, (s, label)) in shapes.iter().zip(&labels).enumerate() {
-            let (c, d) = style(k);
+            let (c, d) = style(k, shapes.len());
             draw_line(&mut chart, s.nodes.clone(), d, c)?;
             let top = *s.nodes.last().expect("anchor and attachment");
             chart

@@ -47,11 +47,7 @@ pub fn draw(report: &SweepReport) -> PlotResult {
         panel(
             "blow-down from the vertical",
             "blow-down [deg]",
-            vec![line(
-                "attachment point from vertical",
-                1,
-                series(&|t| t.blow_down_deg),
-            )],
+            vec![line("attachment point from vertical", 1, series(&|t| t.blow_down_deg))],
             None,
         ),
         panel(
