@@ -11,9 +11,11 @@
 //! - `overrides` are `{ "key", "value" }` with the text on either side of the first `=`,
 //!   trimmed (exactly what was applied, see [`super::overrides`]), in command-line order.
 //! - [`Provenance::folder_name`] is deterministic: the case name, then `+key=value` per
-//!   override, with every character outside `A-Z a-z 0-9 . _ + = -` replaced by `_`; a name
-//!   longer than [`MAX_FOLDER_NAME`] bytes is cut and ends in `-` + the hash of the full
-//!   name, so two different override lists never share a folder by truncation.
+//!   override, with every character outside `A-Z a-z 0-9 . _ + = -` replaced by `_`; when
+//!   that replacement changed the text, `-` + 8 hex digits of the FNV-1a hash of the exact
+//!   text are appended (so `description=a/b` and `description=a_b` never share a folder);
+//!   a name longer than [`MAX_FOLDER_NAME`] bytes is cut and ends in `-` + the hash of the
+//!   full name, so two different override lists never share a folder by truncation.
 
 use serde::{Deserialize, Serialize};
 
@@ -106,7 +108,8 @@ impl Provenance {
 }
 
 /// `text` as a file name: characters outside `A-Z a-z 0-9 . _ + = -` become `_`, a leading
-/// `.` becomes `_`; longer than [`MAX_FOLDER_NAME`] bytes, it is cut and suffixed with
+/// `.` becomes `_`, and if that changed anything, `-` + the low 32 bits of the FNV-1a hash
+/// of `text` (8 hex digits) is appended; longer than [`MAX_FOLDER_NAME`] bytes, it is cut and suffixed with
 /// `-` and the FNV-1a hash of the whole text.
 pub fn safe_folder_name(text: &str) -> String {
     let mut s: String = text
@@ -121,6 +124,9 @@ pub fn safe_folder_name(text: &str) -> String {
         .collect();
     if s.starts_with('.') {
         s.replace_range(0..1, "_");
+    }
+    if s != text {
+        s.push_str(&format!("-{:08x}", fnv1a64(text.as_bytes()) & 0xffff_ffff));
     }
     if s.len() > MAX_FOLDER_NAME {
         // Every character is ASCII here, so any byte index is a boundary.
@@ -162,11 +168,29 @@ mod tests {
 
     #[test]
     fn folder_names_are_safe_and_bounded() {
-        assert_eq!(safe_folder_name("a b/../c\u{e9}"), "a_b_.._c_");
-        assert_eq!(safe_folder_name(".x"), "_x");
+        let odd = safe_folder_name("a b/../c\u{e9}");
+        assert!(
+            odd.starts_with("a_b_.._c_-") && odd.len() == "a_b_.._c_-".len() + 8,
+            "{odd}"
+        );
+        assert!(safe_folder_name(".x").starts_with("_x-"));
+        assert_eq!(safe_folder_name("b+k=1.5_x-y"), "b+k=1.5_x-y");
         let long_a = safe_folder_name(&format!("b+k={}", "1".repeat(300)));
         let long_b = safe_folder_name(&format!("b+k={}2", "1".repeat(300)));
         assert_eq!(long_a.len(), MAX_FOLDER_NAME);
         assert_ne!(long_a, long_b);
+    }
+
+    #[test]
+    fn overrides_that_sanitize_alike_get_distinct_folders() {
+        let folder = |set: &str| {
+            Provenance::from_file(std::path::Path::new("c.json"), b"{}", &[set.into()]).folder_name("baseline")
+        };
+        let slash = folder("description=a/b");
+        let under = folder("description=a_b");
+        assert_eq!(under, "baseline+description=a_b");
+        assert!(slash.starts_with("baseline+description=a_b-"), "{slash}");
+        assert_ne!(slash, under);
+        assert_ne!(slash, folder("description=a b"));
     }
 }
