@@ -23,8 +23,19 @@ fn parse_counts(text: &str) -> Result<Vec<usize>, String> {
     if counts.is_empty() || counts.iter().any(|&n| n == 0 || n > MAX_ELEMENTS) {
         return Err(format!("--elements {text}: counts must be in 1..={MAX_ELEMENTS}"));
     }
+    if let Some(n) = counts
+        .iter()
+        .enumerate()
+        .find_map(|(i, n)| counts[..i].contains(n).then_some(n))
+    {
+        return Err(format!(
+            "--elements {text}: each count must be given once ({n} is repeated)"
+        ));
+    }
     if counts.len() < 2 {
-        return Err(format!("--elements {text}: give at least two counts to extrapolate"));
+        return Err(format!(
+            "--elements {text}: give at least two distinct counts to extrapolate"
+        ));
     }
     Ok(counts)
 }
