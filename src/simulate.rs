@@ -7,7 +7,9 @@
 //!   tether modes, with a local error ~ (h|λ|)⁵/120 on them.
 //! - Linear: `δX(t) = exp(A t) δX₀`, stepped exactly with `exp(A Δt_out)`.
 //! - Agreement: per variable, the RMS of (nonlinear − linear) over the run divided by the
-//!   RMS of the linear response (a normalized RMS difference).
+//!   RMS of the linear response (a normalized RMS difference); a variable whose linear
+//!   response is below [`ROUND_OFF_FLOOR`] × the largest response (positions over the
+//!   tether length) is not excited linearly and gets no ratio.
 //!
 //! Only the aerostat is perturbed (the tether nodes start at their trim positions), as in
 //! the thesis. The run records whether it leaves the model's validity (a fin past 90°,
@@ -85,12 +87,20 @@ pub struct Simulation {
     /// Aerostat deviations from the trim (x, y, z [m], φ, θ, ψ [rad]) per output time.
     pub nonlinear: Vec<[f64; 6]>,
     pub linear: Vec<[f64; 6]>,
-    /// Normalized RMS difference per variable (None where the linear response is zero).
+    /// Normalized RMS difference per variable; None where the linear response is below
+    /// the round-off floor ([`ROUND_OFF_FLOOR`] × the largest RMS response of any
+    /// variable, positions over the tether length): "not excited".
     pub agreement: [Option<f64>; 6],
+    /// Per variable: the linear response is below the floor but the nonlinear one is not
+    /// (excited only through the nonlinearity; no ratio to give).
+    pub nonlinear_only: [bool; 6],
     /// Reasons the nonlinear run left the model's validity (empty when it did not).
     pub validity_warnings: Vec<ValidityWarning>,
 }
 
+/// A response whose RMS is below this fraction of the largest one (positions over the
+/// tether length, angles in rad) is round-off: not excited.
+pub const ROUND_OFF_FLOOR: f64 = 1e-9;
 /// At most this many output samples.
 pub const MAX_OUTPUT_SAMPLES: usize = 1_000_000;
 /// At most this much work: RK4 steps × states + output samples × states².
@@ -278,14 +288,19 @@ pub fn simulate(
         nonlinear.push(aerostat_deviation(&layout, &x, trim));
         linear.push(aerostat_deviation(&layout, lin.as_slice(), &vec![0.0; n]));
     }
+    // RMS per variable, positions over the tether length so that all six compare.
+    let rms = |f: &dyn Fn(usize) -> f64| {
+        (times.iter().enumerate().map(|(k, _)| f(k).powi(2)).sum::<f64>() / times.len() as f64).sqrt()
+    };
+    let scale = |v: usize| if v < 3 { 1.0 / model.tether.length } else { 1.0 };
+    let lin_rms: [f64; 6] = std::array::from_fn(|v| rms(&|k| linear[k][v]) * scale(v));
+    let nonlin_rms: [f64; 6] = std::array::from_fn(|v| rms(&|k| nonlinear[k][v]) * scale(v));
+    let floor = ROUND_OFF_FLOOR * lin_rms.iter().chain(&nonlin_rms).fold(0.0_f64, |m, &r| m.max(r));
     let agreement = std::array::from_fn(|v| {
-        let rms = |f: &dyn Fn(usize) -> f64| {
-            (times.iter().enumerate().map(|(k, _)| f(k).powi(2)).sum::<f64>() / times.len() as f64).sqrt()
-        };
-        let lin_rms = rms(&|k| linear[k][v]);
-        let diff_rms = rms(&|k| nonlinear[k][v] - linear[k][v]);
-        (lin_rms > 1e-12).then(|| diff_rms / lin_rms)
+        let diff_rms = rms(&|k| nonlinear[k][v] - linear[k][v]) * scale(v);
+        (lin_rms[v] > floor && lin_rms[v] > 0.0).then(|| diff_rms / lin_rms[v])
     });
+    let nonlinear_only = std::array::from_fn(|v| lin_rms[v] <= floor && nonlin_rms[v] > floor);
     Ok(Simulation {
         wind_speed: u,
         perturbation,
@@ -297,6 +312,7 @@ pub fn simulate(
         nonlinear,
         linear,
         agreement,
+        nonlinear_only,
         validity_warnings: warnings,
     })
 }

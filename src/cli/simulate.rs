@@ -46,6 +46,32 @@ pub fn parse_perturbation(text: &str) -> Result<Perturbation, String> {
     Ok(p)
 }
 
+/// Largest angle inside the linear range [rad].
+pub const LARGE_ANGLE: f64 = 0.5;
+/// Largest position, as a fraction of the tether length, inside the linear range.
+pub const LARGE_POSITION: f64 = 0.1;
+
+/// Which components of `p` are large (|angle| > [`LARGE_ANGLE`] rad, |position| >
+/// [`LARGE_POSITION`] × `tether_length`); none when all are small.
+pub fn large_perturbation(p: &Perturbation, tether_length: f64) -> Option<String> {
+    let mut big = vec![];
+    for (name, v) in [("x", p.x), ("y", p.y), ("z", p.z)] {
+        if v.abs() > LARGE_POSITION * tether_length {
+            big.push(format!(
+                "|{name}| = {} m > {} × tether length",
+                fmt_num(v.abs()),
+                LARGE_POSITION
+            ));
+        }
+    }
+    for (name, v) in [("phi", p.phi), ("theta", p.theta), ("psi", p.psi)] {
+        if v.abs() > LARGE_ANGLE {
+            big.push(format!("|{name}| = {} rad > {LARGE_ANGLE} rad", fmt_num(v.abs())));
+        }
+    }
+    (!big.is_empty()).then(|| big.join(", "))
+}
+
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
     let bad = |what: &str, v: f64| {
@@ -99,11 +125,19 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         s.fastest_eigenvalue,
         s.step
     );
-    for (v, a) in VARIABLES.iter().zip(s.agreement) {
+    for ((v, a), only) in VARIABLES.iter().zip(s.agreement).zip(s.nonlinear_only) {
         text.push_str(&format!(
             "  {v:<6} {}\n",
-            a.map(|x| format!("{:.2} %", 100.0 * x))
-                .unwrap_or_else(|| "– (not excited)".into())
+            match (a, only) {
+                (Some(x), _) => format!("{:.2} %", 100.0 * x),
+                (None, true) => "– (not excited linearly: excited only by the nonlinear response)".into(),
+                (None, false) => "– (not excited)".into(),
+            }
+        ));
+    }
+    if let Some(why) = large_perturbation(&perturbation, case.tether.length) {
+        text.push_str(&format!(
+            "WARNING the perturbation is large ({why}): far outside the linear range, the linear response is no reference\n"
         ));
     }
     for w in &s.validity_warnings {
