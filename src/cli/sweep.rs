@@ -52,6 +52,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     for p in report.points.iter().filter(|p| p.status != "analyzed") {
         text.push_str(&format!("{}\n", p.reason.as_deref().unwrap_or("no trim")));
     }
+    text.push_str(&warning_lines(&report));
     text.push_str("least damped (resolved modes only: an unresolved chain harmonic is never ranked):\n");
     for l in &report.least_damped {
         text.push_str(&format!(
@@ -65,4 +66,42 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
     out(&text)?;
     Ok(())
+}
+
+/// One line per validity-warning kind seen at the trims of the sweep, with the speeds it
+/// applies to: "warning: overload (safety factor < 1) at U = 13–20 m/s (8 speeds)".
+pub fn warning_lines(report: &SweepReport) -> String {
+    use crate::trim::WarningKind;
+    let mut kinds: Vec<(WarningKind, Vec<f64>)> = vec![];
+    for p in &report.points {
+        for w in p.trim.iter().flat_map(|t| &t.validity_warnings) {
+            match kinds.iter_mut().find(|(k, _)| *k == w.kind) {
+                Some((_, at)) if at.contains(&p.wind_speed) => {}
+                Some((_, at)) => at.push(p.wind_speed),
+                None => kinds.push((w.kind, vec![p.wind_speed])),
+            }
+        }
+    }
+    let mut text = String::new();
+    for (kind, at) in kinds {
+        let what = match kind {
+            WarningKind::Overload => "overload (safety factor < 1)".to_string(),
+            k => k.as_str().replace('_', " "),
+        };
+        let (lo, hi) = at
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &u| (a.min(u), b.max(u)));
+        let range = if at.len() == 1 {
+            format!("U = {} m/s (1 speed)", crate::format::fmt_num(lo))
+        } else {
+            format!(
+                "U = {}–{} m/s ({} speeds)",
+                crate::format::fmt_num(lo),
+                crate::format::fmt_num(hi),
+                at.len()
+            )
+        };
+        text.push_str(&format!("warning: {what} at {range}\n"));
+    }
+    text
 }
