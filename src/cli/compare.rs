@@ -36,6 +36,12 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
                 "--set-variant {v}: the name `{name}` is given to an earlier variant (each variant needs its own name)"
             )));
         }
+        if let Some(c) = configs.iter().find(|c| c.label == name) {
+            return Err(CliError::BadArgument(format!(
+                "--set-variant {v}: the name `{name}` is already the label of the configuration from {} (each configuration needs its own label)",
+                c.provenance.case_file.as_deref().unwrap_or("a case file")
+            )));
+        }
         names.push(name.clone());
         let mut all = args.overrides.clone();
         all.extend(sets.iter().cloned());
@@ -120,7 +126,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             "{:<12} {:<20} {}{}\n",
             m.block.as_str(),
             m.name,
-            m.ranking.describe(),
+            m.ranking_text(),
             if unresolved.is_empty() {
                 String::new()
             } else {

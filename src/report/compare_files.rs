@@ -47,7 +47,7 @@ use super::sweep_files::series_of;
 use super::sweep_files::unresolved_mark;
 use super::sweep_json::{csv_rows, RangeRecord, TrackRecord, CSV_HEADER};
 use super::ReportError;
-use crate::compare::{branch, common_speeds, compared_modes, worst_zeta, ConfigurationSweep};
+use crate::compare::{branch, common_speeds, compared_modes, rankable, worst_zeta, ConfigurationSweep};
 use crate::linearize::BlockKind;
 use crate::model::provenance::Override;
 use crate::model::{Case, Provenance};
@@ -160,6 +160,29 @@ pub struct ModeComparison {
     pub dropped_speeds: Vec<f64>,
     pub rows: Vec<ModeRow>,
     pub ranking: Ranking,
+    /// Labels of the configurations with no rankable point of the mode at any speed
+    /// (no branch, or none resolved, damped and above zero wind).
+    #[serde(default)]
+    pub unrankable: Vec<String>,
+}
+
+impl ModeComparison {
+    /// The ranking's description; when nothing was ranked, why — true to the data: no
+    /// configuration has a rankable point, or some have none (named), or they have them
+    /// only at different speeds.
+    pub fn ranking_text(&self) -> String {
+        if !self.ranking.top.is_empty() || self.unrankable.len() == self.rows.len() {
+            return self.ranking.describe();
+        }
+        if self.unrankable.is_empty() {
+            return "– (nothing to rank: no speed at which every configuration has the mode resolved and damped)"
+                .into();
+        }
+        format!(
+            "– (nothing to rank: not every configuration has the mode resolved at a common speed: no resolved, damped point in {})",
+            self.unrankable.join(", ")
+        )
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -235,6 +258,12 @@ impl CompareReport {
                     compared_speeds,
                     dropped_speeds,
                     ranking: rank(&zetas, resolution),
+                    unrankable: sweeps
+                        .iter()
+                        .zip(&branches)
+                        .filter(|(_, t)| !t.as_ref().is_some_and(|t| t.points.iter().any(rankable)))
+                        .map(|(s, _)| s.configuration.label.clone())
+                        .collect(),
                     rows,
                 }
             })
@@ -321,11 +350,12 @@ pub fn compare_files(r: &CompareReport) -> Result<Files, ReportError> {
         (COMPARE_PLOTS[0], Quantity::Damping, "damping ratio"),
         (COMPARE_PLOTS[1], Quantity::Period, "natural period"),
     ] {
-        let svg =
-            curves::draw(&format!("comparison: {what} per mode"), q, &panels).map_err(|message| ReportError::Plot {
+        let svg = curves::draw(&format!("{}: {what} per mode", r.title), q, &panels).map_err(|message| {
+            ReportError::Plot {
                 plot: file.into(),
                 message,
-            })?;
+            }
+        })?;
         files.push((file.into(), svg.clone().into_bytes()));
         svgs.push(svg);
     }
@@ -383,7 +413,7 @@ fn html(r: &CompareReport, svgs: &[String]) -> String {
             "<h3>{} {}</h3><p class=\"note\">{} · {}</p>",
             esc(m.block.as_str()),
             esc(&m.name),
-            esc(&m.ranking.describe()),
+            esc(&m.ranking_text()),
             esc(&speeds_note(m))
         ));
         let mut header: Vec<String> = vec!["configuration".into(), "worst ζ [-]".into()];
