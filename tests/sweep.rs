@@ -160,7 +160,8 @@ fn report_files_are_complete_and_consistent() {
                     .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(stroke.as_str()))
                     .count();
                 assert!(series >= 1, "{name}: no series for {}", t.key);
-                let label = t.key.clone();
+                // The legend names the key, marked where the chain does not resolve it.
+                let label = format!("{}{}", t.key, aerostab::report::sweep_files::unresolved_mark(t));
                 assert!(
                     doc.descendants().any(|n| n.text().is_some_and(|x| x.trim() == label)),
                     "{name}: no legend `{label}`"
