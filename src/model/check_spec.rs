@@ -19,10 +19,12 @@
 //! elastic law), or where a speed has no trim. All the stability checks of one case share
 //! one sweep over the union of their grids.
 //!
-//! `mode` must be a name the classifier can give ([`mode_name_rule`]): `pendulum`,
-//! `pitch`, `roll`, `yaw`, `axial_spring`, `tether_harmonic_<k>`, `axial_harmonic_<k>`
-//! (k ≥ 1) or `mixed:<a>+<b>` of two of those; a typo (`pendulm`) is bad input naming the
-//! known names. A field of another kind (e.g. `period_s` in a `no_unstable` check) is bad
+//! `mode` must be a name the classifier can give ([`mode_name_rule`], from the
+//! classifier's own name set in [`crate::modes::classify`]): `pendulum`, `pitch`, `roll`,
+//! `yaw`, `axial_spring`, `tether_harmonic_<k>`, `axial_harmonic_<k>` (k ≥ 1),
+//! `pendulum.slow` / `pendulum.fast` (the two real roots of an overdamped swing) or
+//! `mixed:<a>+<b>` of two different names of the first seven; a typo (`pendulm`) or
+//! `mixed:pendulum+pendulum` is bad input naming the known names. A field of another kind (e.g. `period_s` in a `no_unstable` check) is bad
 //! input too, so a check never silently ignores what it was given.
 
 use serde::{Deserialize, Serialize};
@@ -31,6 +33,7 @@ use super::error::Problem;
 use super::state::BlockKind;
 use super::wind::{is_valid_wind_speed, MAX_WIND_SPEED};
 use crate::format::fmt_num;
+use crate::modes::classify::{FAMILY_NAMES, HARMONIC_PREFIXES, OVERDAMPED_FAST, OVERDAMPED_SLOW};
 
 /// Grid step of a stability check without `wind_step` [m/s].
 pub const DEFAULT_WIND_STEP: f64 = 0.5;
@@ -173,21 +176,21 @@ pub fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
     speeds
 }
 
-const SIMPLE_NAMES: [&str; 5] = ["pendulum", "pitch", "roll", "yaw", "axial_spring"];
-const NUMBERED_NAMES: [&str; 2] = ["tether_harmonic", "axial_harmonic"];
-
 /// The names the classifier gives, in words (for messages).
 pub fn known_mode_names() -> String {
     format!(
-        "{}, {}, or mixed:<a>+<b> of two of those",
-        SIMPLE_NAMES.join(", "),
-        NUMBERED_NAMES.map(|n| format!("{n}_<k> (k >= 1)")).join(", ")
+        "{}, {}; {}, {} (the two real roots of an overdamped swing); or mixed:<a>+<b> of two different names of the first list",
+        FAMILY_NAMES.join(", "),
+        HARMONIC_PREFIXES.map(|n| format!("{n}_<k> (k >= 1)")).join(", "),
+        OVERDAMPED_SLOW,
+        OVERDAMPED_FAST,
     )
 }
 
-fn single_name(name: &str) -> bool {
-    SIMPLE_NAMES.contains(&name)
-        || NUMBERED_NAMES.iter().any(|prefix| {
+/// A name a motion family gives ([`FAMILY_NAMES`] or `<prefix>_<k>`, k ≥ 1).
+fn family_name(name: &str) -> bool {
+    FAMILY_NAMES.contains(&name)
+        || HARMONIC_PREFIXES.iter().any(|prefix| {
             name.strip_prefix(prefix)
                 .and_then(|rest| rest.strip_prefix('_'))
                 .is_some_and(|k| {
@@ -201,8 +204,8 @@ pub fn mode_name_rule(name: &str) -> Result<(), String> {
     let known = match name.strip_prefix("mixed:") {
         Some(pair) => pair
             .split_once('+')
-            .is_some_and(|(a, b)| single_name(a) && single_name(b)),
-        None => single_name(name),
+            .is_some_and(|(a, b)| a != b && family_name(a) && family_name(b)),
+        None => family_name(name) || name == OVERDAMPED_SLOW || name == OVERDAMPED_FAST,
     };
     if known {
         Ok(())
@@ -426,6 +429,8 @@ mod tests {
             "tether_harmonic_2",
             "axial_harmonic_13",
             "mixed:roll+tether_harmonic_1",
+            "pendulum.slow",
+            "pendulum.fast",
         ] {
             assert!(mode_name_rule(ok).is_ok(), "{ok}");
         }
@@ -435,11 +440,16 @@ mod tests {
             "tether_harmonic_",
             "mixed:roll",
             "mixed:roll+x",
+            "mixed:pendulum+pendulum",
+            "mixed:pendulum.slow+roll",
+            "pendulum.medium",
             "Pitch",
         ] {
             let rule = mode_name_rule(bad).unwrap_err();
             assert!(
-                rule.contains(&format!("`{bad}`")) && rule.contains("pendulum, pitch"),
+                rule.contains(&format!("`{bad}`"))
+                    && rule.contains("pendulum, pitch")
+                    && rule.contains("pendulum.slow, pendulum.fast"),
                 "{rule}"
             );
         }

@@ -72,6 +72,14 @@ fn families(s: &EnergyShares) -> [(Family, f64); 6] {
     ]
 }
 
+/// The names a motion family gives to a line-shaped (or rigid-body) motion: both swings'
+/// `pendulum`, then pitch, roll, yaw and the axial `axial_spring`. With the numbered names,
+/// [`OVERDAMPED_SLOW`], [`OVERDAMPED_FAST`] and `mixed:<a>+<b>` of two different family
+/// names, these are every name the classifier gives.
+pub const FAMILY_NAMES: [&str; 5] = ["pendulum", "pitch", "roll", "yaw", "axial_spring"];
+/// The prefixes of the numbered names `<prefix>_<k>` (k ≥ 1): swing, axial.
+pub const HARMONIC_PREFIXES: [&str; 2] = ["tether_harmonic", "axial_harmonic"];
+
 /// Name a family's motion: (name, shape clarity, harmonic number).
 fn family_name(
     family: Family,
@@ -82,12 +90,12 @@ fn family_name(
     basis: &SineBasis,
 ) -> (String, f64, Option<usize>) {
     let (component, aerostat_share, line_name, harmonic_prefix) = match family {
-        Family::Roll => return ("roll".into(), 1.0, None),
-        Family::Pitch => return ("pitch".into(), 1.0, None),
-        Family::Yaw => return ("yaw".into(), 1.0, None),
-        Family::InPlaneSwing => (1, shares.aerostat_normal, "pendulum", "tether_harmonic"),
-        Family::LateralSwing => (2, shares.aerostat_lateral, "pendulum", "tether_harmonic"),
-        Family::Axial => (0, shares.aerostat_axial, "axial_spring", "axial_harmonic"),
+        Family::Roll => return (FAMILY_NAMES[2].into(), 1.0, None),
+        Family::Pitch => return (FAMILY_NAMES[1].into(), 1.0, None),
+        Family::Yaw => return (FAMILY_NAMES[3].into(), 1.0, None),
+        Family::InPlaneSwing => (1, shares.aerostat_normal, FAMILY_NAMES[0], HARMONIC_PREFIXES[0]),
+        Family::LateralSwing => (2, shares.aerostat_lateral, FAMILY_NAMES[0], HARMONIC_PREFIXES[0]),
+        Family::Axial => (0, shares.aerostat_axial, FAMILY_NAMES[4], HARMONIC_PREFIXES[1]),
     };
     let u: Vec<Complex<f64>> = d.nodes.iter().map(|node| node[component]).collect();
     let shape = analyze_shape(&u, node_mass, aerostat_share * total, basis);
