@@ -178,6 +178,17 @@ fn a_stability_check_finds_the_bisected_window_and_fails_on_overload() {
     assert!(reason.contains("strain_limit"), "{reason}");
     assert!(!reason.contains("unstable"), "{reason}");
     assert_eq!(r[1]["over"]["speeds"], 97);
+    // Each warning has its machine-readable kind, as a validity warning does.
+    let warnings = r[1]["warnings"].as_array().unwrap();
+    assert_eq!(warnings[0]["kind"], "overload", "{warnings:?}");
+    assert!(
+        warnings[0]["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("overload at U = 57"),
+        "{warnings:?}"
+    );
+    assert_eq!(warnings[1]["kind"], "strain_limit", "{warnings:?}");
     assert_eq!(r[2]["passed"], false);
     assert!(r[2]["got"].as_f64().unwrap() < 0.0, "{}", r[2]);
     assert_eq!(r[2]["over"]["step"], 0.5, "the default step");

@@ -23,7 +23,8 @@
 //!     // stability checks only:
 //!     "over": {"from": 4.0, "to": 20.0, "step": 0.5, "analysed": 33, "speeds": 33},
 //!     "unstable_ranges": [{"block": "lateral", "mode": "pendulum", "from": 3.38, "to": 17.27}],
-//!     "warnings": ["overload at U = 57 … 100 m/s (44 speeds): …"]
+//!     "warnings": [{"kind": "overload",           // as a validity warning's kind
+//!                   "message": "overload at U = 57 … 100 m/s (44 speeds): …"}]
 //!   }]
 //! }
 //! ```

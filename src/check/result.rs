@@ -5,6 +5,8 @@
 
 use serde::Serialize;
 
+use crate::trim::warning::ValidityWarning;
+
 /// Relative (per cent of the expected value) or absolute (the quantity's unit).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -108,9 +110,10 @@ pub struct CheckResult {
     /// A stability check's unstable ranges inside its speeds.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub unstable_ranges: Vec<UnstableRange>,
-    /// A stability check's disqualifying validity warnings (`overload`, `strain_limit`).
+    /// A stability check's disqualifying validity warnings (`overload`, `strain_limit`),
+    /// each with its `kind` and a message naming the speeds and the first speed's numbers.
     #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub warnings: Vec<String>,
+    pub warnings: Vec<ValidityWarning>,
 }
 
 impl CheckResult {

@@ -18,7 +18,7 @@ use crate::format::fmt_num;
 use crate::model::check_spec::Demand;
 use crate::modes::Verdict;
 use crate::sweep::Sweep;
-use crate::trim::warning::WarningKind;
+use crate::trim::warning::{ValidityWarning, WarningKind};
 
 /// A stability check to evaluate on a case's sweep.
 #[derive(Debug, Clone)]
@@ -137,7 +137,7 @@ pub fn evaluate(case: &str, sweep: &Sweep, c: &StabilityCheck) -> CheckResult {
         if let Some((_, message)) = hits.first() {
             let speeds: Vec<f64> = hits.iter().map(|h| h.0).collect();
             let text = format!("{} at {}: {message}", kind.as_str(), speeds_text(&speeds));
-            r.warnings.push(text.clone());
+            r.warnings.push(ValidityWarning::new(kind, text.clone()));
             reasons.push(text);
         }
     }
