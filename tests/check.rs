@@ -238,12 +238,24 @@ fn set_is_applied_and_recorded_with_the_case_files_hash() {
     // A 100 m tether does not have the 300 m tether's thesis periods: the override ran.
     assert_eq!(code, 1, "{out}{err}");
     let doc = read_json(&json);
-    assert_eq!(doc["overrides"], serde_json::json!(["tether.length=100"]));
+    assert!(
+        doc.get("overrides").is_none(),
+        "overrides are in each input's provenance"
+    );
     let bytes = std::fs::read(case_path("baseline.json")).unwrap();
     let input = &doc["inputs"][0];
-    assert_eq!(input["path"], "cases/baseline.json");
-    assert_eq!(input["bytes"], bytes.len());
-    assert_eq!(input["sha256"], aerostab::check::sha256::sha256_hex(&bytes));
+    assert_eq!(input["case"], "baseline");
+    // The same record as every other command's `provenance`.
+    let expected = aerostab::model::Provenance::from_file(
+        std::path::Path::new("cases/baseline.json"),
+        &bytes,
+        &["tether.length=100".to_string()],
+    );
+    assert_eq!(input["provenance"], serde_json::to_value(&expected).unwrap());
+    assert_eq!(
+        input["provenance"]["overrides"],
+        serde_json::json!([{"key": "tether.length", "value": "100"}])
+    );
     let (code, _, err) = check(&["cases/baseline.json", "--set", "tether.lenght=100"]);
     assert_eq!(code, 2, "{err}");
 }

@@ -1,12 +1,13 @@
-//! The JSON output of `aerostab check --json FILE` (format 2):
+//! The JSON output of `aerostab check --json FILE` (format 3):
 //!
 //! ```json
 //! {
 //!   "tool": "aerostab check",
-//!   "format": 2,
-//!   "inputs": [{"path": "cases/baseline.json", "case": "baseline", "bytes": 9213,
-//!               "sha256": "<64 hex digits of the file's bytes as read>"}],
-//!   "overrides": ["tether.length=100"],          // every --set, in order, applied to every case
+//!   "format": 3,
+//!   "inputs": [{"case": "baseline",              // one per case file, in the order read
+//!               "provenance": {"case_file": "cases/baseline.json",   // crate::model::Provenance,
+//!                              "case_fnv1a64": "<16 hex digits>",     // as in every report
+//!                              "overrides": [{"key": "tether.length", "value": "100"}]}}],
 //!   "fail_on_unstable": false,
 //!   "summary": {"total": 66, "passed": 65, "failed": 1,
 //!               "failing": [{"case": "baseline", "check": "…", "reason": "…"}]},
@@ -37,15 +38,15 @@
 use serde::Serialize;
 
 use super::result::CheckResult;
+use crate::model::Provenance;
 
 /// One case file as read.
 #[derive(Debug, Clone, Serialize)]
 pub struct Input {
-    pub path: String,
     /// The case's `name`.
     pub case: String,
-    pub bytes: usize,
-    pub sha256: String,
+    /// The file, its hash and every `--set` applied to it — the record every report has.
+    pub provenance: Provenance,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -88,24 +89,17 @@ pub struct CheckDocument<'a> {
     pub tool: &'static str,
     pub format: u32,
     pub inputs: &'a [Input],
-    pub overrides: &'a [String],
     pub fail_on_unstable: bool,
     pub summary: Summary,
     pub results: &'a [CheckResult],
 }
 
 impl<'a> CheckDocument<'a> {
-    pub fn new(
-        inputs: &'a [Input],
-        overrides: &'a [String],
-        fail_on_unstable: bool,
-        results: &'a [CheckResult],
-    ) -> Self {
+    pub fn new(inputs: &'a [Input], fail_on_unstable: bool, results: &'a [CheckResult]) -> Self {
         Self {
             tool: "aerostab check",
-            format: 2,
+            format: 3,
             inputs,
-            overrides,
             fail_on_unstable,
             summary: Summary::of(results),
             results,

@@ -15,7 +15,6 @@
 pub mod document;
 pub mod reference;
 pub mod result;
-pub mod sha256;
 pub mod stability;
 pub mod table;
 

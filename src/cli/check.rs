@@ -3,8 +3,8 @@
 //! pass, 1 when any fails, 2 on bad input (a check naming an unknown mode or field, a bad
 //! `--set`, more than [`MAX_CASE_FILES`] case files, or one larger than 4 MiB) — every case
 //! is read and validated before any analysis runs. The text table is
-//! [`crate::check::table`]; the JSON output (case files with their SHA-256, every `--set`,
-//! the summary and every result) is documented in [`crate::check::document`].
+//! [`crate::check::table`]; the JSON output (each case file's
+//! [`crate::model::Provenance`], as every report records it, the summary and every result) is documented in [`crate::check::document`].
 
 use std::path::PathBuf;
 
@@ -13,9 +13,8 @@ use super::error::CliError;
 use super::out;
 use crate::budget::{threads, Estimate};
 use crate::check::document::{CheckDocument, Input};
-use crate::check::sha256::sha256_hex;
 use crate::check::{reference_speeds, run_checks, stability_checks, sweep_speeds, table, CheckResult};
-use crate::model::{parse_case, read_case_file};
+use crate::model::load_case_recorded;
 use crate::report::write::write_atomic;
 
 /// At most this many case files in one `check` (each read up to
@@ -68,14 +67,10 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
     let mut cases = vec![];
     let mut inputs = vec![];
     for f in case_files(&paths)? {
-        let text = read_case_file(&f)?;
-        let shown = f.display().to_string();
-        let case = parse_case(&text, &shown, &args.overrides)?;
+        let (case, provenance) = load_case_recorded(&f, &args.overrides)?;
         inputs.push(Input {
-            path: shown,
             case: case.name.clone(),
-            bytes: text.len(),
-            sha256: sha256_hex(text.as_bytes()),
+            provenance,
         });
         cases.push(case);
     }
@@ -101,7 +96,7 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
         .collect();
     out(&table::render(&results))?;
     if let Some(path) = &args.json {
-        let json = CheckDocument::new(&inputs, &args.overrides, args.fail_on_unstable, &results).to_json();
+        let json = CheckDocument::new(&inputs, args.fail_on_unstable, &results).to_json();
         write_atomic(path, json.as_bytes())?;
     }
     let failed = results.iter().filter(|r| !r.passed).count();
