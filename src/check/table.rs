@@ -1,12 +1,14 @@
 //! The text table of `check`: one row per check (case, check, expected, got, deviation,
 //! tolerance, source number, PASS or FAIL with the reason), every column as wide as its
 //! widest cell (counted in characters, so `τ`, `ζ` and `∈` take one), then the numbered
-//! sources, the count, and the failing checks by case and name.
+//! sources, the count, and the failing checks by case and name. Expected and found values
+//! are [`fmt_num`]'s (6 significant digits, an exponent outside [1e-3, 1e6)).
 
 use super::result::CheckResult;
+use crate::format::fmt_num;
 
 fn number(v: Option<f64>) -> String {
-    v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "–".into())
+    v.map(fmt_num).unwrap_or_else(|| "–".into())
 }
 
 /// The expected and found cells of a row.
@@ -23,7 +25,9 @@ fn values(r: &CheckResult) -> (String, String) {
             ("no unstable".into(), got)
         }
         "min_zeta" => (
-            r.expected.map(|z| format!("≥ {z:.4}")).unwrap_or_else(|| "–".into()),
+            r.expected
+                .map(|z| format!("≥ {}", fmt_num(z)))
+                .unwrap_or_else(|| "–".into()),
             number(r.got),
         ),
         "decided" => ("decided".into(), "undetermined".into()),
@@ -134,5 +138,16 @@ mod tests {
         assert_eq!(end(lines[1], "[1]"), end(lines[2], "[1]"), "{text}");
         assert!(lines[1].contains(&"x".repeat(90)), "{text}");
         assert!(text.contains("1 passed, 1 failed\nfailed:\n  bb: τ\n"), "{text}");
+    }
+
+    #[test]
+    fn number_cells_are_the_projects_numbers() {
+        let mut r = CheckResult::new("a", "x".into(), "reference", "s".into(), String::new());
+        r.expected = Some(1e300);
+        r.got = Some(45.746_123);
+        let mut z = CheckResult::new("a", "y".into(), "min_zeta", "s".into(), String::new());
+        z.expected = Some(0.01);
+        assert_eq!(values(&r), ("1e300".to_string(), "45.7461".to_string()));
+        assert_eq!(values(&z).0, "≥ 0.01");
     }
 }

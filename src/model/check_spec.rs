@@ -8,7 +8,7 @@
 //! |---|---|---|
 //! | `reference` | `block`, `mode`, `wind_speed` [m/s], `period_s` [s] and/or `zeta` [-], exactly one of `tolerance_pct` [%] and `tolerance_abs` [s or -] | the named mode's τ_n (ζ) at that speed is within the tolerance of the expected value |
 //! | `no_unstable` | `wind_range` [m/s] `[a, b]`, `wind_step` [m/s] (default [`DEFAULT_WIND_STEP`]) | no mode is unstable or undetermined over U ∈ [a, b] |
-//! | `min_zeta` | `wind_range`, `wind_step`, `zeta_min` [-] | the least-damped resolved mode has ζ ≥ `zeta_min` at every speed of the grid over [a, b] (and, for `zeta_min` ≥ 0, no mode is unstable anywhere in [a, b]) |
+//! | `min_zeta` | `wind_range`, `wind_step`, `zeta_min` [-] in [-1, 1] | the least-damped resolved mode has ζ ≥ `zeta_min` at every speed of the grid over [a, b] (and, for `zeta_min` ≥ 0, no mode is unstable anywhere in [a, b]) |
 //!
 //! Every kind takes `source` (required, not empty: where the statement comes from) and
 //! `note` (why this tolerance or range). A stability check (`no_unstable`, `min_zeta`) is
@@ -367,7 +367,14 @@ impl CheckSpec {
                     p.fail("zeta_min", "required in a `min_zeta` check: the lowest ζ allowed");
                     None
                 }
-                Some(z) => p.finite("zeta_min", z).then_some(Demand::MinZeta(z)),
+                Some(z) if p.finite("zeta_min", z) && !(-1.0..=1.0).contains(&z) => {
+                    p.fail(
+                        "zeta_min",
+                        format!("must be a damping ratio in [-1, 1], got {}", fmt_num(z)),
+                    );
+                    None
+                }
+                Some(z) => z.is_finite().then_some(Demand::MinZeta(z)),
             },
             _ => {
                 p.absent(kind, &[("zeta_min", self.zeta_min.is_some())]);
