@@ -259,3 +259,42 @@ fn set_is_applied_and_recorded_with_the_case_files_hash() {
     let (code, _, err) = check(&["cases/baseline.json", "--set", "tether.lenght=100"]);
     assert_eq!(code, 2, "{err}");
 }
+
+#[test]
+fn a_reference_check_on_a_mode_the_chain_does_not_resolve_says_so() {
+    let dir = TempDir::new("check-unresolved");
+    let mut doc = baseline_json();
+    // At n = 10 the fifth lateral harmonic is far from its continuum value.
+    doc["checks"] = serde_json::json!([
+        {"block": "lateral", "mode": "tether_harmonic_5", "wind_speed": 1.0, "period_s": 10.0,
+         "tolerance_pct": 5.0, "source": "test"},
+        {"block": "longitudinal", "mode": "pendulum", "wind_speed": 1.0, "period_s": 45.75,
+         "tolerance_pct": 5.0, "source": "test"},
+    ]);
+    let file = write(&dir, "unresolved.json", &doc);
+    let json = dir.path("r.json");
+    let (code, out, err) = check(&[&file, "--json", &json]);
+    assert_eq!(code, 1, "{out}{err}");
+    let line = out
+        .lines()
+        .find(|l| l.contains("lateral tether_harmonic_5 τ_n [s] at U = 1 m/s"))
+        .unwrap_or_else(|| panic!("{out}"));
+    assert!(line.contains("(unresolved)"), "{line}");
+    assert!(
+        line.contains("FAIL: the tether's element count does not resolve"),
+        "{line}"
+    );
+    let doc = read_json(&json);
+    let r = &doc["results"];
+    assert_eq!(r[0]["resolved"], false, "{}", r[0]);
+    assert!(
+        r[0]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("expected discretization error"),
+        "{}",
+        r[0]
+    );
+    assert_eq!(r[1]["resolved"], true, "{}", r[1]);
+    assert_eq!(r[1]["passed"], true, "{}", r[1]);
+}

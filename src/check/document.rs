@@ -19,6 +19,8 @@
 //!     "deviation": {"value": 2.9, "kind": "relative", "unit": "%"},  // in the tolerance's kind and unit
 //!     "tolerance": {"value": 5.0, "kind": "relative", "unit": "%"},  // absolute: the quantity's unit
 //!     "passed": true,
+//!     "resolved": true,                          // reference/analytic with the mode found: false
+//!                                                // when the element count does not resolve it
 //!     "reason": null,                            // why it failed
 //!     "source": "Lambert 2002, Table 3.2 …", "note": "…",
 //!     // stability checks only:

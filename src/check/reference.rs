@@ -15,7 +15,9 @@
 //! the point-mass formula evaluated with the pitched body's effective mass along the
 //! motion (section 12 assumes a level aerostat; at θ₀ = −7° that alone is 0.6 % of the
 //! pendulum period). A check whose mode is not found, or found twice, fails with
-//! that reason: nothing passes silently. The deviation is given in the tolerance's kind:
+//! that reason: nothing passes silently. A mode the chain's element count does not resolve
+//! (`Mode::resolved`) is marked (`resolved: false`), and a failure there says so with the
+//! mode's expected discretization error. The deviation is given in the tolerance's kind:
 //! (got − expected)/|expected| in per cent for a per-cent tolerance, got − expected in the
 //! quantity's unit for an absolute one.
 
@@ -115,6 +117,7 @@ pub fn evaluate(case: &str, analysis: &Result<Analysis, String>, e: Expectation)
         return r;
     };
     r.got = Some(got);
+    r.resolved = Some(m.resolved);
     if !e.expected.is_finite() {
         r.reason = Some("no expected value".into());
         return r;
@@ -130,7 +133,25 @@ pub fn evaluate(case: &str, analysis: &Result<Analysis, String>, e: Expectation)
     }
     r.passed = deviation.value.abs() <= limit;
     r.deviation = Some(deviation);
+    if !r.passed && !m.resolved {
+        r.reason = Some(unresolved_reason(m));
+    }
     r
+}
+
+/// Why a failing check's mode value is not the continuum's: the chain is too coarse.
+fn unresolved_reason(m: &crate::modes::Mode) -> String {
+    match m.discretization_error {
+        Some(d) => format!(
+            "the tether's element count does not resolve the `{}` mode (expected discretization error {} %, above settings.modes.max_discretization_error); add elements",
+            m.name,
+            fmt_num(d.bound() * 100.0)
+        ),
+        None => format!(
+            "the tether's element count does not resolve the `{}` mode (a harmonic mixed with a body mode or an unresolved harmonic)",
+            m.name
+        ),
+    }
 }
 
 /// A section 12 check at U = 0: the reference attached to the mode (lumped chain for the

@@ -100,6 +100,10 @@ pub struct CheckResult {
     pub deviation: Option<Measure>,
     pub tolerance: Option<Measure>,
     pub passed: bool,
+    /// A mode check's mode is resolved by the chain's element count (`Mode::resolved`);
+    /// left out for a check without a mode, or whose mode was not found.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub resolved: Option<bool>,
     /// Why it failed (mode not found, no trim, unstable range, overload…).
     pub reason: Option<String>,
     pub source: String,
@@ -129,6 +133,7 @@ impl CheckResult {
             deviation: None,
             tolerance: None,
             passed: false,
+            resolved: None,
             reason: None,
             source,
             note,

@@ -2,7 +2,8 @@
 //! tolerance, source number, PASS or FAIL with the reason), every column as wide as its
 //! widest cell (counted in characters, so `τ`, `ζ` and `∈` take one), then the numbered
 //! sources, the count, and the failing checks by case and name. Expected and found values
-//! are [`fmt_num`]'s (6 significant digits, an exponent outside [1e-3, 1e6)).
+//! are [`fmt_num`]'s (6 significant digits, an exponent outside [1e-3, 1e6)); a value of a
+//! mode the chain does not resolve is marked `(unresolved)`.
 
 use super::result::CheckResult;
 use crate::format::fmt_num;
@@ -31,7 +32,10 @@ fn values(r: &CheckResult) -> (String, String) {
             number(r.got),
         ),
         "decided" => ("decided".into(), "undetermined".into()),
-        _ => (number(r.expected), number(r.got)),
+        _ => {
+            let mark = if r.resolved == Some(false) { " (unresolved)" } else { "" };
+            (number(r.expected), format!("{}{mark}", number(r.got)))
+        }
     }
 }
 
