@@ -178,6 +178,17 @@ fn a_stability_check_finds_the_bisected_window_and_fails_on_overload() {
     assert!(reason.contains("strain_limit"), "{reason}");
     assert!(!reason.contains("unstable"), "{reason}");
     assert_eq!(r[1]["over"]["speeds"], 97);
+    // Each warning has its machine-readable kind, as a validity warning does.
+    let warnings = r[1]["warnings"].as_array().unwrap();
+    assert_eq!(warnings[0]["kind"], "overload", "{warnings:?}");
+    assert!(
+        warnings[0]["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("overload at U = 57"),
+        "{warnings:?}"
+    );
+    assert_eq!(warnings[1]["kind"], "strain_limit", "{warnings:?}");
     assert_eq!(r[2]["passed"], false);
     assert!(r[2]["got"].as_f64().unwrap() < 0.0, "{}", r[2]);
     assert_eq!(r[2]["over"]["step"], 0.5, "the default step");
@@ -227,12 +238,63 @@ fn set_is_applied_and_recorded_with_the_case_files_hash() {
     // A 100 m tether does not have the 300 m tether's thesis periods: the override ran.
     assert_eq!(code, 1, "{out}{err}");
     let doc = read_json(&json);
-    assert_eq!(doc["overrides"], serde_json::json!(["tether.length=100"]));
+    assert!(
+        doc.get("overrides").is_none(),
+        "overrides are in each input's provenance"
+    );
     let bytes = std::fs::read(case_path("baseline.json")).unwrap();
     let input = &doc["inputs"][0];
-    assert_eq!(input["path"], "cases/baseline.json");
-    assert_eq!(input["bytes"], bytes.len());
-    assert_eq!(input["sha256"], aerostab::check::sha256::sha256_hex(&bytes));
+    assert_eq!(input["case"], "baseline");
+    // The same record as every other command's `provenance`.
+    let expected = aerostab::model::Provenance::from_file(
+        std::path::Path::new("cases/baseline.json"),
+        &bytes,
+        &["tether.length=100".to_string()],
+    );
+    assert_eq!(input["provenance"], serde_json::to_value(&expected).unwrap());
+    assert_eq!(
+        input["provenance"]["overrides"],
+        serde_json::json!([{"key": "tether.length", "value": "100"}])
+    );
     let (code, _, err) = check(&["cases/baseline.json", "--set", "tether.lenght=100"]);
     assert_eq!(code, 2, "{err}");
+}
+
+#[test]
+fn a_reference_check_on_a_mode_the_chain_does_not_resolve_says_so() {
+    let dir = TempDir::new("check-unresolved");
+    let mut doc = baseline_json();
+    // At n = 10 the fifth lateral harmonic is far from its continuum value.
+    doc["checks"] = serde_json::json!([
+        {"block": "lateral", "mode": "tether_harmonic_5", "wind_speed": 1.0, "period_s": 10.0,
+         "tolerance_pct": 5.0, "source": "test"},
+        {"block": "longitudinal", "mode": "pendulum", "wind_speed": 1.0, "period_s": 45.75,
+         "tolerance_pct": 5.0, "source": "test"},
+    ]);
+    let file = write(&dir, "unresolved.json", &doc);
+    let json = dir.path("r.json");
+    let (code, out, err) = check(&[&file, "--json", &json]);
+    assert_eq!(code, 1, "{out}{err}");
+    let line = out
+        .lines()
+        .find(|l| l.contains("lateral tether_harmonic_5 τ_n [s] at U = 1 m/s"))
+        .unwrap_or_else(|| panic!("{out}"));
+    assert!(line.contains("(unresolved)"), "{line}");
+    assert!(
+        line.contains("FAIL: the tether's element count does not resolve"),
+        "{line}"
+    );
+    let doc = read_json(&json);
+    let r = &doc["results"];
+    assert_eq!(r[0]["resolved"], false, "{}", r[0]);
+    assert!(
+        r[0]["reason"]
+            .as_str()
+            .unwrap()
+            .contains("expected discretization error"),
+        "{}",
+        r[0]
+    );
+    assert_eq!(r[1]["resolved"], true, "{}", r[1]);
+    assert_eq!(r[1]["passed"], true, "{}", r[1]);
 }

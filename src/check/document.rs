@@ -1,12 +1,13 @@
-//! The JSON output of `aerostab check --json FILE` (format 2):
+//! The JSON output of `aerostab check --json FILE` (format 3):
 //!
 //! ```json
 //! {
 //!   "tool": "aerostab check",
-//!   "format": 2,
-//!   "inputs": [{"path": "cases/baseline.json", "case": "baseline", "bytes": 9213,
-//!               "sha256": "<64 hex digits of the file's bytes as read>"}],
-//!   "overrides": ["tether.length=100"],          // every --set, in order, applied to every case
+//!   "format": 3,
+//!   "inputs": [{"case": "baseline",              // one per case file, in the order read
+//!               "provenance": {"case_file": "cases/baseline.json",   // crate::model::Provenance,
+//!                              "case_fnv1a64": "<16 hex digits>",     // as in every report
+//!                              "overrides": [{"key": "tether.length", "value": "100"}]}}],
 //!   "fail_on_unstable": false,
 //!   "summary": {"total": 66, "passed": 65, "failed": 1,
 //!               "failing": [{"case": "baseline", "check": "…", "reason": "…"}]},
@@ -18,12 +19,15 @@
 //!     "deviation": {"value": 2.9, "kind": "relative", "unit": "%"},  // in the tolerance's kind and unit
 //!     "tolerance": {"value": 5.0, "kind": "relative", "unit": "%"},  // absolute: the quantity's unit
 //!     "passed": true,
+//!     "resolved": true,                          // reference/analytic with the mode found: false
+//!                                                // when the element count does not resolve it
 //!     "reason": null,                            // why it failed
 //!     "source": "Lambert 2002, Table 3.2 …", "note": "…",
 //!     // stability checks only:
 //!     "over": {"from": 4.0, "to": 20.0, "step": 0.5, "analysed": 33, "speeds": 33},
 //!     "unstable_ranges": [{"block": "lateral", "mode": "pendulum", "from": 3.38, "to": 17.27}],
-//!     "warnings": ["overload at U = 57 … 100 m/s (44 speeds): …"]
+//!     "warnings": [{"kind": "overload",           // as a validity warning's kind
+//!                   "message": "overload at U = 57 … 100 m/s (44 speeds): …"}]
 //!   }]
 //! }
 //! ```
@@ -36,15 +40,15 @@
 use serde::Serialize;
 
 use super::result::CheckResult;
+use crate::model::Provenance;
 
 /// One case file as read.
 #[derive(Debug, Clone, Serialize)]
 pub struct Input {
-    pub path: String,
     /// The case's `name`.
     pub case: String,
-    pub bytes: usize,
-    pub sha256: String,
+    /// The file, its hash and every `--set` applied to it — the record every report has.
+    pub provenance: Provenance,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -87,24 +91,17 @@ pub struct CheckDocument<'a> {
     pub tool: &'static str,
     pub format: u32,
     pub inputs: &'a [Input],
-    pub overrides: &'a [String],
     pub fail_on_unstable: bool,
     pub summary: Summary,
     pub results: &'a [CheckResult],
 }
 
 impl<'a> CheckDocument<'a> {
-    pub fn new(
-        inputs: &'a [Input],
-        overrides: &'a [String],
-        fail_on_unstable: bool,
-        results: &'a [CheckResult],
-    ) -> Self {
+    pub fn new(inputs: &'a [Input], fail_on_unstable: bool, results: &'a [CheckResult]) -> Self {
         Self {
             tool: "aerostab check",
-            format: 2,
+            format: 3,
             inputs,
-            overrides,
             fail_on_unstable,
             summary: Summary::of(results),
             results,

@@ -5,6 +5,8 @@
 
 use serde::Serialize;
 
+use crate::trim::warning::ValidityWarning;
+
 /// Relative (per cent of the expected value) or absolute (the quantity's unit).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -98,6 +100,10 @@ pub struct CheckResult {
     pub deviation: Option<Measure>,
     pub tolerance: Option<Measure>,
     pub passed: bool,
+    /// A mode check's mode is resolved by the chain's element count (`Mode::resolved`);
+    /// left out for a check without a mode, or whose mode was not found.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub resolved: Option<bool>,
     /// Why it failed (mode not found, no trim, unstable range, overload…).
     pub reason: Option<String>,
     pub source: String,
@@ -108,9 +114,10 @@ pub struct CheckResult {
     /// A stability check's unstable ranges inside its speeds.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub unstable_ranges: Vec<UnstableRange>,
-    /// A stability check's disqualifying validity warnings (`overload`, `strain_limit`).
+    /// A stability check's disqualifying validity warnings (`overload`, `strain_limit`),
+    /// each with its `kind` and a message naming the speeds and the first speed's numbers.
     #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub warnings: Vec<String>,
+    pub warnings: Vec<ValidityWarning>,
 }
 
 impl CheckResult {
@@ -126,6 +133,7 @@ impl CheckResult {
             deviation: None,
             tolerance: None,
             passed: false,
+            resolved: None,
             reason: None,
             source,
             note,
