@@ -17,7 +17,7 @@ pub struct Settings {
     #[serde(default)]
     pub modes: ModeSettings,
     #[serde(default)]
-    pub tracking: crate::modes::track::TrackSettings,
+    pub tracking: TrackSettings,
     #[serde(default)]
     pub report: ReportSettings,
 }
@@ -142,5 +142,30 @@ pub struct ReportSettings {
 impl Default for ReportSettings {
     fn default() -> Self {
         Self { zeta_resolution: 1e-3 }
+    }
+}
+
+/// Mode tracker (`modes/track.rs`): the match score of modes at neighbouring speeds. It
+/// lives here, below every stage, so that settings import nothing from the pipeline.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrackSettings {
+    /// Frequency-closeness scale s of the match score. Default 1.0: a frequency that
+    /// doubles between neighbouring speeds (an aerodynamic mode at low U, ω ∝ U) still
+    /// scores half its MAC; the eigenvectors decide.
+    pub frequency_scale: f64,
+    /// A pair scoring below this is not the same mode. Default 0.1.
+    pub min_score: f64,
+    /// A match with MAC below this is flagged as low-confidence. Default 0.8.
+    pub low_mac: f64,
+}
+
+impl Default for TrackSettings {
+    fn default() -> Self {
+        Self {
+            frequency_scale: 1.0,
+            min_score: 0.1,
+            low_mac: 0.8,
+        }
     }
 }

@@ -12,9 +12,10 @@
 //! predecessor's branch ends and a new branch starts (e.g. a complex pair that splits into
 //! two real eigenvalues, or the neutral yaw at U = 0).
 
+pub use crate::settings::TrackSettings;
 use nalgebra::{Complex, DVector};
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::assignment::match_or_leave;
 use super::Mode;
@@ -48,30 +49,6 @@ fn name_factor<A: Trackable, B: Trackable>(a: &A, b: &B) -> f64 {
     match (a.name(), b.name()) {
         (Some(x), Some(y)) if x != y => NAME_MISMATCH,
         _ => 1.0,
-    }
-}
-
-/// Tracker settings, with defaults beside each field.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields, default)]
-pub struct TrackSettings {
-    /// Frequency-closeness scale s of the match score. Default 1.0: a frequency that
-    /// doubles between neighbouring speeds (an aerodynamic mode at low U, ω ∝ U) still
-    /// scores half its MAC; the eigenvectors decide.
-    pub frequency_scale: f64,
-    /// A pair scoring below this is not the same mode. Default 0.1.
-    pub min_score: f64,
-    /// A match with MAC below this is flagged as low-confidence. Default 0.8.
-    pub low_mac: f64,
-}
-
-impl Default for TrackSettings {
-    fn default() -> Self {
-        Self {
-            frequency_scale: 1.0,
-            min_score: 0.1,
-            low_mac: 0.8,
-        }
     }
 }
 
