@@ -78,7 +78,8 @@ pub struct SweepArgs {
     /// Report folder (default: reports/<case name>).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Plot every tracked mode, not only the six lowest of each block.
+    /// Plot every tracked mode, not only the six lowest of each block (short pieces of
+    /// split branches, covering under a quarter of the speeds, come last).
     #[arg(long)]
     pub all_modes: bool,
     /// Threads for the speeds' analyses and the crossings (0: one per core); the report
