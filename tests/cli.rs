@@ -1,18 +1,10 @@
 //! The `aerostab` binary as a user runs it: output, files, exit codes.
 
-use std::process::Command;
+mod common;
 
+/// The binary run from the repository root (`common::run_binary`).
 fn aerostab(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    common::run_binary(args, Some(std::path::Path::new(env!("CARGO_MANIFEST_DIR"))))
 }
 
 fn temp_dir(name: &str) -> std::path::PathBuf {
