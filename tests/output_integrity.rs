@@ -496,3 +496,27 @@ fn force_never_replaces_the_working_directory_or_an_input() {
     assert!(err.contains("this run read") || err.contains("case file"), "{err}");
     assert!(sub.join("case.json").is_file());
 }
+
+/// `--json` (and every single-file output) never overwrites the case file the run read,
+/// by any path: the file keeps its bytes and the run exits 2 naming it.
+#[test]
+fn a_file_output_never_overwrites_the_case_it_read() {
+    let tmp = Temp::new("json-onto-case");
+    let case = tmp.0.join("case.json");
+    std::fs::copy(baseline(), &case).unwrap();
+    let before = std::fs::read(&case).unwrap();
+    let link = tmp.0.join("link.json");
+    std::os::unix::fs::symlink(&case, &link).unwrap();
+    for target in [case.to_str().unwrap(), link.to_str().unwrap(), "./case.json"] {
+        for flag in ["--json", "--export-matrix"] {
+            let (code, _, err) = aerostab(&["analyze", "case.json", "--wind", "1", flag, target], &tmp.0);
+            assert_eq!(code, 2, "{flag} {target}: {err}");
+            assert!(err.contains("case file"), "{flag} {target}: {err}");
+            assert_eq!(
+                std::fs::read(&case).unwrap(),
+                before,
+                "{flag} {target} replaced the case"
+            );
+        }
+    }
+}

@@ -13,6 +13,8 @@
 //!   straight through, opened for writing without create or truncate, never replaced;
 //!   a write error (e.g. `/dev/full`) is an error.
 //! - a folder, a socket or a block device: refused ([`ReportError::NotAFile`], exit 2).
+//! - a case file this run read: refused ([`ReportError::Protected`], exit 2), whatever
+//!   path leads to it.
 
 use std::io::Write;
 use std::path::Path;
@@ -56,6 +58,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Delivery, ReportError> 
                 Special::Stream => stream(&target, bytes).map(|()| Delivery::Stream).map_err(io),
                 Special::Refused(kind) => Err(refuse(kind)),
             };
+        }
+    }
+    // A case file this run read is never overwritten (`--json cases/baseline.json`).
+    if existing.is_some() {
+        if let Ok(canonical) = std::fs::canonicalize(&target) {
+            if crate::model::load::inputs_read().contains(&canonical) {
+                return Err(ReportError::Protected {
+                    path: path.display().to_string(),
+                    what: format!("the case file {} this run read", canonical.display()),
+                });
+            }
         }
     }
     let (Some(dir), Some(name)) = (target.parent(), target.file_name()) else {
