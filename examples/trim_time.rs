@@ -27,7 +27,7 @@ fn main() -> Result<(), String> {
         let model = Model::from_case(&case);
         let s = &case.settings.trim;
         for u in [0.0, 10.0] {
-            let position = nalgebra::Vector3::new(0.0, 0.0, model.tether.length);
+            let position = nalgebra::Vector3::new(0.0, 0.0, model.tether().length);
             let t0 = Instant::now();
             let _ = trim_pitch(&model, u, &position, attachment_pitch_seed(&model), &|_| true);
             let pitch = t0.elapsed().as_secs_f64();

@@ -9,7 +9,7 @@ use crate::analysis::analyze;
 use crate::linearize::fd::{jacobian, jacobian_coloured, steps};
 use crate::linearize::split::split;
 use crate::model::loads::Loads;
-use crate::model::{state_derivative_into, Case, ElementDamping, Model, StateLayout};
+use crate::model::{state_derivative_into, Case, ElementDamping, Model};
 use crate::modes::eigen::{eigen_decomposition, eigenvalues};
 use crate::report::sweep_files::sweep_files;
 use crate::report::sweep_json::SweepReport;
@@ -72,7 +72,7 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
         let mut c = case.clone();
         c.tether.elements = n;
         let model = Model::from_case(&c);
-        let layout = StateLayout::new(n);
+        let layout = model.layout();
         let t0 = Instant::now();
         let t = trim(&model, u, &c.settings.trim).map_err(|e| e.to_string())?;
         let trim_ms = ms(t0);
@@ -88,13 +88,13 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
             })
         };
         let (trim_continuation, trim_continuation_fresh) = (continuation(true), continuation(false));
-        let damping = ElementDamping::at_trim(&model.tether, model.gravity, &vec![3000.0; n]);
+        let damping = ElementDamping::at_trim(model.tether(), model.gravity, &vec![3000.0; n]);
         let mut xdot = vec![0.0; layout.len()];
         let mut buffer = Loads::default();
         let f_eval = timed(0.2, || {
             state_derivative_into(&model, &damping, u, &t.state, &mut xdot, &mut buffer);
         });
-        let h = steps(&layout, &c.settings.linearize, 1.0);
+        let h = steps(layout, &c.settings.linearize, 1.0);
         let plain = timed(0.2, || {
             let _ = jacobian(&model, &damping, u, &t.state, &h);
         });
@@ -102,7 +102,7 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
             let _ = jacobian_coloured(&model, &damping, u, &t.state, &h);
         });
         let a = jacobian_coloured(&model, &damping, u, &t.state, &h);
-        let (blocks, _) = split(&layout, &a, false);
+        let (blocks, _) = split(layout, &a, false);
         let eig = |k: usize| {
             timed(0.2, || {
                 let _ = eigen_decomposition(&blocks[k].matrix);

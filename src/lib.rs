@@ -18,6 +18,7 @@ pub mod cli;
 pub mod compare;
 pub mod converge;
 pub mod format;
+pub mod jacobian;
 pub mod linearize;
 pub mod model;
 pub mod modes;

@@ -165,7 +165,7 @@ pub fn simulate(
     duration: f64,
     output_interval: f64,
 ) -> Result<Simulation, SimulateError> {
-    let layout = StateLayout::new(model.tether.elements);
+    let layout = model.layout();
     let n = layout.len();
     let u = analysis.wind_speed;
     let trim = &analysis.trim.state;
@@ -200,7 +200,7 @@ pub fn simulate(
     let substeps = substeps_f as usize;
     let h = output_interval / substeps as f64;
     let outputs = samples as usize;
-    let divergence_limit = DIVERGENCE_RADIUS * model.tether.length;
+    let divergence_limit = DIVERGENCE_RADIUS * model.tether().length;
 
     let mut dx0 = DVector::zeros(n);
     let base = layout.aerostat();
@@ -219,8 +219,8 @@ pub fn simulate(
     let mut k4 = vec![0.0; n];
     let mut tmp = vec![0.0; n];
     let mut times = vec![0.0];
-    let mut nonlinear = vec![aerostat_deviation(&layout, &x, trim)];
-    let mut linear = vec![aerostat_deviation(&layout, lin.as_slice(), &vec![0.0; n])];
+    let mut nonlinear = vec![aerostat_deviation(layout, &x, trim)];
+    let mut linear = vec![aerostat_deviation(layout, lin.as_slice(), &vec![0.0; n])];
     // The trim's own warnings first (overload, strain beyond the limit…), then the run's.
     let mut warnings: Vec<ValidityWarning> = analysis.summary.validity_warnings.clone();
     // One warning per kind: the first time it happens.
@@ -270,7 +270,7 @@ pub fn simulate(
         }
         loads_into(model, damping, u, &x, &mut buffer);
         let l = &buffer;
-        for (fin, load) in model.aerostat.fins.iter().zip(&l.aerostat.fins) {
+        for (fin, load) in model.aerostat().fins.iter().zip(&l.aerostat().own.fins) {
             if load.alpha.abs() > std::f64::consts::FRAC_PI_2 {
                 warn(
                     WarningKind::FinReversedFlow,
@@ -278,21 +278,21 @@ pub fn simulate(
                 );
             }
         }
-        if let Some(e) = l.elements.iter().position(|e| e.tension <= 0.0) {
+        if let Some(e) = l.tether().elements.iter().position(|e| e.tension <= 0.0) {
             warn(
                 WarningKind::SlackElement,
                 format!("element {} slack from t = {t:.1} s", e + 1),
             );
         }
         times.push(t);
-        nonlinear.push(aerostat_deviation(&layout, &x, trim));
-        linear.push(aerostat_deviation(&layout, lin.as_slice(), &vec![0.0; n]));
+        nonlinear.push(aerostat_deviation(layout, &x, trim));
+        linear.push(aerostat_deviation(layout, lin.as_slice(), &vec![0.0; n]));
     }
     // RMS per variable, positions over the tether length so that all six compare.
     let rms = |f: &dyn Fn(usize) -> f64| {
         (times.iter().enumerate().map(|(k, _)| f(k).powi(2)).sum::<f64>() / times.len() as f64).sqrt()
     };
-    let scale = |v: usize| if v < 3 { 1.0 / model.tether.length } else { 1.0 };
+    let scale = |v: usize| if v < 3 { 1.0 / model.tether().length } else { 1.0 };
     let lin_rms: [f64; 6] = std::array::from_fn(|v| rms(&|k| linear[k][v]) * scale(v));
     let nonlin_rms: [f64; 6] = std::array::from_fn(|v| rms(&|k| nonlinear[k][v]) * scale(v));
     let floor = ROUND_OFF_FLOOR * lin_rms.iter().chain(&nonlin_rms).fold(0.0_f64, |m, &r| m.max(r));

@@ -47,7 +47,7 @@ fn state_derivative_allocates_nothing_after_the_first_call() {
         let (case, model) = common::baseline(set);
         let t = trim(&model, 10.0, &case.settings.trim).expect("trim starts");
         assert!(t.converged(), "{:?}", t.message);
-        let damping = ElementDamping::at_trim(&model.tether, model.gravity, &vec![3000.0; model.tether.elements]);
+        let damping = ElementDamping::at_trim(model.tether(), model.gravity, &vec![3000.0; model.tether().elements]);
         let mut x = t.state.clone();
         let mut xdot = vec![0.0; x.len()];
         let mut buffer = Loads::default();

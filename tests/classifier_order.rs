@@ -5,7 +5,6 @@
 
 mod common;
 
-use aerostab::model::StateLayout;
 use aerostab::modes::classify::{classify, resolve_duplicates, Classification, ModeEvidence};
 use aerostab::modes::energy::{energy_shares, modal_displacement};
 use aerostab::modes::geometry::TrimGeometry;
@@ -108,8 +107,8 @@ fn random_eigenvector_sets_classify_and_resolve_without_panic() {
     let (case, model) = common::baseline(&[]);
     let trim = aerostab::trim::trim(&model, 5.0, &case.settings.trim).expect("trim starts");
     let geometry = TrimGeometry::of(&model, &trim);
-    let basis = SineBasis::new(model.tether.elements);
-    let n = StateLayout::new(model.tether.elements).len();
+    let basis = SineBasis::new(model.tether().elements);
+    let n = model.layout().len();
     let mut next = common::uniform(0x9e3779b97f4a7c15u64);
     for set in 0..200 {
         let size = 1 + set % 24;
@@ -136,9 +135,9 @@ fn random_eigenvector_sets_classify_and_resolve_without_panic() {
                     shares: &shares,
                     total,
                     displacement: &d,
-                    node_mass: model.tether.node_mass,
+                    node_mass: model.tether().node_mass,
                     sine_basis: &basis,
-                    tether_length: model.tether.length,
+                    tether_length: model.tether().length,
                 },
                 0.5,
             ));

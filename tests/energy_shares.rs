@@ -7,7 +7,6 @@
 
 mod common;
 
-use aerostab::model::StateLayout;
 use aerostab::modes::energy::{energy_shares, modal_displacement, EnergyShares};
 use aerostab::modes::geometry::TrimGeometry;
 use aerostab::trim::trim;
@@ -62,7 +61,7 @@ fn random_modal_vectors_obey_the_documented_bounds() {
         for u in [0.0, 5.0, 20.0] {
             let t = trim(&model, u, &case.settings.trim).expect("trim starts");
             let g = TrimGeometry::of(&model, &t);
-            let n = StateLayout::new(model.tether.elements).len();
+            let n = model.layout().len();
             for _ in 0..200 {
                 let x = DVector::from_fn(n, |_, _| Complex::new(next(), next()));
                 let d = modal_displacement(&model, &g, &x);

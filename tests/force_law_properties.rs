@@ -14,7 +14,7 @@ use nalgebra::Vector3;
 #[test]
 fn no_airflow_no_load_and_no_nan() {
     let (_, model) = common::baseline(&[]);
-    let a = &model.aerostat;
+    let a = &model.aerostat();
     let zero = Vector3::zeros();
     let (f, m) = hull_load(&a.hull, model.rho, &a.nose, &zero);
     assert_eq!((f, m), (zero, zero));
@@ -30,7 +30,7 @@ fn no_airflow_no_load_and_no_nan() {
 
 /// Centre of pressure of the normal force, measured ahead of the nose: M_nose / N.
 fn centre_of_pressure_ahead_of_nose(model: &aerostab::model::Model, alpha: f64) -> f64 {
-    let a = &model.aerostat;
+    let a = &model.aerostat();
     let v = Vector3::new(alpha.cos(), 0.0, alpha.sin()) * 10.0;
     let (f, m) = hull_load(&a.hull, model.rho, &a.nose, &v);
     // Cross-flow ĉ = ẑ: M_h − r_nose × F_h = −M_nose (x̂ × ẑ) = M_nose ŷ, N = −F_z.
@@ -41,12 +41,12 @@ fn centre_of_pressure_ahead_of_nose(model: &aerostab::model::Model, alpha: f64) 
 #[test]
 fn hull_potential_term_is_destabilizing_and_cross_flow_term_stabilizing() {
     let (_, model) = common::baseline(&["aerostat.hull.cross_flow_drag=0"]);
-    let h = &model.aerostat.hull;
+    let h = &model.aerostat().hull;
     let x = centre_of_pressure_ahead_of_nose(&model, 1e-4);
     // Munk: ahead of the nose by −I₃/I₁ ≈ 5.3 m (small-α limit; 1e-6 relative at α = 1e-4).
     assert!(x > 0.0 && common::rel(x, -h.i3 / h.i1) < 1e-6, "x_cp = {x}");
     let (_, model) = common::baseline(&["aerostat.hull.efficiency=0"]);
-    let h = &model.aerostat.hull;
+    let h = &model.aerostat().hull;
     let x = centre_of_pressure_ahead_of_nose(&model, 0.1);
     // Cross-flow drag alone: J₂/J₁ ≈ 8.6 m behind the nose, at any α.
     assert!(x < 0.0 && common::rel(-x, h.j2 / h.j1) < 1e-12, "x_cp = {x}");
@@ -55,7 +55,7 @@ fn hull_potential_term_is_destabilizing_and_cross_flow_term_stabilizing() {
 #[test]
 fn normal_force_opposes_the_cross_flow_in_every_direction() {
     let (_, model) = common::baseline(&[]);
-    let a = &model.aerostat;
+    let a = &model.aerostat();
     for k in 0..12 {
         let phi = k as f64 * std::f64::consts::TAU / 12.0;
         let cross = Vector3::new(0.0, phi.cos(), phi.sin());
@@ -73,7 +73,7 @@ fn normal_force_opposes_the_cross_flow_in_every_direction() {
 #[test]
 fn fin_lift_opposes_the_local_cross_flow() {
     let (_, model) = common::baseline(&[]);
-    for fin in &model.aerostat.fins {
+    for fin in &model.aerostat().fins {
         let local = fin_local(fin.roll);
         let normal = local.transpose() * Vector3::z(); // fin's local z in body axes
         for w in [-0.5, 0.5] {
@@ -91,16 +91,16 @@ fn tether_moment_on_the_aerostat_is_r_cross_f() {
     let t = aerostab::trim::trim(&model, 8.0, &case.settings.trim).unwrap();
     let mut x = t.state.clone();
     // Perturb the attitude and rates so that every term is non-zero.
-    let a = aerostab::model::StateLayout::new(model.tether.elements).aerostat();
+    let a = model.layout().aerostat();
     for (k, v) in [(6, 0.02), (7, 0.05), (8, -0.03), (9, 0.01), (10, -0.02), (11, 0.015)] {
         x[a + k] += v;
     }
-    let l = loads(&model, &ElementDamping::none(model.tether.elements), 8.0, &x);
-    let tether_force = l.aerostat_force - l.aerostat.force;
-    let tether_moment = l.aerostat_moment - l.aerostat.moment;
-    let expected = model.aerostat.attachment.cross(&tether_force);
+    let l = loads(&model, &ElementDamping::none(model.tether().elements), 8.0, &x);
+    let tether_force = l.aerostat().force - l.aerostat().own.force;
+    let tether_moment = l.aerostat().moment - l.aerostat().own.moment;
+    let expected = model.aerostat().attachment.cross(&tether_force);
     assert!((tether_moment - expected).norm() < 1e-9 * expected.norm());
     // And the body force is the inertial top-element force in body components.
-    let inertial = l.elements.last().unwrap().force_on_top;
-    assert!((l.pose.rotation * tether_force - inertial).norm() < 1e-9 * inertial.norm());
+    let inertial = l.tether().elements.last().unwrap().force_on_top;
+    assert!((l.aerostat().pose.rotation * tether_force - inertial).norm() < 1e-9 * inertial.norm());
 }

@@ -168,7 +168,7 @@ fn hull() {
     let model = baseline();
     let p = &data["params"];
     let ph = &p["hull"];
-    let h = &model.aerostat.hull;
+    let h = &model.aerostat().hull;
     param("rho", model.rho, num(p, "rho"));
     param("hull delta_k", h.delta_k, num(ph, "k3") - num(ph, "k1"));
     param("hull eta_k", h.efficiency, num(ph, "eta_k"));
@@ -179,7 +179,7 @@ fn hull() {
     param("hull I3", h.i3, num(ph, "i3"));
     param("hull J1", h.j1, num(ph, "j1"));
     param("hull J2", h.j2, num(ph, "j2"));
-    param_vec("nose", &model.aerostat.nose, &vec3(ph, "r_nose"));
+    param_vec("nose", &model.aerostat().nose, &vec3(ph, "r_nose"));
     assert_eq!(
         ph["axial_drag_opposes_u"].as_bool(),
         Some(false),
@@ -189,7 +189,7 @@ fn hull() {
     let mut report = Report::default();
     for (i, c) in cases(&data, "hull").iter().enumerate() {
         let v_air = vec3(c, "v_air_body");
-        let (force, moment) = hull_load(&model.aerostat.hull, model.rho, &model.aerostat.nose, &v_air);
+        let (force, moment) = hull_load(&model.aerostat().hull, model.rho, &model.aerostat().nose, &v_air);
         let label = format!("hull case {i}, v_air_body = {:?}", v_air.as_slice());
         report.vector(&format!("{label}, force_body"), &force, &vec3(c, "force_body"));
         report.vector(&format!("{label}, moment_body"), &moment, &vec3(c, "moment_body"));
@@ -205,8 +205,8 @@ fn fins() {
     let pf = &p["fins"];
     param("rho", model.rho, num(p, "rho"));
     let json_fins = pf["fins"].as_array().expect("params.fins.fins");
-    assert_eq!(model.aerostat.fins.len(), json_fins.len(), "number of fins");
-    for (fin, jf) in model.aerostat.fins.iter().zip(json_fins) {
+    assert_eq!(model.aerostat().fins.len(), json_fins.len(), "number of fins");
+    for (fin, jf) in model.aerostat().fins.iter().zip(json_fins) {
         assert_eq!(fin.name, jf["name"].as_str().unwrap(), "fin order");
         param_vec(&format!("fin {} position", fin.name), &fin.position, &vec3(jf, "r"));
         param(&format!("fin {} gamma", fin.name), fin.roll, num(jf, "gamma"));
@@ -241,10 +241,10 @@ fn fins() {
             omega.as_slice()
         );
         let per_fin = c["per_fin"].as_array().expect("per_fin");
-        assert_eq!(per_fin.len(), model.aerostat.fins.len(), "{label}: number of fins");
+        assert_eq!(per_fin.len(), model.aerostat().fins.len(), "{label}: number of fins");
         let mut force_total = Vector3::zeros();
         let mut moment_total = Vector3::zeros();
-        for (fin, expected) in model.aerostat.fins.iter().zip(per_fin) {
+        for (fin, expected) in model.aerostat().fins.iter().zip(per_fin) {
             assert_eq!(fin.name, expected["name"].as_str().unwrap(), "{label}: fin order");
             let load = fin_load(fin, model.rho, &v_air, &omega);
             let fin_label = format!("{label}, fin {}", fin.name);
@@ -287,7 +287,7 @@ fn gravity_buoyancy() {
     let data = vectors();
     let model = baseline();
     let p = &data["params"];
-    let a = &model.aerostat;
+    let a = &model.aerostat();
     param("g", model.gravity, num(p, "g"));
     param("aerostat mass m", a.mass, num(p, "mass"));
     param(
@@ -307,7 +307,7 @@ fn gravity_buoyancy() {
         );
         // The mass the vector was generated with must be the model's lumped mass m_a.
         report.scalar(
-            &format!("{label}, mass (JSON) vs model.aerostat.lumped_mass"),
+            &format!("{label}, mass (JSON) vs model.aerostat().lumped_mass"),
             a.lumped_mass,
             num(c, "mass"),
             0.0,
@@ -327,18 +327,18 @@ fn tether_element() {
     let p = &data["params"];
     let pt = &p["tether"];
     param("rho", model.rho, num(p, "rho"));
-    param("tether diameter", model.tether.diameter, num(pt, "diameter"));
-    param("tether area", model.tether.area, num(pt, "area"));
+    param("tether diameter", model.tether().diameter, num(pt, "diameter"));
+    param("tether area", model.tether().area, num(pt, "area"));
     param(
         "tether E A_t",
-        model.tether.axial_stiffness,
+        model.tether().axial_stiffness,
         num(pt, "elastic_modulus") * num(pt, "area"),
     );
 
     let mut report = Report::default();
     for (i, c) in cases(&data, "tether_element").iter().enumerate() {
         let l0 = num(c, "unstretched_length");
-        let mut tether = model.tether.clone();
+        let mut tether = model.tether().clone();
         tether.element_length = l0;
         tether.element_stiffness = tether.axial_stiffness / l0;
         tether.normal_drag = num(c, "normal_drag");

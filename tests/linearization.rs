@@ -17,14 +17,14 @@ use nalgebra::Complex;
 fn zero_wind_tether_entries_match_the_closed_form() {
     let a = analysis(0.0, &[]);
     let (_, model) = common::baseline(&[]);
-    let layout = aerostab::model::StateLayout::new(model.tether.elements);
-    let m = model.tether.node_mass;
-    let k = model.tether.element_stiffness;
+    let layout = model.layout();
+    let m = model.tether().node_mass;
+    let k = model.tether().element_stiffness;
     let t = &a.summary.element_tensions;
-    let l0 = model.tether.element_length;
+    let l0 = model.tether().element_length;
     let length = |e: usize| l0 + t[e] / k;
     let am = &a.state_matrix.a;
-    for i in 1..model.tether.elements {
+    for i in 1..model.tether().elements {
         let n = layout.node(i);
         let axial = -2.0 * k / m;
         assert!(
@@ -141,13 +141,13 @@ fn finite_difference_step_study() {
 /// bit: every row is computed from the same arithmetic, for any n.
 #[test]
 fn coloured_state_matrix_equals_the_plain_one() {
-    use aerostab::linearize::fd::{colours, jacobian, jacobian_coloured, steps};
+    use aerostab::linearize::fd::{jacobian, jacobian_coloured, steps};
     for (n, u) in [(2, 5.0), (3, 0.0), (10, 1.0), (10, 12.0), (23, 7.0)] {
         let (case, model) = common::baseline(&[&format!("tether.elements={n}")]);
         let t = aerostab::trim::trim(&model, u, &case.settings.trim).unwrap();
-        let layout = aerostab::model::StateLayout::new(n);
-        let damping = aerostab::model::ElementDamping::at_trim(&model.tether, model.gravity, &vec![3000.0; n]);
-        let h = steps(&layout, &case.settings.linearize, 1.0);
+        let layout = model.layout();
+        let damping = aerostab::model::ElementDamping::at_trim(model.tether(), model.gravity, &vec![3000.0; n]);
+        let h = steps(layout, &case.settings.linearize, 1.0);
         let plain = jacobian(&model, &damping, u, &t.state, &h);
         let coloured = jacobian_coloured(&model, &damping, u, &t.state, &h);
         assert!(
@@ -155,7 +155,7 @@ fn coloured_state_matrix_equals_the_plain_one() {
             "n = {n}, U = {u}: max difference {:e}",
             (&plain - &coloured).abs().max()
         );
-        assert!(colours(&layout).len() <= 30);
+        assert!(layout.colouring().groups.len() <= 30, "n = {n}");
     }
 }
 

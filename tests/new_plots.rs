@@ -144,12 +144,12 @@ fn mode_shapes_are_the_physical_ones() {
     let shapes = SweepShapes::of(&model, &sweep);
     assert_eq!(shapes.tethers.len(), 3);
     assert_eq!(shapes.mode_speeds, vec![0.0, 5.0, 10.0]);
-    let n = model.tether.elements;
+    let n = model.tether().elements;
     for t in &shapes.tethers {
         assert_eq!(t.nodes.len(), n + 1);
         assert_eq!(t.nodes[0], (0.0, 0.0));
         // The aerostat floats above the attachment point, near the tether length up.
-        assert!(t.aerostat.1 > t.nodes[n].1 && t.aerostat.1 > 0.9 * model.tether.length);
+        assert!(t.aerostat.1 > t.nodes[n].1 && t.aerostat.1 > 0.9 * model.tether().length);
     }
     let shape = |block, name: &str, u: f64| {
         shapes

@@ -183,7 +183,7 @@ fn report_files_are_complete_and_consistent() {
 fn a_failed_speed_is_recorded_and_the_sweep_goes_on() {
     let (case, mut model) = common::baseline(&[]);
     // An asymmetric centre of buoyancy: no x-z plane trim exists at any speed.
-    model.aerostat.centre_of_buoyancy.y = 0.05;
+    model.aerostat_mut().centre_of_buoyancy.y = 0.05;
     let sweep = run_sweep(&model, &[0.0, 1.0, 2.0], &case.settings);
     assert_eq!(sweep.points.len(), 3);
     for p in &sweep.points {

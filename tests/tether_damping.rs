@@ -28,9 +28,9 @@ fn axial_zeta(rule: &str, n: usize) -> f64 {
 #[test]
 fn per_element_rule_falls_like_one_over_root_n_and_kelvin_voigt_does_not() {
     let (_, model) = common::baseline(&[]);
-    let m = model.aerostat.mass + model.aerostat.added_mass.z;
+    let m = model.aerostat().mass + model.aerostat().added_mass.z;
     let t = model.net_lift();
-    let zeta_t = model.tether.damping_ratio;
+    let zeta_t = model.tether().damping_ratio;
     let expected_kv = zeta_t * (t / (model.gravity * m)).sqrt();
     for n in [10, 40] {
         let kv = axial_zeta("kelvin_voigt", n);

@@ -11,7 +11,7 @@ use common::baseline;
 /// the element stiffness k turns into a force error k ε L on a node of mass μℓ₀; ×10 for
 /// the handful of such terms per node.
 fn round_off_acceleration(model: &aerostab::model::Model) -> f64 {
-    let t = &model.tether;
+    let t = &model.tether();
     10.0 * t.element_stiffness * f64::EPSILON * t.length / t.node_mass
 }
 
@@ -29,8 +29,8 @@ fn zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch() {
         s.pitch_deg
     );
     // Tether vertical: every node and the attachment point on the z axis.
-    let layout = aerostab::model::StateLayout::new(model.tether.elements);
-    for i in 1..model.tether.elements {
+    let layout = model.layout();
+    for i in 1..model.tether().elements {
         let k = layout.node(i);
         assert!(
             t.state[k].abs() < 1e-9 && t.state[k + 1].abs() < 1e-12,
@@ -44,8 +44,8 @@ fn zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch() {
         "T_top {}",
         s.top_tension
     );
-    let w = model.tether.node_mass * model.gravity;
-    for e in 1..model.tether.elements {
+    let w = model.tether().node_mass * model.gravity;
+    for e in 1..model.tether().elements {
         let diff = s.element_tensions[e] - s.element_tensions[e - 1];
         assert!(
             (diff - w).abs() < 1e-8,
@@ -64,7 +64,7 @@ fn zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch() {
 #[test]
 fn attachment_point_from_the_zero_wind_pitch() {
     let (_, model) = baseline(&[]);
-    let a = &model.aerostat;
+    let a = &model.aerostat();
     assert!((a.attachment.x - 0.766).abs() < 5e-4, "x_l = {}", a.attachment.x);
     let back = zero_wind_pitch(
         a.attachment.x,
@@ -106,9 +106,9 @@ fn trims_in_wind_are_symmetric_equilibria() {
         assert!(s.top_tension > model.net_lift());
         // Force balance at the top, independently: the tether's pull on the aerostat
         // cancels the aerostat's other loads.
-        let l = loads(&model, &ElementDamping::none(model.tether.elements), u, &t.state);
-        let other = l.pose.rotation * l.aerostat.force;
-        let tether = l.elements.last().unwrap().force_on_top;
+        let l = loads(&model, &ElementDamping::none(model.tether().elements), u, &t.state);
+        let other = l.aerostat().pose.rotation * l.aerostat().own.force;
+        let tether = l.tether().elements.last().unwrap().force_on_top;
         assert!((other + tether).norm() < 1e-7 * model.net_lift(), "U = {u}");
     }
 }
@@ -119,7 +119,7 @@ fn no_equilibrium_is_reported_with_numbers() {
     // Net lift below the tether's weight: 300 m × 0.02375 kg/m × g ≈ 70 N. At zero wind
     // nothing else holds the tether up. (In 5 m/s wind the hull's lift flies this aerostat
     // as a kite at θ ≈ −39°, fins stalled: a trim with validity warnings, not "none".)
-    model.aerostat.buoyancy = model.aerostat.lumped_mass * model.gravity + 40.0;
+    model.aerostat_mut().buoyancy = model.aerostat().lumped_mass * model.gravity + 40.0;
     let t = trim(&model, 0.0, &case.settings.trim).unwrap();
     assert_eq!(
         t.status,
@@ -254,7 +254,8 @@ fn jacobian_reuse_gives_the_same_trims_with_fewer_jacobians() {
     }
 }
 
-/// The trim Jacobian's column colouring (`trim::residual::residual_colouring`: 9 colours)
+/// The trim Jacobian's column colouring (`trim::residual::residual_colouring`, from the
+/// state layout's sparsity: at most 9 colours)
 /// gives the plain central-difference Jacobian bit for bit, and claims no entry the plain
 /// one has as non-zero outside its influence lists: n = 1, 2, 3, 4, 10, 23, uniform and
 /// sheared wind, at rest and in wind, at a trim and away from one.
@@ -275,10 +276,11 @@ fn coloured_trim_jacobian_equals_the_plain_one() {
             for u in [0.0, 7.0] {
                 let t = trim(&model, u, &case.settings.trim).unwrap();
                 assert!(t.converged(), "n = {n} U = {u}: {:?}", t.message);
-                let layout = aerostab::model::StateLayout::new(n);
+                let layout = model.layout();
+                assert!(residual_colouring(layout).groups.len() <= 9, "n = {n}");
                 let scale = ResidualScale::of(&model);
                 let r = |x: &[f64]| static_residual(&model, u, &scale, x);
-                let mut x0 = unknowns_from_state(&layout, &t.state);
+                let mut x0 = unknowns_from_state(layout, &t.state);
                 for shifted in [false, true] {
                     if shifted {
                         // Away from the trim: every entry differs from its value there.
@@ -287,7 +289,7 @@ fn coloured_trim_jacobian_equals_the_plain_one() {
                         }
                     }
                     let plain = jacobian(&r, &x0);
-                    let coloured = jacobian_coloured(&r, &x0, &residual_colouring(n));
+                    let coloured = jacobian_coloured(&r, &x0, &residual_colouring(layout));
                     assert_eq!(plain.shape(), coloured.shape());
                     for (k, (a, b)) in plain.iter().zip(coloured.iter()).enumerate() {
                         assert!(

@@ -44,7 +44,7 @@ fn banded_and_dense_newton_reach_the_same_trim() {
         let s = &case.settings.trim;
         let scale = ResidualScale::of(&model);
         assert_eq!(scale.tolerance(s.residual_tolerance), s.residual_tolerance, "n = {n}");
-        let layout = aerostab::model::StateLayout::new(n);
+        let layout = model.layout();
         for u in [0.0, 10.0] {
             let banded = trim(&model, u, s).unwrap();
             assert!(banded.converged(), "n = {n} U = {u}: {:?}", banded.message);
@@ -63,7 +63,7 @@ fn banded_and_dense_newton_reach_the_same_trim() {
                 JacobianMethod::Plain,
             );
             assert_eq!(dense.status, NewtonStatus::Converged, "n = {n} U = {u}");
-            let difference = unknowns_from_state(&layout, &banded.state)
+            let difference = unknowns_from_state(layout, &banded.state)
                 .iter()
                 .zip(&dense.u)
                 .map(|(a, b)| (a - b).abs())

@@ -7,7 +7,7 @@ pub mod probe;
 use nalgebra::Complex;
 
 use crate::linearize::{self, split::split, BlockKind, Coupling, LinearizeError, StateMatrix};
-use crate::model::{ElementDamping, Model, StateLayout};
+use crate::model::{ElementDamping, Model};
 use crate::modes::{self, geometry::TrimGeometry, reference, Mode, ModesError};
 use crate::settings::Settings;
 use crate::trim::{self, Trim, TrimError, TrimSummary};
@@ -56,17 +56,26 @@ pub struct Analysis {
     pub damping: ElementDamping,
     pub state_matrix: StateMatrix,
     pub coupling: Coupling,
-    /// Longitudinal, then lateral.
-    pub blocks: [BlockAnalysis; 2],
+    /// The blocks of the layout's symmetry: longitudinal, then lateral, for the single
+    /// tether.
+    pub blocks: Vec<BlockAnalysis>,
     pub references: Vec<reference::Reference>,
 }
 
 impl Analysis {
+    /// The block of a kind, if the analysis has it.
+    pub fn find_block(&self, kind: BlockKind) -> Option<&BlockAnalysis> {
+        self.blocks.iter().find(|b| b.kind == kind)
+    }
+
+    /// The block of a kind.
+    ///
+    /// # Panics
+    /// When the analysis has no such block: every mirror-symmetric system (every case
+    /// file) has `longitudinal` and `lateral`; one without the symmetry has only `full`.
     pub fn block(&self, kind: BlockKind) -> &BlockAnalysis {
-        &self.blocks[match kind {
-            BlockKind::Longitudinal => 0,
-            BlockKind::Lateral => 1,
-        }]
+        self.find_block(kind)
+            .unwrap_or_else(|| panic!("the analysis has no {} block", kind.as_str()))
     }
 
     /// Every mode of both blocks.
@@ -113,13 +122,13 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
         return Err(AnalysisError::NoTrim { trim: Box::new(trim) });
     }
     let u = trim.wind_speed;
-    let layout = StateLayout::new(model.tether.elements);
+    let layout = model.layout();
     let summary = TrimSummary::of(model, &trim);
-    let damping = ElementDamping::at_trim(&model.tether, model.gravity, &summary.element_tensions);
+    let damping = ElementDamping::at_trim(model.tether(), model.gravity, &summary.element_tensions);
     let sm = linearize::state_matrix(model, &damping, &trim, &settings.linearize)?;
-    let frozen = model.aerostat.freeze_rotation;
-    let (blocks, coupling) = split(&layout, &sm.a, frozen);
-    let (half_blocks, _) = split(&layout, &sm.a_half_step, frozen);
+    let frozen = model.aerostat().freeze_rotation;
+    let (blocks, coupling) = split(layout, &sm.a, frozen);
+    let (half_blocks, _) = split(layout, &sm.a_half_step, frozen);
     let geometry = TrimGeometry::of(model, &trim);
     let references = reference::references(model, summary.top_tension, &geometry);
     let modes_error = |source| AnalysisError::Modes { wind_speed: u, source };
@@ -135,8 +144,11 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
             modes,
         })
     };
-    let long = analyse(&blocks[0], &half_blocks[0])?;
-    let lat = analyse(&blocks[1], &half_blocks[1])?;
+    let analysed = blocks
+        .iter()
+        .zip(&half_blocks)
+        .map(|(block, half)| analyse(block, half))
+        .collect::<Result<Vec<_>, _>>()?;
     Ok(Analysis {
         wind_speed: u,
         trim,
@@ -144,7 +156,7 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
         damping,
         state_matrix: sm,
         coupling,
-        blocks: [long, lat],
+        blocks: analysed,
         references,
     })
 }

@@ -19,7 +19,7 @@ use nalgebra::{Complex, DVector};
 
 use super::AnalysisError;
 use crate::linearize::{self, split::split, BlockKind};
-use crate::model::{ElementDamping, Model, StateLayout};
+use crate::model::{ElementDamping, Model};
 use crate::modes::track::{mac, Trackable};
 use crate::modes::{eigen, Mode, ModeMetrics, StabilityRule};
 use crate::settings::Settings;
@@ -79,17 +79,19 @@ pub fn probe_mode(
         wind_speed: trim.wind_speed,
         source,
     };
-    let layout = StateLayout::new(model.tether.elements);
+    let layout = model.layout();
     let summary = TrimSummary::of(model, trim);
-    let damping = ElementDamping::at_trim(&model.tether, model.gravity, &summary.element_tensions);
+    let damping = ElementDamping::at_trim(model.tether(), model.gravity, &summary.element_tensions);
     let sm = linearize::state_matrix(model, &damping, trim, &settings.linearize)?;
-    let frozen = model.aerostat.freeze_rotation;
-    let index = match kind {
-        BlockKind::Longitudinal => 0,
-        BlockKind::Lateral => 1,
+    let frozen = model.aerostat().freeze_rotation;
+    let of_kind = |blocks: Vec<linearize::Block>| blocks.into_iter().find(|b| b.kind == kind);
+    let (Some(block), Some(half)) = (
+        of_kind(split(layout, &sm.a, frozen).0),
+        of_kind(split(layout, &sm.a_half_step, frozen).0),
+    ) else {
+        return Ok(None);
     };
-    let block = &split(&layout, &sm.a, frozen).0[index];
-    let half = &split(&layout, &sm.a_half_step, frozen).0[index];
+    let (block, half) = (&block, &half);
     if previous.len() != block.matrix.nrows() {
         return Ok(None);
     }

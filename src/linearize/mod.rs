@@ -11,7 +11,8 @@ pub use split::{Block, BlockKind, Coupling};
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::model::{ElementDamping, Model, StateLayout};
+use crate::model::state::StateKind;
+use crate::model::{ElementDamping, Model};
 use crate::settings::LinearizeSettings;
 use crate::trim::Trim;
 
@@ -33,6 +34,8 @@ pub struct StateMatrix {
     /// A at steps h/2 (for the error estimate and per-mode uncertainties).
     pub a_half_step: DMatrix<f64>,
     pub names: Vec<String>,
+    /// The kind of every state (its unit), from the model's layout.
+    pub kinds: Vec<StateKind>,
     pub step_error: StepErrorEstimate,
 }
 
@@ -52,14 +55,14 @@ pub fn state_matrix(
             limit: settings.max_trim_residual,
         });
     }
-    let layout = StateLayout::new(model.tether.elements);
+    let layout = model.layout();
     let names = layout.names();
     let jacobian = if settings.coloured {
         fd::jacobian_coloured
     } else {
         fd::jacobian
     };
-    let a = jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 1.0));
+    let a = jacobian(model, damping, u, &trim.state, &fd::steps(layout, settings, 1.0));
     if let Some(k) = a.iter().position(|v| !v.is_finite()) {
         let (i, j) = (k % a.nrows(), k / a.nrows());
         return Err(LinearizeError::NonFinite {
@@ -69,7 +72,7 @@ pub fn state_matrix(
             value: a[(i, j)],
         });
     }
-    let a_half_step = jacobian(model, damping, u, &trim.state, &fd::steps(&layout, settings, 0.5));
+    let a_half_step = jacobian(model, damping, u, &trim.state, &fd::steps(layout, settings, 0.5));
     let max_change = crate::numeric::max_abs((&a - &a_half_step).iter().copied());
     let a_max = crate::numeric::max_abs(a.iter().copied());
     Ok(StateMatrix {
@@ -81,5 +84,6 @@ pub fn state_matrix(
         a,
         a_half_step,
         names,
+        kinds: layout.entries().iter().map(|e| e.kind).collect(),
     })
 }

@@ -1,6 +1,7 @@
 //! Longitudinal / lateral decoupling (MODEL.md section 9).
 //!
-//! Permute A into `[[A_long, A_lc], [A_cl, A_lat]]`: longitudinal = every x and z
+//! The blocks come from the layout's mirror map ([`StateLayout::blocks`]). For the single
+//! tether, A permutes into `[[A_long, A_lc], [A_cl, A_lat]]`: longitudinal = every x and z
 //! position and velocity, θ and q (4n + 2 states); lateral = every y position and
 //! velocity, φ, ψ, p and r (2n + 4). At a symmetric trim the coupling blocks vanish up to
 //! finite-difference noise; their largest entries are reported against A's largest.
@@ -47,15 +48,33 @@ fn max_abs_of(a: &DMatrix<f64>, rows: &[usize], cols: &[usize]) -> f64 {
     crate::numeric::max_abs(cols.iter().flat_map(|&j| rows.iter().map(move |&i| a[(i, j)])))
 }
 
-/// Split A. With `frozen_rotation` (the point-mass limit) the Euler angles and body rates
-/// are constrained to their trim values, so they are left out of both blocks: their rows
-/// are zero and would only add λ = 0 constraint modes.
-pub fn split(layout: &StateLayout, a: &DMatrix<f64>, frozen_rotation: bool) -> ([Block; 2], Coupling) {
+/// Split A into the blocks of the layout's symmetry ([`StateLayout::blocks`]:
+/// longitudinal then lateral for a mirror-symmetric system, else one full block). With
+/// `frozen_rotation` (the point-mass limit) the Euler angles and body rates are constrained
+/// to their trim values, so they are left out of every block: their rows are zero and
+/// would only add λ = 0 constraint modes. The coupling figure is over the off-diagonal
+/// parts between the first two blocks (zero with one block).
+pub fn split(layout: &StateLayout, a: &DMatrix<f64>, frozen_rotation: bool) -> (Vec<Block>, Coupling) {
     let keep = |i: &usize| !(frozen_rotation && matches!(layout.kind(*i), StateKind::Angle | StateKind::Rate));
-    let lon: Vec<usize> = layout.longitudinal_indices().into_iter().filter(keep).collect();
-    let lat: Vec<usize> = layout.lateral_indices().into_iter().filter(keep).collect();
-    let lc = max_abs_of(a, &lon, &lat);
-    let cl = max_abs_of(a, &lat, &lon);
+    let blocks: Vec<Block> = layout
+        .blocks()
+        .into_iter()
+        .map(|(kind, states)| {
+            let states: Vec<usize> = states.into_iter().filter(keep).collect();
+            Block {
+                kind,
+                matrix: sub(a, &states, &states),
+                states,
+            }
+        })
+        .collect();
+    let (lc, cl) = match blocks.as_slice() {
+        [first, second, ..] => (
+            max_abs_of(a, &first.states, &second.states),
+            max_abs_of(a, &second.states, &first.states),
+        ),
+        _ => (0.0, 0.0),
+    };
     let matrix_max = max_abs(a);
     let coupling = Coupling {
         longitudinal_from_lateral: lc,
@@ -63,17 +82,5 @@ pub fn split(layout: &StateLayout, a: &DMatrix<f64>, frozen_rotation: bool) -> (
         matrix_max,
         relative: lc.max(cl) / matrix_max.max(f64::MIN_POSITIVE),
     };
-    let blocks = [
-        Block {
-            kind: BlockKind::Longitudinal,
-            matrix: sub(a, &lon, &lon),
-            states: lon,
-        },
-        Block {
-            kind: BlockKind::Lateral,
-            matrix: sub(a, &lat, &lat),
-            states: lat,
-        },
-    ];
     (blocks, coupling)
 }

@@ -1,11 +1,15 @@
 //! Assembly of every force and moment from a state (MODEL.md sections 4–5), as vectors.
 //!
-//! Tether node forces are inertial; the aerostat's force and moment (about its c.m.) are
-//! in body components. The top element (node n−1 → attachment point) acts on the
-//! aerostat at `r₁` with `−T t̂_n` plus half its drag; its moment is `r₁ × F` (body).
+//! Assembled over the topology ([`super::topology`]): every line's elements (the local
+//! element law of [`super::tether`]) load their two end nodes; an end on a body loads the
+//! body at its point `r` (body frame) with the element's end force `F` and the moment
+//! `r × F` about the c.m. Node forces are inertial; a rigid body's force and moment are in
+//! body components (a point mass has no rotation: its body frame is the inertial one).
+//! In the single-tether case the top element (node n−1 → attachment point) acts on the
+//! aerostat at `r₁` with `−T t̂_n` plus half its drag.
 //!
 //! [`loads_into`] writes into a [`Loads`] it is given and, once that has been used for the
-//! same tether, allocates nothing: the state derivative in the finite-difference state
+//! same model, allocates nothing: the state derivative in the finite-difference state
 //! matrix and the RK4 integrator evaluate f through it.
 
 use nalgebra::{Matrix3, Vector3};
@@ -14,10 +18,11 @@ use super::case::DragLumping;
 use super::fins::{fin_load, FinLoad};
 use super::frames::body_to_inertial;
 use super::hull::hull_load;
-use super::params::Model;
+use super::params::{Aerostat, Model};
 use super::state::{StateLayout, EULER, POSITION, RATES, VELOCITY};
 use super::statics::gravity_buoyancy;
 use super::tether::{element_load_in, ElementDamping, ElementLoad, ElementWind};
+use super::topology::{BodyDynamics, End, PointMass};
 
 /// The aerostat's kinematic state, unpacked.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,8 +40,13 @@ pub struct Pose {
 }
 
 impl Pose {
+    /// The pose of rigid body `body` (of the layout's first body when that is the aerostat).
     pub fn from_state(layout: &StateLayout, x: &[f64]) -> Self {
-        let a = layout.aerostat();
+        Self::of_rigid(layout.aerostat(), x)
+    }
+
+    /// The pose of the rigid body whose states start at `a`.
+    pub fn of_rigid(a: usize, x: &[f64]) -> Self {
         let v3 = |k: usize| Vector3::new(x[a + k], x[a + k + 1], x[a + k + 2]);
         let euler = v3(EULER);
         Self {
@@ -45,6 +55,15 @@ impl Pose {
             euler,
             omega: v3(RATES),
             rotation: body_to_inertial(euler.x, euler.y, euler.z),
+        }
+    }
+
+    /// A point mass whose position and velocity start at `a`: identity attitude, no rates.
+    pub fn of_point(a: usize, x: &[f64]) -> Self {
+        let v3 = |k: usize| Vector3::new(x[a + k], x[a + k + 1], x[a + k + 2]);
+        Self {
+            velocity: v3(VELOCITY),
+            ..Self::at_rest(v3(POSITION), 0.0)
         }
     }
 
@@ -82,13 +101,12 @@ pub struct AerostatLoads {
 
 pub fn aerostat_loads(model: &Model, wind_speed: f64, pose: &Pose) -> AerostatLoads {
     let mut out = AerostatLoads::default();
-    aerostat_loads_into(model, wind_speed, pose, &mut out);
+    aerostat_loads_into(model, model.aerostat(), wind_speed, pose, &mut out);
     out
 }
 
-/// [`aerostat_loads`] into `out` (its fin list reused).
-pub fn aerostat_loads_into(model: &Model, wind_speed: f64, pose: &Pose, out: &mut AerostatLoads) {
-    let a = &model.aerostat;
+/// [`aerostat_loads`] of aerostat `a` into `out` (its fin list reused).
+pub fn aerostat_loads_into(model: &Model, a: &Aerostat, wind_speed: f64, pose: &Pose, out: &mut AerostatLoads) {
     let wind = model.wind.velocity(wind_speed, pose.position.z);
     let v_air = pose.rotation.transpose() * (pose.velocity - wind);
     let (mut force, mut moment) = gravity_buoyancy(a, model.gravity, &pose.rotation);
@@ -107,20 +125,47 @@ pub fn aerostat_loads_into(model: &Model, wind_speed: f64, pose: &Pose, out: &mu
     out.v_air = v_air;
 }
 
-/// Every load of the system at one state.
+/// Loads of one line.
 #[derive(Debug, Clone, PartialEq, Default)]
-pub struct Loads {
+pub struct LineLoads {
     /// Net force on free nodes 1 … n−1 (entry i−1 for node i), inertial [N].
     pub node_forces: Vec<Vector3<f64>>,
     /// Element loads, element e (1 … n) at entry e−1.
     pub elements: Vec<ElementLoad>,
-    /// Aerostat without the tether.
-    pub aerostat: AerostatLoads,
-    /// Net body-frame force on the aerostat, tether included [N].
-    pub aerostat_force: Vector3<f64>,
-    /// Net body-frame moment about the c.m., tether included [N·m].
-    pub aerostat_moment: Vector3<f64>,
+}
+
+/// Loads of one body.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct BodyLoads {
     pub pose: Pose,
+    /// Everything but the lines: hull, fins, gravity and buoyancy of a rigid aerostat;
+    /// gravity and buoyancy of a point mass (body frame).
+    pub own: AerostatLoads,
+    /// Net body-frame force, lines included [N].
+    pub force: Vector3<f64>,
+    /// Net body-frame moment about the c.m., lines included [N·m] (zero for a point mass).
+    pub moment: Vector3<f64>,
+}
+
+/// Every load of the system at one state.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Loads {
+    /// Per line, in the model's line order.
+    pub lines: Vec<LineLoads>,
+    /// Per body, in the model's body order.
+    pub bodies: Vec<BodyLoads>,
+}
+
+impl Loads {
+    /// The first line's loads: the tether of the single-tether case.
+    pub fn tether(&self) -> &LineLoads {
+        &self.lines[0]
+    }
+
+    /// The first body's loads: the aerostat of the single-tether case.
+    pub fn aerostat(&self) -> &BodyLoads {
+        &self.bodies[0]
+    }
 }
 
 impl Default for Pose {
@@ -135,76 +180,122 @@ pub fn loads(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64]
     out
 }
 
-/// [`loads`] into `out`, reusing its storage: no allocation once `out` has held the loads
-/// of a tether with as many elements.
-pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64], out: &mut Loads) {
-    let n = model.tether.elements;
-    let layout = StateLayout::new(n);
-    let pose = Pose::from_state(&layout, x);
-    let (r_attach, v_attach) = pose.point(&model.aerostat.attachment);
-    // Node 0 (anchor) .. node n (attachment point).
-    let node = |i: usize| -> (Vector3<f64>, Vector3<f64>) {
-        if i == 0 {
-            (Vector3::zeros(), Vector3::zeros())
-        } else if i == n {
-            (r_attach, v_attach)
-        } else {
-            let k = layout.node(i);
-            (
-                Vector3::new(x[k], x[k + 1], x[k + 2]),
-                Vector3::new(x[k + 3], x[k + 4], x[k + 5]),
-            )
-        }
-    };
+/// Gravity and buoyancy of a point mass, inertial [N].
+fn point_loads(p: &PointMass, gravity: f64, out: &mut AerostatLoads) {
+    out.force = Vector3::new(0.0, 0.0, p.buoyancy - p.lumped_mass * gravity);
+    out.moment = Vector3::zeros();
+    out.v_air = Vector3::zeros();
+    out.fins.clear();
+}
 
-    let g = model.gravity;
-    out.node_forces.clear();
-    out.node_forces
-        .resize(n.saturating_sub(1), Vector3::new(0.0, 0.0, -model.tether.node_mass * g));
-    out.elements.clear();
-    let mut bottom = node(0);
-    let node_wind = model.tether.drag_lumping == DragLumping::Node;
-    let mut wind_bottom = if node_wind {
-        model.wind.velocity(wind_speed, 0.0)
-    } else {
-        Vector3::zeros()
-    };
-    for e in 1..=n {
-        let top = node(e);
-        let z_mid = (bottom.0.z + top.0.z) / 2.0;
-        let mid = model.wind.velocity(wind_speed, z_mid);
-        // The ends' wind only where the lumping uses it.
-        let wind_top = if node_wind {
-            model.wind.velocity(wind_speed, top.0.z)
-        } else {
-            mid
-        };
-        let wind = ElementWind {
-            bottom: if node_wind { wind_bottom } else { mid },
-            mid,
-            top: wind_top,
-        };
-        let load = element_load_in(
-            &model.tether,
-            damping.0[e - 1],
-            model.rho,
-            (&bottom.0, &top.0),
-            (&bottom.1, &top.1),
-            &wind,
-        );
-        wind_bottom = wind_top;
-        if e >= 2 {
-            out.node_forces[e - 2] += load.force_on_bottom;
-        }
-        if e < n {
-            out.node_forces[e - 1] += load.force_on_top;
-        }
-        out.elements.push(load);
-        bottom = top;
+/// The inertial position and velocity of a line end.
+fn end_point(end: &End, bodies: &[BodyLoads]) -> (Vector3<f64>, Vector3<f64>) {
+    match end {
+        End::Anchor(r) => (*r, Vector3::zeros()),
+        End::Body { body, point } => bodies[*body].pose.point(point),
     }
-    aerostat_loads_into(model, wind_speed, &pose, &mut out.aerostat);
-    let tether_on_aerostat = pose.rotation.transpose() * out.elements[n - 1].force_on_top;
-    out.aerostat_force = out.aerostat.force + tether_on_aerostat;
-    out.aerostat_moment = out.aerostat.moment + model.aerostat.attachment.cross(&tether_on_aerostat);
-    out.pose = pose;
+}
+
+/// Add the force `f` (inertial) of a line end on body `body` at its point `point`.
+fn load_body(out: &mut BodyLoads, point: &Vector3<f64>, f: &Vector3<f64>) {
+    let f_body = out.pose.rotation.transpose() * f;
+    out.force += f_body;
+    out.moment += point.cross(&f_body);
+}
+
+/// [`loads`] into `out`, reusing its storage: no allocation once `out` has held the loads
+/// of the same model. `damping` lists every element of every line, line after line.
+pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64], out: &mut Loads) {
+    let layout = model.layout();
+    let g = model.gravity;
+    out.bodies.resize_with(model.bodies().len(), BodyLoads::default);
+    for (b, (body, slot)) in model.bodies().iter().zip(&mut out.bodies).enumerate() {
+        let k = layout.body(b);
+        match &body.dynamics {
+            BodyDynamics::Rigid(a) => {
+                slot.pose = Pose::of_rigid(k, x);
+                aerostat_loads_into(model, a, wind_speed, &slot.pose, &mut slot.own);
+            }
+            BodyDynamics::Point(p) => {
+                slot.pose = Pose::of_point(k, x);
+                point_loads(p, g, &mut slot.own);
+            }
+        }
+        slot.force = slot.own.force;
+        slot.moment = slot.own.moment;
+    }
+    out.lines.resize_with(model.lines().len(), LineLoads::default);
+    let mut first_element = 0;
+    for (l, (line, slot)) in model.lines().iter().zip(&mut out.lines).enumerate() {
+        let tether = &line.tether;
+        let n = tether.elements;
+        let bodies = &out.bodies;
+        // Node 0 (bottom end) .. node n (top end).
+        let node = |i: usize| -> (Vector3<f64>, Vector3<f64>) {
+            if i == 0 {
+                end_point(&line.bottom, bodies)
+            } else if i == n {
+                end_point(&line.top, bodies)
+            } else {
+                let k = layout.line_node(l, i);
+                (
+                    Vector3::new(x[k], x[k + 1], x[k + 2]),
+                    Vector3::new(x[k + 3], x[k + 4], x[k + 5]),
+                )
+            }
+        };
+        slot.node_forces.clear();
+        slot.node_forces
+            .resize(n.saturating_sub(1), Vector3::new(0.0, 0.0, -tether.node_mass * g));
+        slot.elements.clear();
+        let mut bottom = node(0);
+        let node_wind = tether.drag_lumping == DragLumping::Node;
+        let mut wind_bottom = if node_wind {
+            model.wind.velocity(wind_speed, bottom.0.z)
+        } else {
+            Vector3::zeros()
+        };
+        for e in 1..=n {
+            let top = node(e);
+            let z_mid = (bottom.0.z + top.0.z) / 2.0;
+            let mid = model.wind.velocity(wind_speed, z_mid);
+            // The ends' wind only where the lumping uses it.
+            let wind_top = if node_wind {
+                model.wind.velocity(wind_speed, top.0.z)
+            } else {
+                mid
+            };
+            let wind = ElementWind {
+                bottom: if node_wind { wind_bottom } else { mid },
+                mid,
+                top: wind_top,
+            };
+            let load = element_load_in(
+                tether,
+                damping.0[first_element + e - 1],
+                model.rho,
+                (&bottom.0, &top.0),
+                (&bottom.1, &top.1),
+                &wind,
+            );
+            wind_bottom = wind_top;
+            if e >= 2 {
+                slot.node_forces[e - 2] += load.force_on_bottom;
+            }
+            if e < n {
+                slot.node_forces[e - 1] += load.force_on_top;
+            }
+            slot.elements.push(load);
+            bottom = top;
+        }
+        first_element += n;
+        if let End::Body { body, point } = &line.bottom {
+            let f = slot.elements[0].force_on_bottom;
+            load_body(&mut out.bodies[*body], point, &f);
+        }
+        if let End::Body { body, point } = &line.top {
+            let f = slot.elements[n - 1].force_on_top;
+            load_body(&mut out.bodies[*body], point, &f);
+        }
+    }
 }

@@ -3,7 +3,8 @@
 //!
 //! Reading order: [`case`] (what a user writes) → [`validate`] → [`params`] (the derived
 //! model) → the force laws [`tether`], [`hull`], [`fins`], [`statics`] → [`loads`]
-//! (assembly, `r × F`) → [`rhs`] (`Ẋ = f(X)`), with the state named by [`state`].
+//! (assembly, `r × F`) → [`rhs`] (`Ẋ = f(X)`), over the bodies and lines of a [`topology`]
+//! whose state layout ([`state`]) names and places every state.
 
 pub mod added_inertia;
 pub mod attachment;
@@ -24,6 +25,7 @@ pub mod shape;
 pub mod state;
 pub mod statics;
 pub mod tether;
+pub mod topology;
 pub mod validate;
 pub mod wind;
 

@@ -2,12 +2,20 @@
 //! in SI units and radians, with the derived quantities of MODEL.md sections 2, 4 and 5.1
 //! computed once (tether area and stiffness, lumped masses, effective masses, the inertia
 //! tensor, the attachment point from eq. 2.9).
+//!
+//! A model is a topology ([`super::topology`]: bodies and the lines between them and the
+//! anchors) with the state layout built from it ([`StateLayout`]), owned here and the one
+//! source of every state offset. A case file builds the single-tether system: one line
+//! `tether` from the anchor at the origin to the attachment point of one rigid body
+//! `aerostat` ([`Model::tether`], [`Model::aerostat`]).
 
 use nalgebra::{Matrix3, Vector3};
 
 use super::added_inertia::lamb_added_inertia;
 use super::attachment::attachment_x_for_pitch;
 use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule, DragLumping};
+use super::state::StateLayout;
+use super::topology::{check_topology, Body, BodyDynamics, End, Line, TopologyError};
 use super::wind::WindProfile;
 
 #[derive(Debug, Clone)]
@@ -17,8 +25,9 @@ pub struct Model {
     /// g [m/s²].
     pub gravity: f64,
     pub wind: WindProfile,
-    pub aerostat: Aerostat,
-    pub tether: Tether,
+    bodies: Vec<Body>,
+    lines: Vec<Line>,
+    layout: StateLayout,
 }
 
 #[derive(Debug, Clone)]
@@ -223,17 +232,96 @@ impl Model {
             attachment: Vector3::new(x_l, 0.0, a.attachment.z),
             freeze_rotation: a.freeze_rotation,
         };
-        Model {
-            rho,
-            gravity: g,
-            wind: WindProfile::from(&env.wind),
-            aerostat,
+        let attachment = aerostat.attachment;
+        let bodies = vec![Body {
+            name: "aerostat".into(),
+            dynamics: BodyDynamics::Rigid(Box::new(aerostat)),
+        }];
+        let lines = vec![Line {
+            name: "tether".into(),
             tether,
+            bottom: End::Anchor(Vector3::zeros()),
+            top: End::Body {
+                body: 0,
+                point: attachment,
+            },
+        }];
+        Model::new(rho, g, WindProfile::from(&env.wind), bodies, lines)
+            .expect("the single-tether topology is well formed")
+    }
+
+    /// A model of any topology; its state layout is built here.
+    pub fn new(
+        rho: f64,
+        gravity: f64,
+        wind: WindProfile,
+        bodies: Vec<Body>,
+        lines: Vec<Line>,
+    ) -> Result<Self, TopologyError> {
+        check_topology(&bodies, &lines)?;
+        let layout = StateLayout::of(&bodies, &lines);
+        Ok(Model {
+            rho,
+            gravity,
+            wind,
+            bodies,
+            lines,
+            layout,
+        })
+    }
+
+    /// The state layout of this model's topology.
+    pub fn layout(&self) -> &StateLayout {
+        &self.layout
+    }
+
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+
+    pub fn lines(&self) -> &[Line] {
+        &self.lines
+    }
+
+    /// The aerostat of the single-tether case: the first body. The stages written for that
+    /// case (the convex trim stage, the mode names, the report plots) call this; every
+    /// model built from a case file has it.
+    ///
+    /// # Panics
+    /// When the first body is not rigid (a hand-built topology given to a single-tether
+    /// stage).
+    pub fn aerostat(&self) -> &Aerostat {
+        match &self.bodies[0].dynamics {
+            BodyDynamics::Rigid(a) => a,
+            BodyDynamics::Point(_) => panic!("single-tether stage called on a model whose first body is a point mass"),
         }
     }
 
-    /// Net static pull of the aerostat at zero wind, F_b − m_a g [N].
+    /// Mutable [`Self::aerostat`]: for tests that perturb a parameter. Attachment-point
+    /// changes must go through the case (the line end is copied from it).
+    pub fn aerostat_mut(&mut self) -> &mut Aerostat {
+        match &mut self.bodies[0].dynamics {
+            BodyDynamics::Rigid(a) => a,
+            BodyDynamics::Point(_) => panic!("single-tether stage called on a model whose first body is a point mass"),
+        }
+    }
+
+    /// Elements of every line together (the length of an [`super::ElementDamping`]).
+    pub fn total_elements(&self) -> usize {
+        self.lines.iter().map(|l| l.tether.elements).sum()
+    }
+
+    /// The tether of the single-tether case: the first line.
+    pub fn tether(&self) -> &Tether {
+        &self.lines[0].tether
+    }
+
+    /// Net static pull of every body at zero wind, Σ (F_b − m_a g) [N]; for the single
+    /// tether F_b − m_a g.
     pub fn net_lift(&self) -> f64 {
-        self.aerostat.buoyancy - self.aerostat.lumped_mass * self.gravity
+        self.bodies
+            .iter()
+            .map(|b| b.buoyancy() - b.lumped_mass() * self.gravity)
+            .sum()
     }
 }

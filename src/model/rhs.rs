@@ -1,7 +1,9 @@
 //! Right-hand side `Ẋ = f(X)` (MODEL.md sections 5.1 and 6).
 //!
-//! - free node i: `ṙ_i = v_i`, `v̇_i = F_i / (μ ℓ₀)` (inertial);
-//! - aerostat translation, body components of the c.m.'s inertial acceleration:
+//! Over the topology's lines and bodies (state offsets from the model's layout):
+//! - free node i of every line: `ṙ_i = v_i`, `v̇_i = F_i / (μ ℓ₀)` (inertial);
+//! - a point mass: `ṙ = v`, `v̇ = F / m_lumped` (inertial);
+//! - a rigid aerostat's translation, body components of the c.m.'s inertial acceleration:
 //!   `inertial` form `M_e (Rᵀ r̈) = F_B`;
 //!   `relative` form `M_e (Rᵀ r̈) = F_B + M_A (ω × v_r) − ω × (M_A v_r) + M_A Rᵀ (dw/dz) ż`,
 //!   `v_r = V_a`; the last term (zero in uniform wind) comes from `v̇_r` in a wind that
@@ -11,16 +13,19 @@
 //! - `freeze_rotation`: ω̇ = 0 and the Euler angles do not change (point-mass limit).
 //!
 //! [`state_derivative_into`] allocates nothing once its `loads` buffer has been used for
-//! the same tether (tested with a counting allocator in `tests/allocation_free.rs`).
+//! the same model (tested with a counting allocator in `tests/allocation_free.rs`).
 
 use nalgebra::Vector3;
 
 use super::case::AddedMassForm;
 use super::frames::euler_rates;
+use super::loads::BodyLoads;
 use super::loads::{loads_into, Loads};
+use super::params::Aerostat;
 use super::params::Model;
-use super::state::{StateLayout, EULER, POSITION, RATES, VELOCITY};
+use super::state::{EULER, POSITION, RATES, VELOCITY};
 use super::tether::ElementDamping;
+use super::topology::BodyDynamics;
 
 /// `f(X)` written into `xdot`; `loads` is overwritten with the loads it was computed from
 /// (pass the same buffer to every call: then nothing is allocated).
@@ -32,23 +37,42 @@ pub fn state_derivative_into(
     xdot: &mut [f64],
     loads: &mut Loads,
 ) {
-    let layout = StateLayout::new(model.tether.elements);
+    let layout = model.layout();
     loads_into(model, damping, wind_speed, x, loads);
     let l = &*loads;
-    let node_mass = model.tether.node_mass;
-    for i in 1..model.tether.elements {
-        let k = layout.node(i);
-        let acc = l.node_forces[i - 1] / node_mass;
-        for c in 0..3 {
-            xdot[k + c] = x[k + 3 + c];
-            xdot[k + 3 + c] = acc[c];
+    for (line, (spec, line_loads)) in model.lines().iter().zip(&l.lines).enumerate() {
+        let node_mass = spec.tether.node_mass;
+        for i in 1..spec.tether.elements {
+            let k = layout.line_node(line, i);
+            let acc = line_loads.node_forces[i - 1] / node_mass;
+            for c in 0..3 {
+                xdot[k + c] = x[k + 3 + c];
+                xdot[k + 3 + c] = acc[c];
+            }
         }
     }
-    let a = &model.aerostat;
+    for (b, (body, body_loads)) in model.bodies().iter().zip(&l.bodies).enumerate() {
+        let k = layout.body(b);
+        match &body.dynamics {
+            BodyDynamics::Rigid(a) => rigid_derivative(model, a, wind_speed, body_loads, &mut xdot[k..k + 12]),
+            BodyDynamics::Point(p) => {
+                let pose = &body_loads.pose;
+                let acc = body_loads.force / p.lumped_mass;
+                for c in 0..3 {
+                    xdot[k + POSITION + c] = pose.velocity[c];
+                    xdot[k + VELOCITY + c] = acc[c];
+                }
+            }
+        }
+    }
+}
+
+/// The 12 derivatives of a rigid aerostat from its loads.
+fn rigid_derivative(model: &Model, a: &Aerostat, wind_speed: f64, l: &BodyLoads, xdot: &mut [f64]) {
     let pose = &l.pose;
-    let mut force = l.aerostat_force;
+    let mut force = l.force;
     if a.added_mass_form == AddedMassForm::Relative {
-        let v_r = l.aerostat.v_air;
+        let v_r = l.own.v_air;
         let m_a = a.added_mass;
         let shear = pose.rotation.transpose() * model.wind.gradient(wind_speed, pose.position.z) * pose.velocity.z;
         force += m_a.component_mul(&pose.omega.cross(&v_r)) - pose.omega.cross(&m_a.component_mul(&v_r))
@@ -60,16 +84,15 @@ pub fn state_derivative_into(
     } else {
         let w = pose.omega;
         (
-            a.inertia_inverse * (l.aerostat_moment - w.cross(&(a.inertia * w))),
+            a.inertia_inverse * (l.moment - w.cross(&(a.inertia * w))),
             euler_rates(pose.euler.x, pose.euler.y, &w),
         )
     };
-    let b = layout.aerostat();
     for c in 0..3 {
-        xdot[b + POSITION + c] = pose.velocity[c];
-        xdot[b + VELOCITY + c] = acc[c];
-        xdot[b + EULER + c] = euler_dot[c];
-        xdot[b + RATES + c] = omega_dot[c];
+        xdot[POSITION + c] = pose.velocity[c];
+        xdot[VELOCITY + c] = acc[c];
+        xdot[EULER + c] = euler_dot[c];
+        xdot[RATES + c] = omega_dot[c];
     }
 }
 

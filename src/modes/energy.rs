@@ -34,7 +34,7 @@ use serde::Serialize;
 
 use super::geometry::TrimGeometry;
 use crate::model::state::{EULER, POSITION};
-use crate::model::{Model, StateLayout};
+use crate::model::Model;
 
 type C = Complex<f64>;
 
@@ -73,14 +73,14 @@ fn project(frame: &[Vector3<f64>; 3], d: &Vector3<C>) -> [C; 3] {
 
 /// Displacement part of a full-state eigenvector, in tether-aligned components.
 pub fn modal_displacement(model: &Model, geometry: &TrimGeometry, x: &DVector<C>) -> ModalDisplacement {
-    let layout = StateLayout::new(model.tether.elements);
+    let layout = model.layout();
     let a = layout.aerostat();
-    let mut nodes: Vec<[C; 3]> = (1..layout.elements)
+    let mut nodes: Vec<[C; 3]> = (1..layout.elements())
         .map(|i| project(&geometry.frames[i - 1], &cvec(x, layout.node(i))))
         .collect();
     let e = geometry.euler_to_rotation.map(|v| C::new(v, 0.0));
     let rotation = e * cvec(x, a + EULER);
-    let r1 = model.aerostat.attachment.map(|v| C::new(v, 0.0));
+    let r1 = model.aerostat().attachment.map(|v| C::new(v, 0.0));
     let r = geometry.rotation.map(|v| C::new(v, 0.0));
     let attach = cvec(x, a + POSITION) + r * rotation.cross(&r1);
     nodes.push(project(geometry.frames.last().expect("n >= 1"), &attach));
@@ -93,7 +93,7 @@ pub fn modal_displacement(model: &Model, geometry: &TrimGeometry, x: &DVector<C>
 /// The aerostat's 6×6 mass matrix in (attachment translation along the top frame, body
 /// rotation vector) coordinates.
 pub fn pivot_mass_matrix(model: &Model, geometry: &TrimGeometry) -> DMatrix<f64> {
-    let a = &model.aerostat;
+    let a = &model.aerostat();
     let top = geometry.frames.last().expect("n >= 1");
     let basis = Matrix3::from_columns(top);
     let rho = -a.attachment;
@@ -112,7 +112,7 @@ pub fn pivot_mass_matrix(model: &Model, geometry: &TrimGeometry) -> DMatrix<f64>
 /// Energy shares of a modal displacement, and the total `δᴴ M δ` [kg·(unit of δ)²] they
 /// are shares of.
 pub fn energy_shares(model: &Model, geometry: &TrimGeometry, d: &ModalDisplacement) -> (EnergyShares, f64) {
-    let m_node = model.tether.node_mass;
+    let m_node = model.tether().node_mass;
     let n = d.nodes.len();
     let mut tether = [0.0; 3];
     for node in &d.nodes[..n - 1] {

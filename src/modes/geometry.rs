@@ -24,20 +24,20 @@ pub struct TrimGeometry {
 
 impl TrimGeometry {
     pub fn of(model: &Model, trim: &Trim) -> Self {
-        let n = model.tether.elements;
+        let n = model.tether().elements;
         let l = loads(model, &ElementDamping::none(n), trim.wind_speed, &trim.state);
         let frame = |t: Vector3<f64>| {
             let t = t.normalize();
             [t, t.cross(&Vector3::y()), Vector3::y()]
         };
         let mut frames: Vec<[Vector3<f64>; 3]> = (1..n)
-            .map(|i| frame(l.elements[i - 1].tangent + l.elements[i].tangent))
+            .map(|i| frame(l.tether().elements[i - 1].tangent + l.tether().elements[i].tangent))
             .collect();
-        frames.push(frame(l.elements[n - 1].tangent));
+        frames.push(frame(l.tether().elements[n - 1].tangent));
         Self {
             frames,
-            rotation: l.pose.rotation,
-            euler_to_rotation: euler_to_body_rates(l.pose.euler.x, l.pose.euler.y),
+            rotation: l.aerostat().pose.rotation,
+            euler_to_rotation: euler_to_body_rates(l.aerostat().pose.euler.x, l.aerostat().pose.euler.y),
         }
     }
 }

@@ -75,8 +75,8 @@ pub fn analyze_block(
     let (eigenvalues, pairs) = eigen::modal_decomposition(&block.matrix)?;
     let fd_uncertainties =
         sensitivity::fd_uncertainties(&block.matrix, half_step_matrix, &pairs.iter().collect::<Vec<_>>())?;
-    let full_len = crate::model::StateLayout::new(model.tether.elements).len();
-    let sine_basis = shape::SineBasis::new(model.tether.elements);
+    let full_len = model.layout().len();
+    let sine_basis = shape::SineBasis::new(model.tether().elements);
     let evidence: Vec<_> = pairs
         .into_iter()
         .map(|p| -> Result<_, ModesError> {
@@ -99,9 +99,9 @@ pub fn analyze_block(
                     shares: &shares,
                     total,
                     displacement: &d,
-                    node_mass: model.tether.node_mass,
+                    node_mass: model.tether().node_mass,
                     sine_basis: &sine_basis,
-                    tether_length: model.tether.length,
+                    tether_length: model.tether().length,
                 },
                 settings.dominance,
             );
@@ -123,8 +123,8 @@ pub fn analyze_block(
                 .cloned();
             let (discretization_error, resolved) = discretization::assess(
                 &c.name,
-                model.tether.elements,
-                model.tether.drag_lumping,
+                model.tether().elements,
+                model.tether().drag_lumping,
                 settings.max_discretization_error,
             );
             Mode {

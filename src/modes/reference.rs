@@ -23,7 +23,7 @@ use crate::model::Model;
 
 /// Effective mass of the pitched body (aerostat mass m, not m_a) along inertial `d`.
 fn mass_along(model: &Model, geometry: &TrimGeometry, d: &Vector3<f64>) -> f64 {
-    let a = &model.aerostat;
+    let a = &model.aerostat();
     let body = Matrix3::from_diagonal(&a.added_mass.add_scalar(a.mass));
     (d.transpose() * geometry.rotation * body * geometry.rotation.transpose() * d)[(0, 0)]
 }
@@ -70,8 +70,8 @@ pub fn x_tan_x_root(c: f64, k: usize) -> f64 {
 pub const HARMONICS: usize = 3;
 
 pub fn references(model: &Model, top_tension: f64, geometry: &TrimGeometry) -> Vec<Reference> {
-    let a = &model.aerostat;
-    let t = &model.tether;
+    let a = &model.aerostat();
+    let t = &model.tether();
     let tau = std::f64::consts::TAU;
     let pi = std::f64::consts::PI;
     let m_x = a.mass + a.added_mass.x;

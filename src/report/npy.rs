@@ -25,7 +25,7 @@ use serde::Serialize;
 use super::write::{write_atomic, Delivery};
 use super::ReportError;
 use crate::analysis::Analysis;
-use crate::model::state::{StateKind, StateLayout};
+use crate::model::state::StateKind;
 use crate::model::Provenance;
 
 #[derive(Serialize)]
@@ -94,9 +94,11 @@ pub fn export_matrix(
     if write_atomic(path, &bytes)? == Delivery::Stream {
         return Ok(None);
     }
-    let layout = StateLayout::new((a.state_matrix.names.len() - 6) / 6);
-    let units = (0..layout.len())
-        .map(|i| match layout.kind(i) {
+    let units = a
+        .state_matrix
+        .kinds
+        .iter()
+        .map(|kind| match kind {
             StateKind::Position => "m",
             StateKind::Velocity => "m/s",
             StateKind::Angle => "rad",

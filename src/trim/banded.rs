@@ -115,6 +115,12 @@ impl Banded {
     }
 }
 
+impl crate::jacobian::JacobianSink for Banded {
+    fn set(&mut self, row: usize, column: usize, value: f64) {
+        Banded::set(self, row, column, value);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

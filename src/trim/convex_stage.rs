@@ -99,10 +99,10 @@ pub fn convex_stage(
     settings: &TrimSettings,
     backend: &dyn ConicBackend,
 ) -> Result<ConvexStage, StageFailure> {
-    let t = &model.tether;
+    let t = &model.tether();
     let n = t.elements;
     let g = model.gravity;
-    let r1 = model.aerostat.attachment;
+    let r1 = model.aerostat().attachment;
     let mut position = Vector3::new(0.0, 0.0, t.length);
     let (mut theta, mut pull) = aerostat_pull(model, wind_speed, &position, attachment_pitch_seed(model))?;
     // Start: a straight chain along the pull, stretched by it.
@@ -167,13 +167,13 @@ pub fn convex_stage(
 
 /// An equilibrium needs every element taut and the chain above the ground.
 fn check_shape(model: &Model, wind_speed: f64, nodes: &[Vector2<f64>], stretch: &[f64]) -> Result<(), StageFailure> {
-    let k = model.tether.element_stiffness;
+    let k = model.tether().element_stiffness;
     if let Some((e, s)) = stretch
         .iter()
         .enumerate()
         .find(|(_, s)| **s * k <= 1e-9 * model.net_lift())
     {
-        let weight = model.tether.linear_density * model.tether.length * model.gravity;
+        let weight = model.tether().linear_density * model.tether().length * model.gravity;
         return Err(StageFailure {
             status: TrimStatus::NoEquilibrium,
             message: format!(

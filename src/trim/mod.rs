@@ -36,7 +36,8 @@ pub use warning::{ValidityWarning, WarningKind};
 
 use crate::format::fmt_num;
 use crate::model::attachment::zero_wind_pitch;
-use crate::model::{state_derivative, ElementDamping, Model, StateLayout};
+use crate::model::state::{Owner, StateKind};
+use crate::model::{state_derivative, ElementDamping, Model};
 use crate::settings::TrimSettings;
 use conic::ClarabelBackend;
 use newton::NewtonStatus;
@@ -45,7 +46,7 @@ use residual::{full_static_residual, state_from_unknowns, static_residual, unkno
 /// The eq. 2.9 pitch with the model's own pull: the zero-wind trim pitch, and the seed of
 /// every pitch search.
 pub fn attachment_pitch_seed(model: &Model) -> f64 {
-    let a = &model.aerostat;
+    let a = &model.aerostat();
     zero_wind_pitch(
         a.attachment.x,
         a.attachment.z,
@@ -69,7 +70,7 @@ fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
 /// Trim from scratch: convex stage, then Newton.
 pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<Trim, TrimError> {
     check_wind(wind_speed)?;
-    let layout = StateLayout::new(model.tether.elements);
+    let layout = model.layout();
     match convex_stage::convex_stage(model, wind_speed, settings, &ClarabelBackend) {
         Ok(stage) => Ok(polish(
             model,
@@ -80,7 +81,7 @@ pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<T
             None,
         )),
         Err(failure) => {
-            let u = vec![0.0; residual::unknowns(layout.elements)];
+            let u = vec![0.0; residual::trim_unknowns(layout).len()];
             let mut t = finish(model, wind_speed, u, failure.status, 0, None);
             t.message = Some(outcome::brief(failure.message));
             Ok(t)
@@ -92,12 +93,12 @@ pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<T
 pub fn trim_from(model: &Model, wind_speed: f64, settings: &TrimSettings, seed: &Trim) -> Result<Trim, TrimError> {
     check_wind(wind_speed)?;
     if seed.converged() {
-        let layout = StateLayout::new(model.tether.elements);
+        let layout = model.layout();
         let t = polish(
             model,
             wind_speed,
             settings,
-            unknowns_from_state(&layout, &seed.state),
+            unknowns_from_state(layout, &seed.state),
             None,
             seed.jacobian.clone(),
         );
@@ -123,7 +124,7 @@ fn polish(
         enabled: settings.reuse_jacobian,
         initial: jacobian,
     };
-    let colouring = residual::residual_colouring(model.tether.elements);
+    let colouring = residual::residual_colouring(model.layout());
     let out = newton::solve(
         &r,
         u0,
@@ -161,13 +162,24 @@ fn polish(
         ));
         return t;
     }
-    let layout = StateLayout::new(model.tether.elements);
-    if let Some(i) = (1..layout.elements).find(|&i| t.state[layout.node(i) + 2] < 0.0) {
+    let layout = model.layout();
+    let below = layout.entries().iter().enumerate().find_map(|(k, e)| match e.owner {
+        Owner::Node { line, node } if e.kind == StateKind::Position && e.component == 2 && t.state[k] < 0.0 => {
+            Some((k, line, node))
+        }
+        _ => None,
+    });
+    if let Some((k, line, node)) = below {
+        let which = if layout.lines() == 1 {
+            format!("node {node}")
+        } else {
+            format!("node {node} of line `{}`", model.lines()[line].name)
+        };
         t.status = TrimStatus::NoEquilibrium;
         t.message = Some(format!(
-            "at U = {} m/s the equilibrium has node {i} {} m below the anchor: the tether would lie on the ground",
+            "at U = {} m/s the equilibrium has {which} {} m below the anchor: the tether would lie on the ground",
             fmt_num(wind_speed),
-            fmt_num(-t.state[layout.node(i) + 2])
+            fmt_num(-t.state[k])
         ));
     }
     t
@@ -181,11 +193,11 @@ fn finish(
     newton_iterations: usize,
     convex_stage: Option<outcome::ConvexStageRecord>,
 ) -> Trim {
-    let layout = StateLayout::new(model.tether.elements);
+    let layout = model.layout();
     let scale = ResidualScale::of(model);
-    let state = state_from_unknowns(&layout, &u);
+    let state = state_from_unknowns(layout, &u);
     let residual = full_static_residual(model, wind_speed, &scale, &state);
-    let xdot = state_derivative(model, &ElementDamping::none(layout.elements), wind_speed, &state);
+    let xdot = state_derivative(model, &ElementDamping::none(model.total_elements()), wind_speed, &state);
     let state_residual = crate::numeric::max_abs(xdot.iter().copied());
     let lateral_residual = crate::numeric::max_abs(layout.lateral_indices().into_iter().map(|i| xdot[i]));
     Trim {

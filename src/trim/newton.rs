@@ -4,10 +4,11 @@
 //! residual is smooth away from slack elements and fin stall), the step solved by LU,
 //! and the step length halved until `½‖r‖²` decreases by the Armijo fraction 1e-4.
 //! The outcome is returned whatever happens; it is never an error. With a [`Colouring`]
-//! the Jacobian's columns are perturbed in groups that reach disjoint rows (the trim's:
-//! 9 groups at any n, `residual::residual_colouring`), the same matrix bit for bit, and
+//! the Jacobian's columns are perturbed in groups that reach disjoint rows (the one routine
+//! of [`crate::jacobian`]; the trim's colouring comes from the state layout,
+//! `residual::residual_colouring`, 9 groups at any n), the same matrix bit for bit, and
 //! it is stored and factorized as a band ([`Banded`], [`BandedLu`]: bandwidths from the
-//! colouring's influence lists, 4 and 4 for the trim at any n), so a Newton iteration
+//! pattern, 4 and 4 for the trim at any n), so a Newton iteration
 //! costs O(n) at any n instead of a dense O(n³) LU. The band LU chooses the pivots of
 //! dense partial-pivoting LU on the same matrix; without a colouring (the plain Jacobian,
 //! kept as the oracle) the matrix is dense and so is its LU.
@@ -28,6 +29,7 @@ use nalgebra::{DMatrix, DVector, Dyn, LU};
 
 use super::banded::Banded;
 use super::banded_lu::BandedLu;
+use crate::jacobian::{self, Colouring};
 
 /// A step with a reused Jacobian is accepted when `‖r_new‖∞ ≤ REUSE_CONTRACTION · ‖r‖∞`:
 /// a chord rate of 1/4 or better reaches round-off from a neighbouring speed's trim in a
@@ -121,55 +123,23 @@ fn fd_step(x: f64) -> f64 {
     1e-6 * x.abs().max(1.0)
 }
 
-/// Columns of a Jacobian that may be perturbed together: no two columns of a group
-/// influence the same residual row. `rows[j]` lists the rows column j influences (every
-/// other entry of the column is structurally zero).
-#[derive(Debug, Clone)]
-pub struct Colouring {
-    pub groups: Vec<Vec<usize>>,
-    pub rows: Vec<Vec<usize>>,
+/// The residual as the function [`jacobian::central_differences`] differentiates.
+fn as_function(residual: &dyn Fn(&[f64]) -> Vec<f64>) -> impl FnMut(&[f64], &mut [f64]) + '_ {
+    move |u: &[f64], out: &mut [f64]| out.copy_from_slice(&residual(u))
 }
 
-impl Colouring {
-    /// Lower and upper bandwidth of the Jacobian the influence lists allow: the largest
-    /// `row − column` and `column − row` over every listed entry.
-    pub fn bandwidths(&self) -> (usize, usize) {
-        self.rows
-            .iter()
-            .enumerate()
-            .flat_map(|(c, rows)| rows.iter().map(move |&r| (r.saturating_sub(c), c.saturating_sub(r))))
-            .fold((0, 0), |(kl, ku), (l, u)| (kl.max(l), ku.max(u)))
-    }
+/// The central-difference steps of unknowns `u`.
+fn fd_steps(u: &[f64]) -> Vec<f64> {
+    u.iter().map(|&x| fd_step(x)).collect()
 }
 
-/// [`jacobian`] with the columns of each group of `colouring` perturbed together: two
-/// residual evaluations per group instead of per column. Each entry comes from the same
-/// arithmetic on the same residual values as in the plain version (the other columns of
-/// the group do not reach its row), so the matrix is bit-for-bit the plain one. Stored as
-/// a band of [`Colouring::bandwidths`]: no m × m storage.
+/// The residual Jacobian with the columns of each group of `colouring` perturbed together
+/// ([`jacobian::central_differences`]: bit for bit the plain [`jacobian`]), stored as a band
+/// of the pattern's bandwidths: no m × m storage.
 pub fn jacobian_banded(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64], colouring: &Colouring) -> Banded {
-    let m = u.len();
-    let (kl, ku) = colouring.bandwidths();
-    let mut j = Banded::zeros(m, kl, ku);
-    let mut up = u.to_vec();
-    let step = |c: usize| fd_step(u[c]);
-    for group in &colouring.groups {
-        for &c in group {
-            up[c] = u[c] + step(c);
-        }
-        let rp = residual(&up);
-        for &c in group {
-            up[c] = u[c] - step(c);
-        }
-        let rm = residual(&up);
-        for &c in group {
-            up[c] = u[c];
-            let h = step(c);
-            for &row in &colouring.rows[c] {
-                j.set(row, c, (rp[row] - rm[row]) / (2.0 * h));
-            }
-        }
-    }
+    let (kl, ku) = colouring.pattern.bandwidths();
+    let mut j = Banded::zeros(u.len(), kl, ku);
+    jacobian::central_differences(&mut as_function(residual), u, &fd_steps(u), colouring, &mut j);
     j
 }
 
@@ -178,23 +148,10 @@ pub fn jacobian_coloured(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64], colou
     jacobian_banded(residual, u, colouring).to_dense()
 }
 
-/// Central-difference Jacobian of `residual` at `u`.
+/// Central-difference Jacobian of `residual` at `u`, column by column.
 pub fn jacobian(residual: &dyn Fn(&[f64]) -> Vec<f64>, u: &[f64]) -> DMatrix<f64> {
     let m = u.len();
-    let mut j = DMatrix::zeros(m, m);
-    let mut up = u.to_vec();
-    for c in 0..m {
-        let h = fd_step(u[c]);
-        up[c] = u[c] + h;
-        let rp = residual(&up);
-        up[c] = u[c] - h;
-        let rm = residual(&up);
-        up[c] = u[c];
-        for row in 0..m {
-            j[(row, c)] = (rp[row] - rm[row]) / (2.0 * h);
-        }
-    }
-    j
+    jacobian::dense_jacobian(&mut as_function(residual), u, &fd_steps(u), &Colouring::plain(m, m))
 }
 
 /// How a solve may reuse Jacobians.
@@ -306,6 +263,7 @@ pub fn solve(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::jacobian::Pattern;
 
     #[test]
     fn solves_a_nonlinear_system() {
@@ -368,8 +326,9 @@ mod tests {
             .map(|c| (c.saturating_sub(1)..(c + 2).min(m)).collect())
             .collect();
         let groups: Vec<Vec<usize>> = (0..3).map(|g| (g..m).step_by(3).collect()).collect();
-        let colouring = Colouring { groups, rows };
-        assert_eq!(colouring.bandwidths(), (1, 1));
+        let colouring = Colouring::of(Pattern::new(rows, m));
+        assert_eq!(colouring.groups, groups);
+        assert_eq!(colouring.pattern.bandwidths(), (1, 1));
         let banded = jacobian_banded(&r, &vec![0.3; m], &colouring);
         assert_eq!((banded.lower_bandwidth(), banded.upper_bandwidth()), (1, 1));
         let on = || Reuse {

@@ -23,7 +23,7 @@ use crate::model::Model;
 pub fn pitch_balance(model: &Model, wind_speed: f64, position: &Vector3<f64>, theta: f64) -> f64 {
     let pose = Pose::at_rest(*position, theta);
     let loads = aerostat_loads(model, wind_speed, &pose);
-    (loads.moment + model.aerostat.attachment.cross(&(-loads.force))).y
+    (loads.moment + model.aerostat().attachment.cross(&(-loads.force))).y
 }
 
 /// Largest |θ| the search goes to [rad]: 80°, short of the Euler singularity at 90°.

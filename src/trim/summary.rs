@@ -53,17 +53,17 @@ pub struct TrimSummary {
 
 impl TrimSummary {
     pub fn of(model: &Model, trim: &Trim) -> Self {
-        let n = model.tether.elements;
+        let n = model.tether().elements;
         let l = loads(model, &ElementDamping::none(n), trim.wind_speed, &trim.state);
-        let (attach, _) = l.pose.point(&model.aerostat.attachment);
-        let tensions: Vec<f64> = l.elements.iter().map(|e| e.tension).collect();
+        let (attach, _) = l.aerostat().pose.point(&model.aerostat().attachment);
+        let tensions: Vec<f64> = l.tether().elements.iter().map(|e| e.tension).collect();
         let max_tension = crate::numeric::max_abs(tensions.iter().copied());
         let elevation = |t: &nalgebra::Vector3<f64>| t.z.atan2(t.x.hypot(t.y)).to_degrees();
         let fins: Vec<FinAngle> = model
-            .aerostat
+            .aerostat()
             .fins
             .iter()
-            .zip(&l.aerostat.fins)
+            .zip(&l.aerostat().own.fins)
             .map(|(fin, load)| FinAngle {
                 name: fin.name.clone(),
                 alpha_deg: load.alpha.to_degrees(),
@@ -71,13 +71,14 @@ impl TrimSummary {
             })
             .collect();
         let blow_down_deg = attach.x.hypot(attach.y).atan2(attach.z).to_degrees();
-        let l0 = model.tether.element_length;
+        let l0 = model.tether().element_length;
         let max_strain = l
+            .tether()
             .elements
             .iter()
             .map(|e| (e.length - l0) / l0)
             .fold(f64::NEG_INFINITY, f64::max);
-        let safety_factor = model.tether.break_strength / max_tension.max(f64::MIN_POSITIVE);
+        let safety_factor = model.tether().break_strength / max_tension.max(f64::MIN_POSITIVE);
         let mut warnings = vec![];
         for f in fins.iter().filter(|f| f.stalled) {
             warnings.push(ValidityWarning::new(
@@ -105,33 +106,33 @@ impl TrimSummary {
                 WarningKind::Overload,
                 format!(
                     "tension {:.4e} N exceeds the break strength {:.4e} N (safety factor {safety_factor:.2}): the tether breaks",
-                    max_tension, model.tether.break_strength
+                    max_tension, model.tether().break_strength
                 ),
             ));
         }
-        if max_strain > model.tether.strain_limit {
+        if max_strain > model.tether().strain_limit {
             warnings.push(ValidityWarning::new(
                 WarningKind::StrainLimit,
                 format!(
                     "strain {:.3} % exceeds the material's limit {:.3} % (tether.strain_limit): the linear elastic law does not hold",
                     100.0 * max_strain,
-                    100.0 * model.tether.strain_limit
+                    100.0 * model.tether().strain_limit
                 ),
             ));
         }
         Self {
-            aerostat_position: l.pose.position.into(),
+            aerostat_position: l.aerostat().pose.position.into(),
             attachment_position: attach.into(),
-            pitch_deg: l.pose.euler.y.to_degrees(),
+            pitch_deg: l.aerostat().pose.euler.y.to_degrees(),
             top_tension: tensions[n - 1],
             max_tension,
             safety_factor,
             max_strain,
             element_tensions: tensions,
             blow_down_deg,
-            top_elevation_deg: elevation(&l.elements[n - 1].tangent),
-            anchor_elevation_deg: elevation(&l.elements[0].tangent),
-            airspeed: l.aerostat.v_air.norm(),
+            top_elevation_deg: elevation(&l.tether().elements[n - 1].tangent),
+            anchor_elevation_deg: elevation(&l.tether().elements[0].tangent),
+            airspeed: l.aerostat().own.v_air.norm(),
             fins,
             validity_warnings: warnings,
         }

@@ -79,14 +79,14 @@ pub fn chosen_speeds(speeds: &[f64]) -> Vec<f64> {
 
 impl SweepShapes {
     pub fn of(model: &Model, sweep: &Sweep) -> Self {
-        let layout = StateLayout::new(model.tether.elements);
+        let layout = model.layout();
         let tethers: Vec<TetherShape> = sweep
             .points
             .iter()
             .filter_map(|p| p.analysis())
             .map(|a| {
                 let mut nodes = vec![(0.0, 0.0)];
-                nodes.extend((1..layout.elements).map(|i| {
+                nodes.extend((1..layout.elements()).map(|i| {
                     let k = layout.node(i);
                     (a.trim.state[k], a.trim.state[k + 2])
                 }));
@@ -136,7 +136,7 @@ impl SweepShapes {
                     for (k, &i) in b.indices.iter().enumerate() {
                         full[i] = mode.vector[k];
                     }
-                    if let Some(shape) = mode_shape(model, &layout, a, &full) {
+                    if let Some(shape) = mode_shape(model, layout, a, &full) {
                         modes.push(ModeShape {
                             block,
                             name: name.to_string(),
@@ -169,7 +169,7 @@ fn mode_shape(
 ) -> Option<Shape> {
     let geometry = TrimGeometry::of(model, &a.trim);
     let d = modal_displacement(model, &geometry, full);
-    let n = layout.elements;
+    let n = layout.elements();
     let mut envelope = vec![(0.0, 0.0)];
     envelope.extend(d.nodes.iter().enumerate().map(|(k, c)| {
         (
@@ -178,7 +178,7 @@ fn mode_shape(
         )
     }));
     let s = layout.aerostat();
-    let lever = model.aerostat.attachment.norm();
+    let lever = model.aerostat().attachment.norm();
     let mut aerostat = [0.0; 6];
     for k in 0..3 {
         aerostat[k] = full[s + POSITION + k].norm();
