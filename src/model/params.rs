@@ -13,7 +13,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::added_inertia::lamb_added_inertia;
 use super::attachment::attachment_x_for_pitch;
-use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule, DragLumping};
+use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule, DragLumping, TetherSpec};
 use super::state::StateLayout;
 use super::topology::{check_topology, Body, BodyDynamics, End, Line, TopologyError};
 use super::wind::WindProfile;
@@ -121,17 +121,13 @@ pub struct Tether {
     pub strain_limit: f64,
 }
 
-impl Model {
-    /// Derive the model from a case that passed [`super::validate`].
-    pub fn from_case(case: &Case) -> Self {
-        let env = &case.environment;
-        let rho = env.air_density;
-        let g = env.gravity;
-        let t = &case.tether;
+impl Tether {
+    /// The derived tether of a validated tether specification.
+    pub fn from_spec(t: &TetherSpec) -> Self {
         let area = std::f64::consts::PI * t.diameter * t.diameter / 4.0;
         let element_length = t.length / t.elements as f64;
         let linear_density = t.density * area;
-        let tether = Tether {
+        Tether {
             length: t.length,
             elements: t.elements,
             element_length,
@@ -148,7 +144,17 @@ impl Model {
             tangential_drag: t.tangential_drag,
             break_strength: t.break_strength,
             strain_limit: t.strain_limit,
-        };
+        }
+    }
+}
+
+impl Model {
+    /// Derive the model from a case that passed [`super::validate`].
+    pub fn from_case(case: &Case) -> Self {
+        let env = &case.environment;
+        let rho = env.air_density;
+        let g = env.gravity;
+        let tether = Tether::from_spec(&case.tether);
 
         let a = &case.aerostat;
         let buoyancy = a.buoyancy.unwrap_or(rho * g * a.volume);

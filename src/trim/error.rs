@@ -7,4 +7,6 @@ pub enum TrimError {
     InvalidWindSpeed(f64),
     #[error("the conic solver could not be set up: {0}")]
     ConicSetup(String),
+    #[error("the trim guess has {found} states, the model's layout {expected}")]
+    GuessLength { expected: usize, found: usize },
 }

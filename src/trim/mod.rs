@@ -109,6 +109,34 @@ pub fn trim_from(model: &Model, wind_speed: f64, settings: &TrimSettings, seed: 
     trim(model, wind_speed, settings)
 }
 
+/// Newton on the static residual from a given state (its unknowns, [`residual::trim_unknowns`]),
+/// without the convex stage: the trim of any topology from a guess, for instance straight
+/// lines from the anchors to a guessed body position. The convex stage (which detects "no
+/// equilibrium" and needs no guess) is written for the single tether; see [`trim`].
+pub fn trim_from_state(
+    model: &Model,
+    wind_speed: f64,
+    settings: &TrimSettings,
+    guess: &[f64],
+) -> Result<Trim, TrimError> {
+    check_wind(wind_speed)?;
+    let layout = model.layout();
+    if guess.len() != layout.len() {
+        return Err(TrimError::GuessLength {
+            expected: layout.len(),
+            found: guess.len(),
+        });
+    }
+    Ok(polish(
+        model,
+        wind_speed,
+        settings,
+        unknowns_from_state(layout, guess),
+        None,
+        None,
+    ))
+}
+
 fn polish(
     model: &Model,
     wind_speed: f64,
