@@ -20,7 +20,7 @@
 //! one sweep over the union of their grids.
 //!
 //! `mode` must be a name the classifier can give ([`mode_name_rule`], from the
-//! classifier's own name set in [`crate::modes::classify`]): `pendulum`, `pitch`, `roll`,
+//! classifier's own name set, [`super::mode_names`]): `pendulum`, `pitch`, `roll`,
 //! `yaw`, `axial_spring`, `tether_harmonic_<k>`, `axial_harmonic_<k>` (k ≥ 1),
 //! `pendulum.slow` / `pendulum.fast` (the two real roots of an overdamped swing) or
 //! `mixed:<a>+<b>` of two different names of the first seven; a typo (`pendulm`) or
@@ -30,10 +30,10 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::Problem;
+use super::mode_names::{FAMILY_NAMES, HARMONIC_PREFIXES, OVERDAMPED_FAST, OVERDAMPED_SLOW};
 use super::state::BlockKind;
 use super::wind::{is_valid_wind_speed, MAX_WIND_SPEED};
 use crate::format::fmt_num;
-use crate::modes::classify::{FAMILY_NAMES, HARMONIC_PREFIXES, OVERDAMPED_FAST, OVERDAMPED_SLOW};
 
 /// Grid step of a stability check without `wind_step` [m/s].
 pub const DEFAULT_WIND_STEP: f64 = 0.5;
@@ -199,7 +199,7 @@ fn family_name(name: &str) -> bool {
         })
 }
 
-/// A mode name the classifier can give (`src/modes/classify.rs`), else the rule.
+/// A mode name the classifier can give ([`super::mode_names`]), else the rule.
 pub fn mode_name_rule(name: &str) -> Result<(), String> {
     let known = match name.strip_prefix("mixed:") {
         Some(pair) => pair

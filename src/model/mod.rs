@@ -16,6 +16,7 @@ pub mod hull;
 pub mod load;
 pub mod loads;
 pub mod magnitude;
+pub mod mode_names;
 pub mod overrides;
 pub mod params;
 pub mod provenance;

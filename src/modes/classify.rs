@@ -17,6 +17,7 @@ use nalgebra::Complex;
 
 use super::energy::{EnergyShares, ModalDisplacement};
 use super::shape::{analyze_shape, SineBasis};
+pub use crate::model::mode_names::{FAMILY_NAMES, HARMONIC_PREFIXES, OVERDAMPED_FAST, OVERDAMPED_SLOW};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Family {
@@ -71,14 +72,6 @@ fn families(s: &EnergyShares) -> [(Family, f64); 6] {
         (Family::Yaw, s.yaw),
     ]
 }
-
-/// The names a motion family gives to a line-shaped (or rigid-body) motion: both swings'
-/// `pendulum`, then pitch, roll, yaw and the axial `axial_spring`. With the numbered names,
-/// [`OVERDAMPED_SLOW`], [`OVERDAMPED_FAST`] and `mixed:<a>+<b>` of two different family
-/// names, these are every name the classifier gives.
-pub const FAMILY_NAMES: [&str; 5] = ["pendulum", "pitch", "roll", "yaw", "axial_spring"];
-/// The prefixes of the numbered names `<prefix>_<k>` (k ≥ 1): swing, axial.
-pub const HARMONIC_PREFIXES: [&str; 2] = ["tether_harmonic", "axial_harmonic"];
 
 /// Name a family's motion: (name, shape clarity, harmonic number).
 fn family_name(
@@ -161,11 +154,6 @@ pub const WEATHERVANE_HEADING_RATIO: f64 = 2.0;
 /// share is small (baseline: 0.5 % at 5–10 m/s, 43 % at 1 m/s) but never zero; with the
 /// rotation frozen it is exactly 0 and no root is a yaw.
 pub const MIN_YAW_SHARE: f64 = 1e-3;
-
-/// The names of the two real roots of one overdamped swing (`pendulum`): the slower
-/// (smaller |λ|) and the faster.
-pub const OVERDAMPED_SLOW: &str = "pendulum.slow";
-pub const OVERDAMPED_FAST: &str = "pendulum.fast";
 
 /// Make names unique within a block.
 ///
