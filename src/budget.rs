@@ -30,7 +30,10 @@
 //! Limits: [`MAX_SECONDS`] (10 minutes), lifted by `--allow-long`; [`MAX_BYTES`] (8 GiB),
 //! always refused — past the machine's memory the run would abort after its work anyway.
 
-use crate::sweep::CROSSING_RESOLUTION;
+/// A sweep's instability ranges are bisected until the bracket is narrower than this
+/// [m/s]. The sweep (`crate::sweep::CROSSING_RESOLUTION`, re-exported there) bisects to it
+/// and the budget prices the bisection with it; it lives here, below both in the pipeline.
+pub const CROSSING_RESOLUTION: f64 = 0.01;
 
 /// Estimated run time above this is refused unless `--allow-long` [s].
 pub const MAX_SECONDS: f64 = 600.0;

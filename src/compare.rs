@@ -2,17 +2,23 @@
 //! overrides, swept over the same wind speeds; per named mode, the damping ratio and
 //! period of every configuration side by side.
 //!
+//! The modes compared ([`compared_modes`]) are every named mode of every configuration:
+//! each block's track names ([`Sweep::mode_names`]: `mixed:<a>+<b>` left out, in
+//! frequency order), the first configuration's, then those only later ones have. A mode is
+//! compared by its whole branch in each configuration ([`Sweep::branch`]), whatever the
+//! plots draw.
+//!
 //! Worst ζ of a mode is compared over one set of speeds for every configuration
-//! ([`common_speeds`]): the speeds above zero at which every configuration that has the
-//! mode has a rankable point of it (analysed, resolved, not neutral, ζ defined); the
-//! other speeds are dropped and listed. Configurations whose worst ζ differ by less than
-//! `settings.report.zeta_resolution` are tied ([`crate::ranking`]).
+//! ([`common_points`]): the speeds above zero at which every configuration that has the
+//! mode has a rankable point of it ([`ModePoint::rankable`]: analysed, resolved, not
+//! neutral, ζ defined); the other speeds are dropped and listed. The configurations are
+//! swept over the same speed list, so a speed is addressed by its index in it.
+//! Configurations whose worst ζ differ by less than `settings.report.zeta_resolution` are
+//! tied ([`crate::ranking`]).
 
 use crate::linearize::BlockKind;
 use crate::model::{parse_case, read_case_file, Case, CaseError, Model, Provenance};
-use crate::report::sweep_files::plotted_tracks;
-use crate::report::sweep_json::{SweepReport, TrackPointRecord, TrackRecord};
-use crate::sweep::run_sweep;
+use crate::sweep::{run_sweep, ModePoint, Sweep};
 
 /// One configuration to compare.
 #[derive(Debug, Clone)]
@@ -65,7 +71,7 @@ pub fn configuration(
 /// A configuration's sweep.
 pub struct ConfigurationSweep {
     pub configuration: Configuration,
-    pub report: SweepReport,
+    pub sweep: Sweep,
 }
 
 pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Vec<ConfigurationSweep> {
@@ -74,24 +80,24 @@ pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Vec<Conf
         .map(|c| {
             let model = Model::from_case(&c.case);
             let sweep = run_sweep(&model, speeds, &c.case.settings);
-            let report = SweepReport::recorded(&c.case, &sweep, c.provenance.clone());
             ConfigurationSweep {
                 configuration: c,
-                report,
+                sweep,
             }
         })
         .collect()
 }
 
-/// The named modes compared: the names of the first configuration's plotted modes in each
-/// block (mixed modes left out), in frequency order.
+/// The named modes compared, per block (longitudinal, then lateral): the first
+/// configuration's [`Sweep::mode_names`], then the names only later configurations have,
+/// in their order.
 pub fn compared_modes(sweeps: &[ConfigurationSweep]) -> Vec<(BlockKind, String)> {
     let mut out = vec![];
-    if let Some(first) = sweeps.first() {
-        for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
-            for t in plotted_tracks(&first.report, block, false) {
-                if !t.name.starts_with("mixed:") && !out.contains(&(block, t.name.clone())) {
-                    out.push((block, t.name.clone()));
+    for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
+        for s in sweeps {
+            for name in s.sweep.mode_names(block) {
+                if !out.contains(&(block, name.clone())) {
+                    out.push((block, name));
                 }
             }
         }
@@ -99,80 +105,21 @@ pub fn compared_modes(sweeps: &[ConfigurationSweep]) -> Vec<(BlockKind, String)>
     out
 }
 
-/// A configuration's branch for a named mode: the longest track with that name, joined
-/// with the tracks it continues and is continued by ([`whole_branch`]: a branch is split
-/// where its classifier name changes, e.g. the relative added-mass form's pitch branch is
-/// `mixed:axial_spring+pitch` above 13 m/s); none when no track of the block has the name.
-pub fn branch(report: &SweepReport, block: BlockKind, name: &str) -> Option<TrackRecord> {
-    let in_block = || report.tracked_modes.iter().filter(move |t| t.block == block);
-    let seed = in_block().filter(|t| t.name == name).max_by_key(|t| t.points.len())?;
-    Some(whole_branch(report, seed))
+/// The speed indices of `speeds` above zero at which every branch given (its points,
+/// [`crate::sweep::Branch::points`]) has a rankable point, and those dropped because some branch has
+/// none there.
+pub fn common_points(speeds: &[f64], branches: &[&[ModePoint]]) -> (Vec<usize>, Vec<usize>) {
+    (0..speeds.len())
+        .filter(|&k| speeds[k] > 0.0)
+        .partition(|&k| branches.iter().all(|b| b.iter().any(|p| p.point == k && p.rankable())))
 }
 
-/// A track joined with the tracks it continues and is continued by (a branch split where
-/// its name changes, `continues`/`continued_by`), named by the name most of its points
-/// carry (ties: the seed's); its key and flags are the seed's.
-fn whole_branch(report: &SweepReport, seed: &TrackRecord) -> TrackRecord {
-    let by_key = |key: &Option<String>| {
-        key.as_ref().and_then(|k| {
-            report
-                .tracked_modes
-                .iter()
-                .find(|t| t.block == seed.block && &t.key == k)
-        })
-    };
-    let mut pieces = vec![seed];
-    let mut at = seed;
-    while let Some(before) = by_key(&at.continues).filter(|t| !pieces.iter().any(|p| std::ptr::eq(*p, *t))) {
-        pieces.insert(0, before);
-        at = before;
-    }
-    at = seed;
-    while let Some(after) = by_key(&at.continued_by).filter(|t| !pieces.iter().any(|p| std::ptr::eq(*p, *t))) {
-        pieces.push(after);
-        at = after;
-    }
-    let mut points: Vec<TrackPointRecord> = pieces.iter().flat_map(|t| t.points.iter().cloned()).collect();
-    points.sort_by(|a, b| a.wind_speed.total_cmp(&b.wind_speed));
-    let count = |n: &str| points.iter().filter(|p| p.name == n).count();
-    let name = pieces
+/// Smallest damping ratio of a branch (its points, [`crate::sweep::Branch::points`]) over the speed
+/// indices `at` (its rankable points there).
+pub fn worst_zeta(branch: &[ModePoint], at: &[usize]) -> Option<f64> {
+    branch
         .iter()
-        .map(|t| t.name.as_str())
-        .max_by(|a, b| count(a).cmp(&count(b)).then((*a == seed.name).cmp(&(*b == seed.name))))
-        .unwrap_or(&seed.name)
-        .to_string();
-    TrackRecord {
-        name,
-        continues: None,
-        continued_by: None,
-        points,
-        ..seed.clone()
-    }
-}
-
-/// Whether a branch point counts for worst ζ: above zero wind (at U = 0 nothing is damped
-/// aerodynamically, and a setting that acts through the air would tie there), resolved
-/// (an unresolved chain harmonic's damping is the discretization's), not neutral, ζ
-/// defined.
-pub fn rankable(p: &TrackPointRecord) -> bool {
-    p.wind_speed > 0.0 && p.resolved && p.stability != crate::modes::Stability::Neutral && p.zeta.is_some()
-}
-
-/// The speeds of `speeds` at which every branch given has a rankable point, and the
-/// speeds above zero dropped because some branch has none there.
-pub fn common_speeds(speeds: &[f64], branches: &[&TrackRecord]) -> (Vec<f64>, Vec<f64>) {
-    speeds.iter().filter(|u| **u > 0.0).partition(|&&u| {
-        branches
-            .iter()
-            .all(|t| t.points.iter().any(|p| p.wind_speed == u && rankable(p)))
-    })
-}
-
-/// Smallest damping ratio of a branch over `speeds` (its rankable points there).
-pub fn worst_zeta(t: &TrackRecord, speeds: &[f64]) -> Option<f64> {
-    t.points
-        .iter()
-        .filter(|p| rankable(p) && speeds.contains(&p.wind_speed))
+        .filter(|p| p.rankable() && at.contains(&p.point))
         .filter_map(|p| p.zeta)
         .min_by(f64::total_cmp)
 }

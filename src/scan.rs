@@ -14,8 +14,7 @@ use serde::Serialize;
 
 use crate::model::{parse_case, Case, CaseError, Model, Provenance};
 use crate::ranking::rank;
-use crate::report::sweep_json::{RangeRecord, SweepReport};
-use crate::sweep::run_sweep;
+use crate::sweep::{run_sweep, UnstableRange};
 
 /// One scanned parameter: a dotted case path and its values.
 #[derive(Debug, Clone, Serialize)]
@@ -33,7 +32,7 @@ pub struct ScanPoint {
     pub min_zeta: Vec<Option<f64>>,
     /// The mode holding that minimum at each speed.
     pub least_damped: Vec<Option<String>>,
-    pub instability_ranges: Vec<RangeRecord>,
+    pub instability_ranges: Vec<UnstableRange>,
     /// Smallest `min_zeta` over the speeds above zero (None when a speed failed).
     pub worst_zeta: Option<f64>,
     /// Speeds without a trim, with the reason.
@@ -99,20 +98,17 @@ pub fn run_scan(
         .zip(designs.par_iter())
         .map(|(c, design)| {
             let sweep = run_sweep(&Model::from_case(c), speeds, &c.settings);
-            let report = SweepReport::recorded(c, &sweep, provenance.clone());
-            let mut min_zeta = vec![None; speeds.len()];
-            let mut least = vec![None; speeds.len()];
-            for l in &report.least_damped {
-                if let Some(k) = speeds.iter().position(|u| *u == l.wind_speed) {
-                    min_zeta[k] = Some(l.zeta);
-                    least[k] = Some(format!("{} {}", l.block.as_str(), l.mode));
-                }
-            }
-            let failures: Vec<(f64, String)> = report
+            // Indexed by the point's position in the sweep, which is the speed's in `speeds`.
+            let least = sweep.least_damped_per_point();
+            let min_zeta: Vec<Option<f64>> = least.iter().map(|l| l.as_ref().map(|l| l.zeta)).collect();
+            let least: Vec<Option<String>> = least
+                .iter()
+                .map(|l| l.as_ref().map(|l| format!("{} {}", l.block.as_str(), l.mode)))
+                .collect();
+            let failures: Vec<(f64, String)> = sweep
                 .points
                 .iter()
-                .filter(|p| p.status != "analyzed")
-                .map(|p| (p.wind_speed, p.reason.clone().unwrap_or_default()))
+                .filter_map(|p| p.failure().map(|why| (p.wind_speed, why)))
                 .collect();
             // Over the speeds above zero: at U = 0 nothing is damped aerodynamically.
             let worst_zeta = if failures.is_empty() {
@@ -130,7 +126,7 @@ pub fn run_scan(
                 design: design.clone(),
                 min_zeta,
                 least_damped: least,
-                instability_ranges: report.instability_ranges,
+                instability_ranges: sweep.unstable_ranges(),
                 worst_zeta,
                 failures,
             }

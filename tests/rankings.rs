@@ -4,14 +4,13 @@
 
 mod common;
 
-use aerostab::compare::{common_speeds, configuration, sweep_all, worst_zeta};
-use aerostab::linearize::BlockKind;
+use aerostab::compare::{common_points, configuration, sweep_all, worst_zeta};
 use aerostab::model::Provenance;
 use aerostab::modes::Stability;
 use aerostab::report::compare_files::{CompareProvenance, CompareReport};
-use aerostab::report::sweep_json::{modes_csv, SweepReport, TrackPointRecord, TrackRecord, CSV_HEADER};
+use aerostab::report::sweep_json::{modes_csv, SweepReport, CSV_HEADER};
 use aerostab::scan::{run_scan, ScanParameter};
-use aerostab::sweep::run_sweep;
+use aerostab::sweep::{run_sweep, ModePoint};
 
 fn sweep_report(speeds: &[f64]) -> SweepReport {
     let (case, model) = common::baseline(&[]);
@@ -55,53 +54,38 @@ fn differences_below_the_resolution_are_ties_in_compare() {
 /// configuration lacks is dropped for all, and said to be.
 #[test]
 fn worst_zeta_uses_the_same_speeds_for_every_configuration() {
-    let point = |u: f64, zeta: f64| TrackPointRecord {
-        wind_speed: u,
+    let speeds = [0.0, 1.0, 2.0, 3.0];
+    let point = |k: usize, zeta: f64| ModePoint {
+        point: k,
+        wind_speed: speeds[k],
         name: "pendulum".into(),
-        sigma: -zeta,
-        omega_d: 1.0,
-        omega_n: 1.0,
         zeta: Some(zeta),
         period_n: Some(6.0),
-        period_d: Some(6.0),
-        confidence: 1.0,
-        mac: None,
         stability: Stability::Stable,
         resolved: true,
     };
-    let track = |points: Vec<TrackPointRecord>| TrackRecord {
-        id: 0,
-        key: "lateral.pendulum".into(),
-        block: BlockKind::Lateral,
-        name: "pendulum".into(),
-        flags: vec![],
-        continues: None,
-        continued_by: None,
-        points,
-    };
     // A has its weakest damping at 2 m/s, where B has no analysis.
-    let a = track(vec![
-        point(0.0, 0.0),
-        point(1.0, 0.05),
-        point(2.0, 0.01),
-        point(3.0, 0.04),
-    ]);
-    let b = track(vec![point(0.0, 0.0), point(1.0, 0.045), point(3.0, 0.035)]);
-    let (compared, dropped) = common_speeds(&[0.0, 1.0, 2.0, 3.0], &[&a, &b]);
+    let a = vec![point(0, 0.0), point(1, 0.05), point(2, 0.01), point(3, 0.04)];
+    let b = vec![point(0, 0.0), point(1, 0.045), point(3, 0.035)];
+    let (compared, dropped) = common_points(&speeds, &[&a, &b]);
     assert_eq!(
         (compared.as_slice(), dropped.as_slice()),
-        ([1.0, 3.0].as_slice(), [2.0].as_slice())
+        ([1, 3].as_slice(), [2].as_slice())
     );
     assert_eq!(worst_zeta(&a, &compared), Some(0.04));
     assert_eq!(worst_zeta(&b, &compared), Some(0.035));
     // An unresolved point is not ranked, and its speed is dropped for all.
     let mut c = a.clone();
-    c.points[3].resolved = false;
-    let (compared, dropped) = common_speeds(&[0.0, 1.0, 2.0, 3.0], &[&c, &b]);
+    c[3].resolved = false;
+    let (compared, dropped) = common_points(&speeds, &[&c, &b]);
     assert_eq!(
         (compared.as_slice(), dropped.as_slice()),
-        ([1.0].as_slice(), [2.0, 3.0].as_slice())
+        ([1].as_slice(), [2, 3].as_slice())
     );
+    // A neutral point and one at zero wind are never ranked.
+    let mut d = b.clone();
+    d[2].stability = Stability::Neutral;
+    assert_eq!(worst_zeta(&d, &[0, 1, 3]), Some(0.045));
 }
 
 /// The break strength does not enter the dynamics: every design has the same worst ζ, so

@@ -49,7 +49,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     );
     text.push_str(&stability_summary(&report));
     text.push('\n');
-    for p in report.points.iter().filter(|p| p.status != "analyzed") {
+    for p in report.points.iter().filter(|p| !p.is_analyzed()) {
         text.push_str(&format!("{}\n", p.reason.as_deref().unwrap_or("no trim")));
     }
     text.push_str(&warning_lines(&report));

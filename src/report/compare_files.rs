@@ -17,7 +17,7 @@
 //!   "modes": [{ "block", "name",
 //!               "compared_speeds": [U …], "dropped_speeds": [U …],
 //!               "rows": [{ "label", "branch_name": null | the configuration's branch
-//!                          when it is named otherwise (crate::compare::branch),
+//!                          when it is named otherwise (crate::sweep::Sweep::branch),
 //!                          "worst_zeta": over compared_speeds | null,
 //!                          "unresolved": bool (the branch is an unresolved chain harmonic
 //!                                              somewhere: those points are not ranked),
@@ -47,11 +47,12 @@ use super::sweep_files::series_of;
 use super::sweep_files::unresolved_mark;
 use super::sweep_json::{csv_rows, RangeRecord, TrackRecord, CSV_HEADER};
 use super::ReportError;
-use crate::compare::{branch, common_speeds, compared_modes, rankable, worst_zeta, ConfigurationSweep};
+use crate::compare::{common_points, compared_modes, worst_zeta, ConfigurationSweep};
 use crate::linearize::BlockKind;
 use crate::model::provenance::Override;
 use crate::model::{Case, Provenance};
 use crate::ranking::{rank, Ranking};
+use crate::sweep::{Branch, ModePoint};
 
 /// A case file of the comparison.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -141,7 +142,8 @@ pub struct AtSpeed {
 pub struct ModeRow {
     pub label: String,
     /// The configuration's branch when it is not named like the compared mode (see
-    /// [`branch`]); null when it is, or when the configuration has no such mode.
+    /// [`crate::sweep::Sweep::branch`]); null when it is, or when the configuration has no
+    /// such mode.
     pub branch_name: Option<String>,
     /// Over the mode's `compared_speeds`.
     pub worst_zeta: Option<f64>,
@@ -197,8 +199,9 @@ pub struct CompareReport {
     pub modes: Vec<ModeComparison>,
 }
 
-fn value_at(t: Option<&TrackRecord>, u: f64) -> (Option<f64>, Option<f64>, Option<bool>) {
-    let p = t.and_then(|t| t.points.iter().find(|p| p.wind_speed == u));
+/// ζ, τ_n and whether resolved of a branch at speed index `k` (None without a point there).
+fn value_at(b: Option<&Branch>, k: Option<usize>) -> (Option<f64>, Option<f64>, Option<bool>) {
+    let p = b.zip(k).and_then(|(b, k)| b.at(k));
     (
         p.and_then(|p| p.zeta),
         p.and_then(|p| p.period_n),
@@ -207,35 +210,42 @@ fn value_at(t: Option<&TrackRecord>, u: f64) -> (Option<f64>, Option<f64>, Optio
 }
 
 impl CompareReport {
+    /// The comparison of `sweeps` (swept over the same speeds); `at` are speeds of that
+    /// list (the CLI checks: a speed not in it has no values).
     pub fn new(sweeps: &[ConfigurationSweep], at: &[f64], provenance: CompareProvenance) -> Self {
         let names = compared_modes(sweeps);
-        let speeds: Vec<f64> = sweeps.first().map(|s| s.report.wind_speeds.clone()).unwrap_or_default();
+        let speeds: Vec<f64> = sweeps.first().map(|s| s.sweep.speeds()).unwrap_or_default();
+        let at_index: Vec<Option<usize>> = at.iter().map(|u| speeds.iter().position(|s| s == u)).collect();
         let resolution = sweeps
             .iter()
             .map(|s| s.configuration.case.settings.report.zeta_resolution)
             .fold(0.0, f64::max);
+        let branches: Vec<Vec<Option<Branch>>> = names
+            .iter()
+            .map(|(block, name)| sweeps.iter().map(|s| s.sweep.branch(*block, name)).collect())
+            .collect();
         let modes: Vec<ModeComparison> = names
             .iter()
-            .map(|(block, name)| {
-                let branches: Vec<Option<TrackRecord>> =
-                    sweeps.iter().map(|s| branch(&s.report, *block, name)).collect();
-                let base: Option<&TrackRecord> = branches.first().and_then(Option::as_ref);
-                let present: Vec<&TrackRecord> = branches.iter().flatten().collect();
-                let (compared_speeds, dropped_speeds) = common_speeds(&speeds, &present);
+            .zip(&branches)
+            .map(|((block, name), branches)| {
+                let base: Option<&Branch> = branches.first().and_then(Option::as_ref);
+                let present: Vec<&[ModePoint]> = branches.iter().flatten().map(|b| b.points.as_slice()).collect();
+                let (compared, dropped) = common_points(&speeds, &present);
                 let rows: Vec<ModeRow> = sweeps
                     .iter()
-                    .zip(&branches)
-                    .map(|(s, t)| (s, t.as_ref()))
-                    .map(|(s, t)| ModeRow {
+                    .zip(branches)
+                    .map(|(s, b)| (s, b.as_ref()))
+                    .map(|(s, b)| ModeRow {
                         label: s.configuration.label.clone(),
-                        branch_name: t.filter(|t| t.name != *name).map(|t| t.name.clone()),
-                        worst_zeta: t.and_then(|t| worst_zeta(t, &compared_speeds)),
-                        unresolved: t.is_some_and(|t| t.points.iter().any(|p| !p.resolved)),
+                        branch_name: b.filter(|b| b.track.name != *name).map(|b| b.track.name.clone()),
+                        worst_zeta: b.and_then(|b| worst_zeta(&b.points, &compared)),
+                        unresolved: b.is_some_and(Branch::unresolved_somewhere),
                         at: at
                             .iter()
-                            .map(|&u| {
-                                let (z, p, resolved) = value_at(t, u);
-                                let (bz, bp, _) = value_at(base, u);
+                            .zip(&at_index)
+                            .map(|(&u, &k)| {
+                                let (z, p, resolved) = value_at(b, k);
+                                let (bz, bp, _) = value_at(base, k);
                                 AtSpeed {
                                     wind_speed: u,
                                     zeta: z,
@@ -255,13 +265,13 @@ impl CompareReport {
                 ModeComparison {
                     block: *block,
                     name: name.clone(),
-                    compared_speeds,
-                    dropped_speeds,
+                    compared_speeds: compared.iter().map(|&k| speeds[k]).collect(),
+                    dropped_speeds: dropped.iter().map(|&k| speeds[k]).collect(),
                     ranking: rank(&zetas, resolution),
                     unrankable: sweeps
                         .iter()
-                        .zip(&branches)
-                        .filter(|(_, t)| !t.as_ref().is_some_and(|t| t.points.iter().any(rankable)))
+                        .zip(branches)
+                        .filter(|(_, b)| !b.as_ref().is_some_and(Branch::has_rankable_point))
                         .map(|(s, _)| s.configuration.label.clone())
                         .collect(),
                     rows,
@@ -270,13 +280,18 @@ impl CompareReport {
             .collect();
         let configurations = sweeps
             .iter()
-            .map(|s| ConfigurationRecord {
+            .enumerate()
+            .map(|(k, s)| ConfigurationRecord {
                 label: s.configuration.label.clone(),
                 overrides: s.configuration.overrides.clone(),
                 provenance: s.configuration.provenance.clone(),
                 case: s.configuration.case.clone(),
-                instability_ranges: s.report.instability_ranges.clone(),
-                tracked_modes: names.iter().filter_map(|(b, n)| branch(&s.report, *b, n)).collect(),
+                instability_ranges: s.sweep.unstable_ranges(),
+                tracked_modes: branches
+                    .iter()
+                    .filter_map(|per_config| per_config[k].as_ref())
+                    .map(|b| TrackRecord::of(&b.track, &b.points))
+                    .collect(),
             })
             .collect();
         let labels: Vec<&str> = sweeps.iter().map(|s| s.configuration.label.as_str()).collect();

@@ -238,7 +238,7 @@ pub fn stability_summary(report: &SweepReport) -> String {
     let analyzed: Vec<f64> = report
         .points
         .iter()
-        .filter(|p| p.status == "analyzed")
+        .filter(|p| p.is_analyzed())
         .map(|p| p.wind_speed)
         .collect();
     let failed = report.points.len() - analyzed.len();
@@ -284,7 +284,7 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
     let failed: Vec<String> = r
         .points
         .iter()
-        .filter(|p| p.status != "analyzed")
+        .filter(|p| !p.is_analyzed())
         .map(|p| format!("U = {} m/s: {}", p.wind_speed, p.reason.as_deref().unwrap_or("")))
         .collect();
     if !failed.is_empty() {

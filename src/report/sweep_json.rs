@@ -43,34 +43,11 @@ use crate::linearize::BlockKind;
 use crate::model::{Case, Provenance};
 use crate::modes::Stability;
 use crate::settings::Settings;
-use crate::sweep::{InstabilityRange, LeastDamped, PointOutcome, Sweep};
+use crate::sweep::{LeastDamped, ModePoint, PointOutcome, Sweep, TrackedMode, UnstableRange};
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct RangeRecord {
-    pub block: BlockKind,
-    pub mode: String,
-    pub key: String,
-    pub id: usize,
-    pub from: f64,
-    pub to: f64,
-    /// Unstable from the branch's first speed on: `from` is no crossing.
-    pub open_start: bool,
-    /// Unstable to the branch's last speed: `to` is no crossing.
-    pub open_end: bool,
-}
-
-impl RangeRecord {
-    /// "1.37–3.34 m/s", "≥ 1.95 m/s, to the end of the sweep", "≤ 3.10 m/s, from the
-    /// start of the sweep", or "over the whole sweep (0.00–20.00 m/s)".
-    pub fn describe(&self) -> String {
-        match (self.open_start, self.open_end) {
-            (false, false) => format!("{:.2}–{:.2} m/s", self.from, self.to),
-            (false, true) => format!("≥ {:.2} m/s, to the end of the sweep", self.from),
-            (true, false) => format!("≤ {:.2} m/s, from the start of the sweep", self.to),
-            (true, true) => format!("over the whole sweep ({:.2}–{:.2} m/s)", self.from, self.to),
-        }
-    }
-}
+/// An instability range as recorded: the sweep's [`UnstableRange`] (its ends bisected,
+/// `open_start`/`open_end` where it runs into an end of its branch), serialized as it is.
+pub type RangeRecord = UnstableRange;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LeastDampedRecord {
@@ -98,10 +75,18 @@ pub struct BlockEigenvalues {
     pub lateral: Vec<[f64; 2]>,
 }
 
+/// A point's outcome as recorded: `"analyzed"` or `"failed"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PointStatus {
+    Analyzed,
+    Failed,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PointRecord {
     pub wind_speed: f64,
-    pub status: String,
+    pub status: PointStatus,
     pub reason: Option<String>,
     pub trim: Option<TrimRecord>,
     pub coupling: Option<f64>,
@@ -156,6 +141,49 @@ pub struct SweepReport {
     pub tracked_modes: Vec<TrackRecord>,
 }
 
+impl PointRecord {
+    /// The point has an analysis.
+    pub fn is_analyzed(&self) -> bool {
+        self.status == PointStatus::Analyzed
+    }
+}
+
+impl TrackRecord {
+    /// The record of track `t`, whose points the sweep reads as `points`
+    /// ([`Sweep::track_points`]: the same points, in the same order).
+    pub fn of(t: &TrackedMode, points: &[ModePoint]) -> Self {
+        assert_eq!(t.points.len(), points.len(), "one reading per point of the track");
+        Self {
+            key: t.key.clone(),
+            id: t.id,
+            block: t.block,
+            name: t.name.clone(),
+            flags: t.flags.clone(),
+            continues: t.continues.clone(),
+            continued_by: t.continued_by.clone(),
+            points: t
+                .points
+                .iter()
+                .zip(points)
+                .map(|(p, q)| TrackPointRecord {
+                    wind_speed: p.wind_speed,
+                    name: p.name.clone(),
+                    sigma: p.metrics.sigma,
+                    omega_d: p.metrics.omega_d,
+                    omega_n: p.metrics.omega_n,
+                    zeta: p.metrics.zeta,
+                    period_n: p.metrics.period_n,
+                    period_d: p.metrics.period_d,
+                    confidence: p.confidence,
+                    mac: p.mac,
+                    stability: p.metrics.stability,
+                    resolved: q.resolved,
+                })
+                .collect(),
+        }
+    }
+}
+
 fn eigen(values: &[nalgebra::Complex<f64>]) -> Vec<[f64; 2]> {
     values.iter().map(|c| [c.re, c.im]).collect()
 }
@@ -175,7 +203,7 @@ impl SweepReport {
             .map(|p| match &p.outcome {
                 PointOutcome::Analyzed(a) => PointRecord {
                     wind_speed: p.wind_speed,
-                    status: "analyzed".into(),
+                    status: PointStatus::Analyzed,
                     reason: None,
                     trim: Some(TrimRecord {
                         status: format!("{:?}", a.trim.status).to_lowercase(),
@@ -193,10 +221,10 @@ impl SweepReport {
                         lateral: eigen(&a.blocks[1].eigenvalues),
                     }),
                 },
-                PointOutcome::Failed { reason } => PointRecord {
+                PointOutcome::Failed { .. } => PointRecord {
                     wind_speed: p.wind_speed,
-                    status: "failed".into(),
-                    reason: Some(reason.clone()),
+                    status: PointStatus::Failed,
+                    reason: p.failure(),
                     trim: None,
                     coupling: None,
                     eigenvalues: None,
@@ -206,33 +234,7 @@ impl SweepReport {
         let tracked_modes = sweep
             .tracks
             .iter()
-            .map(|t| TrackRecord {
-                key: t.key.clone(),
-                id: t.id,
-                block: t.block,
-                name: t.name.clone(),
-                flags: t.flags.clone(),
-                continues: t.continues.clone(),
-                continued_by: t.continued_by.clone(),
-                points: t
-                    .points
-                    .iter()
-                    .map(|p| TrackPointRecord {
-                        wind_speed: p.wind_speed,
-                        name: p.name.clone(),
-                        sigma: p.metrics.sigma,
-                        omega_d: p.metrics.omega_d,
-                        omega_n: p.metrics.omega_n,
-                        zeta: p.metrics.zeta,
-                        period_n: p.metrics.period_n,
-                        period_d: p.metrics.period_d,
-                        confidence: p.confidence,
-                        mac: p.mac,
-                        stability: p.metrics.stability,
-                        resolved: point_resolved(sweep, t.block, p.point, p.mode),
-                    })
-                    .collect(),
-            })
+            .map(|t| TrackRecord::of(t, &sweep.track_points(t)))
             .collect();
         Self {
             tool: ToolInfo::current(),
@@ -241,11 +243,7 @@ impl SweepReport {
             case: case.clone(),
             settings: case.settings.clone(),
             wind_speeds: sweep.points.iter().map(|p| p.wind_speed).collect(),
-            instability_ranges: sweep
-                .instability_ranges
-                .iter()
-                .map(|r| range_record(r, sweep))
-                .collect(),
+            instability_ranges: sweep.unstable_ranges(),
             least_damped: sweep.least_damped.iter().map(least_record).collect(),
             points,
             tracked_modes,
@@ -254,37 +252,6 @@ impl SweepReport {
 
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("report types serialize")
-    }
-}
-
-/// Whether the mode `mode` of `block` at sweep point `point` is resolved (false only for
-/// an unresolved chain harmonic; a point without an analysis has no modes to track).
-fn point_resolved(sweep: &Sweep, block: BlockKind, point: usize, mode: usize) -> bool {
-    sweep
-        .points
-        .get(point)
-        .and_then(|p| p.analysis())
-        .and_then(|a| a.blocks.iter().find(|b| b.kind == block))
-        .and_then(|b| b.modes.get(mode))
-        .is_none_or(|m| m.resolved)
-}
-
-/// A range, open at an end where its branch is unstable at its first or last point (the
-/// range then starts or ends with the branch, not at a crossing).
-fn range_record(r: &InstabilityRange, sweep: &Sweep) -> RangeRecord {
-    let track = sweep.tracks.iter().find(|t| t.id == r.id && t.block == r.block);
-    let unstable_at = |p: Option<&crate::sweep::TrackedPoint>, u: f64| {
-        p.is_some_and(|p| p.wind_speed == u && p.metrics.stability == Stability::Unstable)
-    };
-    RangeRecord {
-        block: r.block,
-        mode: r.mode.clone(),
-        key: r.key.clone(),
-        id: r.id,
-        from: r.from,
-        to: r.to,
-        open_start: unstable_at(track.and_then(|t| t.points.first()), r.from),
-        open_end: unstable_at(track.and_then(|t| t.points.last()), r.to),
     }
 }
 

@@ -9,6 +9,7 @@
 //! nothing depends on the scheduling, so the sweep is the same for any number of threads.
 
 mod crossing;
+mod queries;
 mod tracks;
 
 use serde::Serialize;
@@ -16,14 +17,16 @@ use serde::Serialize;
 use crate::analysis::{analyze_trim, Analysis};
 use crate::linearize::BlockKind;
 use crate::model::Model;
-use crate::modes::{ModeMetrics, Stability};
+use crate::modes::ModeMetrics;
 use crate::settings::Settings;
 use crate::trim::{trim, trim_from, Trim};
 use crossing::instability_ranges;
+pub use queries::{Branch, ModePoint, UnstableRange};
 use tracks::track_block;
 
-/// Bisection stops when the bracket is narrower than this [m/s].
-pub const CROSSING_RESOLUTION: f64 = 0.01;
+/// Bisection stops when the bracket is narrower than this [m/s] (defined in
+/// [`crate::budget`], which prices the bisection with it).
+pub use crate::budget::CROSSING_RESOLUTION;
 
 #[derive(Debug, Clone)]
 pub enum PointOutcome {
@@ -176,20 +179,7 @@ pub fn run_sweep(model: &Model, speeds: &[f64], settings: &Settings) -> Sweep {
     let least_damped = points
         .iter()
         .filter_map(|p| p.analysis())
-        .filter_map(|a| {
-            a.blocks
-                .iter()
-                .flat_map(|b| b.modes.iter())
-                .filter(|m| m.metrics.stability != Stability::Neutral && m.resolved)
-                .filter_map(|m| m.metrics.zeta.map(|z| (m, z)))
-                .min_by(|x, y| x.1.total_cmp(&y.1))
-                .map(|(m, z)| LeastDamped {
-                    wind_speed: a.wind_speed,
-                    block: m.block,
-                    mode: m.name.clone(),
-                    zeta: z,
-                })
-        })
+        .filter_map(queries::least_damped_of)
         .collect();
     Sweep {
         points,
