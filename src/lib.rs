@@ -1,14 +1,28 @@
 //! # aerostab
 //!
-//! Linear stability analysis of a single-tethered streamlined aerostat, after C. Lambert,
+//! Linear stability analysis of a tethered streamlined aerostat, after C. Lambert,
 //! *Dynamics Modeling and Conceptual Design of a Multi-tethered Aerostat System* (MASc,
-//! University of Victoria, 2002), as specified in `MODEL.md`.
+//! University of Victoria, 2002), as specified in `MODEL.md`. Today the model is one
+//! tether (a chain of elements from a fixed ground anchor) holding one rigid aerostat;
+//! the multi-tether network of the thesis is not modelled yet.
 //!
-//! The pipeline, one module per stage (dependencies point one way):
-//! [`model`] (case, parameters, `Ẋ = f(X)`) → [`trim`] (static equilibrium) →
-//! [`linearize`] (state matrix by central differences, long/lat split) → [`modes`]
-//! (eigen-analysis, metrics, classification, analytic references) → [`analysis`] (the
-//! whole chain for one wind speed) → [`report`] (text, JSON, `.npy`) → [`cli`].
+//! The pipeline, earliest first; a module uses only modules of its own stage or earlier
+//! ones, never a later one (`tests/layering.rs` checks every `crate::` path and `super::`
+//! chain in `src/`, and modules of one stage never use each other both ways):
+//!
+//! 1. foundation: [`numeric`], [`format`], [`budget`] (work and memory estimates),
+//!    [`settings`] (numerical settings), [`ranking`] (ties within a resolution);
+//! 2. [`model`]: the case, its validation, parameters, the state layout and `Ẋ = f(X)`;
+//! 3. [`trim`]: the static equilibrium;
+//! 4. [`linearize`]: the state matrix by central differences, the longitudinal/lateral split;
+//! 5. [`modes`]: eigen-analysis, metrics, classification, tracking, analytic references;
+//! 6. [`analysis`]: the whole chain at one wind speed;
+//! 7. [`sweep`] (a wind-speed sweep, and the queries on its result), [`check`] (a case's
+//!    checks), [`simulate`] (time responses), [`converge`] (element-count convergence);
+//! 8. [`compare`] (configurations side by side), [`scan`] (design scans), both from sweeps;
+//! 9. [`report`]: text, JSON, CSV, `.npy`, SVG and HTML, serializing and drawing the results;
+//! 10. [`bench`]: timing of the pipeline;
+//! 11. [`cli`]: the commands (`main` only parses and calls [`cli::run`]).
 
 pub mod analysis;
 pub mod bench;

@@ -1,4 +1,10 @@
-//! Numerical settings, validated, with their defaults beside each field.
+//! Numerical settings, with their defaults beside each field.
+//!
+//! This module only declares them (serde, defaults); it does not check them. The rules
+//! (positive tolerances, iteration limits, ranges) are checked with the rest of the case
+//! in `model::validate` when a case is read or parsed (`model::load_case`,
+//! `model::parse_case`, which also apply `--set`): a case from those is valid, settings
+//! included. A library caller that builds a `Settings` value itself gets no check.
 //!
 //! They live in a case file's optional `settings` section, can be changed with
 //! `--set settings.trim.residual_tolerance=1e-11`, and are written into every report so

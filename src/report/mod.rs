@@ -1,6 +1,16 @@
-//! Reports: the terminal tables ([`text`]), the JSON report ([`json`]) and the state
-//! matrix export ([`npy`]); every file is written atomically ([`write`]), every report
-//! folder as a whole ([`folder`]: [`resolve`], [`lock`], [`stale`], [`marker`], [`swap`]).
+//! Reports: they serialize and draw what the earlier stages computed, and compute no
+//! result of their own.
+//!
+//! - `analyze`: the terminal tables ([`text`]), the JSON report ([`json`]), the state
+//!   matrix export ([`npy`]);
+//! - `sweep`: the record `report.json` and `modes.csv` ([`sweep_json`]) and the report
+//!   folder with its plots and page ([`sweep_files`]);
+//! - `compare`: [`compare_files`]; `scan`: [`scan_files`]; `simulate`: [`simulation_files`];
+//! - the pieces: SVG plots ([`plot`]), self-contained HTML pages ([`html`]);
+//! - writing: every single file atomically ([`write`]), every report folder as a whole
+//!   ([`folder`], with [`resolve`] (output paths), [`lock`] (the writers' lock), [`stale`]
+//!   (what killed runs left), [`marker`] (what makes a folder a report) and [`swap`]
+//!   (putting the new folder in place)).
 
 pub mod compare_files;
 pub mod folder;
