@@ -1,10 +1,13 @@
 //! Configuration comparisons: a mode named otherwise in one configuration is still
-//! compared (by its branch), and configurations that tie are not ranked.
+//! compared (by its branch), configurations that tie are not ranked, and every named mode
+//! is compared, not only the plotted ones.
 
 mod common;
 
 use aerostab::compare::{configuration, sweep_all};
+use aerostab::linearize::BlockKind;
 use aerostab::report::compare_files::{compare_files, CompareProvenance, CompareReport};
+use aerostab::report::sweep_files::PLOTTED_MODES;
 use aerostab::sweep::default_speeds;
 
 fn compare(variant: &[&str]) -> CompareReport {
@@ -76,4 +79,40 @@ fn compare_plots_mark_unresolved_branches() {
         damping.contains("(unresolved)"),
         "no unresolved mark in compare-damping.svg"
     );
+}
+
+/// Every named mode of every configuration is compared, not only those the plots draw
+/// (before: the first configuration's six lowest per block, the plotting cap, chose them);
+/// a mode only the second configuration has (its finer chain resolves more harmonics) is
+/// compared too, and the first configuration's row says it has none.
+#[test]
+fn every_named_mode_of_every_configuration_is_compared() {
+    let path = common::case_path("baseline.json");
+    let configs = vec![
+        configuration(&path, "baseline".into(), vec![]).unwrap(),
+        configuration(&path, "fine".into(), vec!["tether.elements=12".into()]).unwrap(),
+    ];
+    let sweeps = sweep_all(configs, &[0.0, 2.0, 5.0, 10.0]);
+    let provenance = CompareProvenance::new(&sweeps, &[], &[("fine".into(), vec!["tether.elements=12".into()])]);
+    let r = CompareReport::new(&sweeps, &[5.0], provenance);
+    let compared: Vec<(BlockKind, &str)> = r.modes.iter().map(|m| (m.block, m.name.as_str())).collect();
+    for s in &sweeps {
+        for t in s.sweep.tracks.iter().filter(|t| !t.name.starts_with("mixed:")) {
+            assert!(
+                compared.contains(&(t.block, t.name.as_str())),
+                "{} {} of {} is not compared",
+                t.block.as_str(),
+                t.name,
+                s.configuration.label
+            );
+        }
+    }
+    assert!(compared.len() > 2 * PLOTTED_MODES, "{compared:?}");
+    let only_fine = r
+        .modes
+        .iter()
+        .find(|m| sweeps[0].sweep.branch(m.block, &m.name).is_none())
+        .expect("the 12-element chain has a harmonic the 10-element one has not");
+    assert!(only_fine.rows[0].at.iter().all(|a| a.zeta.is_none()), "{only_fine:?}");
+    assert!(only_fine.rows[1].at.iter().any(|a| a.zeta.is_some()), "{only_fine:?}");
 }
