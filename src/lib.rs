@@ -2,16 +2,22 @@
 //!
 //! Linear stability analysis of a tethered streamlined aerostat, after C. Lambert,
 //! *Dynamics Modeling and Conceptual Design of a Multi-tethered Aerostat System* (MASc,
-//! University of Victoria, 2002), as specified in `MODEL.md`. Today the model is one
-//! tether (a chain of elements from a fixed ground anchor) holding one rigid aerostat;
-//! the multi-tether network of the thesis is not modelled yet.
+//! University of Victoria, 2002), as specified in `MODEL.md`. The mechanics are built over
+//! a topology of bodies (rigid, or point masses) and lines between them and fixed anchors
+//! ([`model::topology`]), whose state layout ([`model::state`]) is the one source of state
+//! offsets, names, blocks and sparsity. Case files build one topology today: one tether (a
+//! chain of elements from a fixed ground anchor) holding one rigid aerostat; the
+//! multi-tether network of the thesis (NETWORK.md) is not modelled yet, and the convex trim
+//! stage, the mode names and the reports are written for the single tether.
 //!
 //! The pipeline, earliest first; a module uses only modules of its own stage or earlier
 //! ones, never a later one (`tests/layering.rs` checks every `crate::` path and `super::`
 //! chain in `src/`, and modules of one stage never use each other both ways):
 //!
 //! 1. foundation: [`numeric`], [`format`], [`budget`] (work and memory estimates),
-//!    [`settings`] (numerical settings), [`ranking`] (ties within a resolution);
+//!    [`settings`] (numerical settings), [`ranking`] (ties within a resolution),
+//!    [`jacobian`] (the one central-difference Jacobian routine, coloured by a sparsity
+//!    pattern);
 //! 2. [`model`]: the case, its validation, parameters, the state layout and `Ẋ = f(X)`;
 //! 3. [`trim`]: the static equilibrium;
 //! 4. [`linearize`]: the state matrix by central differences, the longitudinal/lateral split;

@@ -1,5 +1,5 @@
 //! Imports point one way along the pipeline of `src/lib.rs`: foundation (`numeric`,
-//! `format`, `budget`, `settings`, `ranking`) → `model` → `trim` → `linearize` → `modes` →
+//! `format`, `budget`, `settings`, `ranking`, `jacobian`) → `model` → `trim` → `linearize` → `modes` →
 //! `analysis` → `sweep`/`check`/`simulate`/`converge` → `compare`/`scan` → `report` →
 //! `bench` → `cli`.
 //!
@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 
 /// The stages, earliest first.
 const STAGES: [&[&str]; 11] = [
-    &["numeric", "format", "budget", "settings", "ranking"],
+    &["numeric", "format", "budget", "settings", "ranking", "jacobian"],
     &["model"],
     &["trim"],
     &["linearize"],
