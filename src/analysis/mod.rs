@@ -89,7 +89,7 @@ impl Analysis {
 pub enum AnalysisError {
     #[error(transparent)]
     Trim(#[from] TrimError),
-    #[error("no trim at U = {} m/s: {:?}: {}", crate::format::fmt_num(trim.wind_speed), trim.status, trim.message.as_deref().unwrap_or("no message"))]
+    #[error("no trim at U = {} m/s: {}: {}", crate::format::fmt_num(trim.wind_speed), trim.status.as_str(), trim.message.as_deref().unwrap_or("no message"))]
     NoTrim { trim: Box<Trim> },
     #[error(transparent)]
     Linearize(#[from] LinearizeError),

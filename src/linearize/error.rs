@@ -2,10 +2,10 @@
 
 #[derive(Debug, thiserror::Error)]
 pub enum LinearizeError {
-    #[error("refusing to linearize at U = {wind_speed} m/s: the trim is {status} (scaled residual {residual:.3e}, limit {limit:.1e}); the state matrix of a non-equilibrium is meaningless")]
+    #[error("refusing to linearize at U = {wind_speed} m/s: the trim is {} (scaled residual {residual:.3e}, limit {limit:.1e}); the state matrix of a non-equilibrium is meaningless", status.as_str())]
     NotAnEquilibrium {
         wind_speed: f64,
-        status: String,
+        status: crate::trim::TrimStatus,
         residual: f64,
         limit: f64,
     },

@@ -47,7 +47,7 @@ pub fn state_matrix(
     if !trim.converged() || trim.residual > settings.max_trim_residual {
         return Err(LinearizeError::NotAnEquilibrium {
             wind_speed: u,
-            status: format!("{:?}", trim.status).to_lowercase(),
+            status: trim.status,
             residual: trim.residual,
             limit: settings.max_trim_residual,
         });

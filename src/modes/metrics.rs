@@ -27,6 +27,18 @@ pub enum Stability {
     Undetermined,
 }
 
+impl Stability {
+    /// The serde (snake_case) name, as every report spells it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Stable => "stable",
+            Self::Neutral => "neutral",
+            Self::Unstable => "unstable",
+            Self::Undetermined => "undetermined",
+        }
+    }
+}
+
 /// The verdict on a set of modes (a block, an analysis): unstable if any mode is, else
 /// undetermined if any mode's sign is undecided, else neutral if every mode is, else
 /// stable.
@@ -216,5 +228,13 @@ mod tests {
         let m = ModeMetrics::of(Complex::new(10.0, 1.0), &rule);
         assert_eq!(m.stability, Stability::Undetermined);
         assert!(m.zeta.is_some(), "an undetermined mode still has its ζ");
+    }
+
+    #[test]
+    fn stability_text_is_the_serde_name() {
+        use Stability::*;
+        for s in [Stable, Neutral, Unstable, Undetermined] {
+            assert_eq!(serde_json::to_value(s).unwrap(), s.as_str(), "{s:?}");
+        }
     }
 }

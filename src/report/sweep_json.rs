@@ -178,7 +178,7 @@ impl SweepReport {
                     status: "analyzed".into(),
                     reason: None,
                     trim: Some(TrimRecord {
-                        status: format!("{:?}", a.trim.status).to_lowercase(),
+                        status: a.trim.status.as_str().into(),
                         residual: a.trim.residual,
                         pitch_deg: a.summary.pitch_deg,
                         aerostat_position: a.summary.aerostat_position,

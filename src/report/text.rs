@@ -230,7 +230,7 @@ fn mode_row(m: &Mode, width: usize) -> String {
         opt(x.zeta, 9, 4),
         opt(x.period_n, 10, 3),
         opt(x.period_d, 10, 3),
-        format!("{:?}", x.stability).to_lowercase(),
+        x.stability.as_str(),
         m.confidence
     )
 }

@@ -61,6 +61,20 @@ pub struct Trim {
     pub convex_stage: Option<ConvexStageRecord>,
 }
 
+impl TrimStatus {
+    /// The status as reports spell it: its serde (snake_case) name, e.g. `no_equilibrium`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Converged => "converged",
+            Self::NoEquilibrium => "no_equilibrium",
+            Self::ConvexStageFailed => "convex_stage_failed",
+            Self::LineSearchFailed => "line_search_failed",
+            Self::NewtonStalled => "newton_stalled",
+            Self::NotSymmetric => "not_symmetric",
+        }
+    }
+}
+
 impl Trim {
     pub fn converged(&self) -> bool {
         self.status == TrimStatus::Converged
@@ -122,5 +136,20 @@ mod tests {
         assert!(long.chars().count() < MAX_MESSAGE_CHARS + 40, "{}", long.len());
         assert!(long.ends_with("(3800 more characters cut)"));
         assert_eq!(brief("short".into()), "short");
+    }
+
+    #[test]
+    fn status_text_is_the_serde_name() {
+        use TrimStatus::*;
+        for s in [
+            Converged,
+            NoEquilibrium,
+            ConvexStageFailed,
+            LineSearchFailed,
+            NewtonStalled,
+            NotSymmetric,
+        ] {
+            assert_eq!(serde_json::to_value(s).unwrap(), s.as_str(), "{s:?}");
+        }
     }
 }
