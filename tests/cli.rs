@@ -163,6 +163,33 @@ fn bad_input_exits_2_naming_the_field() {
     }
 }
 
+/// An analysis that cannot be completed (here no trim: an asymmetric centre of buoyancy has
+/// no x-z plane equilibrium) exits 1 from every command that needs it, naming the status;
+/// it is not bad input (2).
+#[test]
+fn an_analysis_that_cannot_complete_exits_1() {
+    let asymmetric = "aerostat.centre_of_buoyancy.1=0.05";
+    for args in [
+        &["analyze", "cases/baseline.json", "--wind", "1", "--set", asymmetric][..],
+        &[
+            "bench",
+            "cases/baseline.json",
+            "--elements",
+            "10",
+            "--sweep-up-to",
+            "0",
+            "--set",
+            asymmetric,
+        ][..],
+    ] {
+        let (code, _, err) = aerostab(args);
+        assert_eq!(code, 1, "{args:?}: {err}");
+        assert!(err.contains("no trim at U = "), "{args:?}: {err}");
+        assert!(err.contains(": not_symmetric: "), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}
+
 #[test]
 fn every_shipped_case_analyzes() {
     for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/cases")).unwrap() {

@@ -188,10 +188,17 @@ fn a_failed_speed_is_recorded_and_the_sweep_goes_on() {
     assert_eq!(sweep.points.len(), 3);
     for p in &sweep.points {
         assert!(p.analysis().is_none());
-        let aerostab::sweep::PointOutcome::Failed { reason } = &p.outcome else {
+        let aerostab::sweep::PointOutcome::Failed { error } = &p.outcome else {
             unreachable!()
         };
+        // The reason is typed: the trim that did not converge, with its status.
+        let aerostab::analysis::AnalysisError::NoTrim { trim } = error else {
+            panic!("expected no trim, got {error:?}")
+        };
+        assert_eq!(trim.status, aerostab::trim::TrimStatus::NotSymmetric);
+        let reason = error.to_string();
         assert!(reason.contains("mirror-symmetric"), "{reason}");
+        assert!(reason.contains(": not_symmetric: "), "{reason}");
     }
     let report = SweepReport::new(&case, &sweep);
     assert!(

@@ -85,7 +85,7 @@ impl Analysis {
     }
 }
 
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum AnalysisError {
     #[error(transparent)]
     Trim(#[from] TrimError),

@@ -13,6 +13,7 @@
 //! [`document`].
 
 pub mod document;
+pub mod error;
 pub mod reference;
 pub mod result;
 pub mod stability;
@@ -24,14 +25,20 @@ use crate::model::check_spec::{grid, Check, Demand};
 use crate::model::state::BlockKind::{Lateral, Longitudinal};
 use crate::model::{Case, Model};
 use crate::sweep::{default_speeds, run_sweep};
+pub use error::CheckError;
 pub use reference::POINT_MASS_TOLERANCE_PCT;
 use reference::{analytic, evaluate, label, undetermined, Expectation};
 pub use result::CheckResult;
 use stability::StabilityCheck;
 
-fn run(case: &Case, u: f64) -> Result<Analysis, String> {
+fn run(case: &Case, u: f64) -> Result<Analysis, CheckError> {
     let model = Model::from_case(case);
-    analyze(&model, u, &case.settings).map_err(|e| e.to_string())
+    analyze(&model, u, &case.settings).map_err(|source| CheckError::Analysis {
+        case: case.name.clone(),
+        wind_speed: u,
+        rotation_frozen: case.aerostat.freeze_rotation,
+        source,
+    })
 }
 
 /// The distinct speeds of a case's reference checks, increasing.
@@ -124,7 +131,7 @@ pub fn sweep_speeds(checks: &[StabilityCheck]) -> Vec<f64> {
 /// Every check of a case: its own (in the file's order), `--fail-on-unstable`'s, then the
 /// automatic analytic ones and the undetermined analyses.
 pub fn run_checks(case: &Case, fail_on_unstable: bool) -> Vec<CheckResult> {
-    let mut cache: Vec<(f64, Result<Analysis, String>)> =
+    let mut cache: Vec<(f64, Result<Analysis, CheckError>)> =
         reference_speeds(case).into_iter().map(|u| (u, run(case, u))).collect();
     let stability = stability_checks(case, fail_on_unstable);
     let sweep = (!stability.is_empty()).then(|| {

@@ -21,6 +21,7 @@
 //! (got − expected)/|expected| in per cent for a per-cent tolerance, got − expected in the
 //! quantity's unit for an absolute one.
 
+use super::error::CheckError;
 use super::result::{CheckResult, Measure};
 use crate::analysis::Analysis;
 use crate::format::fmt_num;
@@ -62,7 +63,7 @@ pub fn label(block: BlockKind, mode: &str, q: Quantity, u: f64) -> String {
     )
 }
 
-pub fn evaluate(case: &str, analysis: &Result<Analysis, String>, e: Expectation) -> CheckResult {
+pub fn evaluate(case: &str, analysis: &Result<Analysis, CheckError>, e: Expectation) -> CheckResult {
     let mut r = CheckResult::new(case, e.label, e.kind, e.source, e.note);
     r.unit = e.quantity.unit();
     r.expected = e.expected.is_finite().then_some(e.expected);
@@ -73,7 +74,7 @@ pub fn evaluate(case: &str, analysis: &Result<Analysis, String>, e: Expectation)
     let a = match analysis {
         Ok(a) => a,
         Err(why) => {
-            r.reason = Some(why.clone());
+            r.reason = Some(why.to_string());
             return r;
         }
     };
@@ -156,7 +157,13 @@ fn unresolved_reason(m: &crate::modes::Mode) -> String {
 
 /// A section 12 check at U = 0: the reference attached to the mode (lumped chain for the
 /// harmonics, point mass otherwise).
-pub fn analytic(case: &str, a: &Result<Analysis, String>, block: BlockKind, mode: &str, variant: &str) -> CheckResult {
+pub fn analytic(
+    case: &str,
+    a: &Result<Analysis, CheckError>,
+    block: BlockKind,
+    mode: &str,
+    variant: &str,
+) -> CheckResult {
     let reference = a
         .as_ref()
         .ok()
@@ -201,7 +208,7 @@ pub fn analytic(case: &str, a: &Result<Analysis, String>, block: BlockKind, mode
 
 /// A failed check for an analysis whose verdict is undetermined: the finite differences
 /// cannot decide the sign of some real part, so nothing about its stability may pass.
-pub fn undetermined(case: &str, u: f64, a: &Result<Analysis, String>, variant: &str) -> Option<CheckResult> {
+pub fn undetermined(case: &str, u: f64, a: &Result<Analysis, CheckError>, variant: &str) -> Option<CheckResult> {
     let a = a.as_ref().ok()?;
     if a.verdict() != Verdict::Undetermined {
         return None;

@@ -99,8 +99,8 @@ pub fn evaluate(case: &str, sweep: &Sweep, c: &StabilityCheck) -> CheckResult {
             None => {
                 failed.push(p.wind_speed);
                 if first_failure.is_none() {
-                    if let crate::sweep::PointOutcome::Failed { reason } = &p.outcome {
-                        first_failure = Some(reason.clone());
+                    if let crate::sweep::PointOutcome::Failed { error } = &p.outcome {
+                        first_failure = Some(error.to_string());
                     }
                 }
             }

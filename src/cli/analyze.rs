@@ -30,8 +30,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         out(&format!("\nJSON report: {}\n", path.display()))?;
     }
     if args.fd_study {
-        let rows = crate::converge::fd_study(&model, &case, args.wind)
-            .map_err(|e| CliError::BadArgument(format!("--fd-study: {e}")))?;
+        let rows = crate::converge::fd_study(&model, &case, args.wind)?;
         let mut t = String::from("\nFD step study: |λ(h·s) − λ(h)| / |λ(h)| for s =");
         for s in crate::converge::FD_SCALES {
             t.push_str(&format!(" {s:>9}"));

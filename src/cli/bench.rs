@@ -51,7 +51,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         })
         .reduce(Estimate::then)
         .map_or(Ok(()), |e| e.check("bench", args.allow_long))?;
-    let rows = bench(&case, &counts, args.sweep_up_to).map_err(CliError::BadArgument)?;
+    let rows = bench(&case, &counts, args.sweep_up_to)?;
     let mut text = format!(
         "case {}, U = 10 m/s (sweeps: 0…20 m/s, 21 speeds, report files rendered, median of 3 runs)\n{:>5} {:>7} {:>9} {:>9} {:>13} {:>10} {:>10} {:>8} {:>10} {:>10} {:>10} {:>10} {:>11} {:>9}\n",
         case.name, "n", "states", "f [µs]", "trim [ms]", "cont. [ms]", "A plain", "A colour", "A/f", "eig long", "eig lat", "λ long", "λ lat", "analysis", "sweep [s] (files)"

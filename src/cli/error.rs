@@ -1,7 +1,8 @@
 //! Errors that end a command, with their exit codes: 2 for bad input (case file, --set,
-//! arguments, an output folder that is not a report), 1 for an analysis that could not be
-//! completed (no trim, non-finite matrix) or an output that could not be written (a file,
-//! a report folder or stdout).
+//! arguments, an output folder that is not a report, a job past its budget), 1 for an
+//! analysis that could not be completed (no trim, a refused linearization, an eigen
+//! failure — also inside `analyze --fd-study` and `bench`), failed checks, or an output
+//! that could not be written (a file, a report folder or stdout).
 
 use crate::analysis::AnalysisError;
 use crate::model::error::clip_echoes;
@@ -20,6 +21,12 @@ pub enum CliError {
     Budget(#[from] crate::budget::BudgetError),
     #[error(transparent)]
     Analysis(#[from] AnalysisError),
+    /// A study's analysis that could not be completed (`analyze --fd-study`): exit 1.
+    #[error(transparent)]
+    Converge(#[from] crate::converge::ConvergeError),
+    /// A timing's analysis that could not be completed: exit 1.
+    #[error(transparent)]
+    Bench(#[from] crate::bench::BenchError),
     #[error(transparent)]
     Report(#[from] ReportError),
     /// A simulation past its limits (exit 2) or one that diverged (exit 1).
@@ -42,7 +49,12 @@ impl CliError {
             Self::Analysis(AnalysisError::Trim(crate::trim::TrimError::InvalidWindSpeed(_))) => 2,
             Self::Simulate(e) if e.is_limit() => 2,
             Self::Simulate(_) => 1,
-            Self::Analysis(_) | Self::Report(_) | Self::ChecksFailed { .. } | Self::Stdout { .. } => 1,
+            Self::Analysis(_)
+            | Self::Converge(_)
+            | Self::Bench(_)
+            | Self::Report(_)
+            | Self::ChecksFailed { .. }
+            | Self::Stdout { .. } => 1,
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Errors of the linearization layer.
 
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum LinearizeError {
     #[error("refusing to linearize at U = {wind_speed} m/s: the trim is {} (scaled residual {residual:.3e}, limit {limit:.1e}); the state matrix of a non-equilibrium is meaningless", status.as_str())]
     NotAnEquilibrium {

@@ -1,6 +1,6 @@
 //! Errors of the modal layer.
 
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum ModesError {
     #[error("state matrix entry ({row}, {column}) is not finite: no eigen-analysis")]
     NonFiniteMatrix { row: usize, column: usize },

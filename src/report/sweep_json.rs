@@ -193,10 +193,10 @@ impl SweepReport {
                         lateral: eigen(&a.blocks[1].eigenvalues),
                     }),
                 },
-                PointOutcome::Failed { reason } => PointRecord {
+                PointOutcome::Failed { error } => PointRecord {
                     wind_speed: p.wind_speed,
                     status: "failed".into(),
-                    reason: Some(reason.clone()),
+                    reason: Some(error.to_string()),
                     trim: None,
                     coupling: None,
                     eigenvalues: None,

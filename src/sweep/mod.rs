@@ -13,7 +13,7 @@ mod tracks;
 
 use serde::Serialize;
 
-use crate::analysis::{analyze_trim, Analysis};
+use crate::analysis::{analyze_trim, Analysis, AnalysisError};
 use crate::linearize::BlockKind;
 use crate::model::Model;
 use crate::modes::{ModeMetrics, Stability};
@@ -25,10 +25,15 @@ use tracks::track_block;
 /// Bisection stops when the bracket is narrower than this [m/s].
 pub const CROSSING_RESOLUTION: f64 = 0.01;
 
+/// What became of one speed. A failed point is an outcome of the sweep, recorded with the
+/// analysis layer's typed reason (its text, `error.to_string()`, is what the reports print).
 #[derive(Debug, Clone)]
 pub enum PointOutcome {
     Analyzed(Box<Analysis>),
-    Failed { reason: String },
+    /// No trim, a refused linearization or an eigen failure at this speed.
+    Failed {
+        error: AnalysisError,
+    },
 }
 
 #[derive(Debug, Clone)]
@@ -148,11 +153,11 @@ fn analyze_speeds(model: &Model, speeds: &[f64], settings: &Settings) -> Vec<Swe
                     scope.spawn(move |_| {
                         *slot = Some(match analyze_trim(model, t, settings) {
                             Ok(a) => PointOutcome::Analyzed(Box::new(a)),
-                            Err(e) => PointOutcome::Failed { reason: e.to_string() },
+                            Err(error) => PointOutcome::Failed { error },
                         });
                     });
                 }
-                Err(e) => *slot = Some(PointOutcome::Failed { reason: e.to_string() }),
+                Err(e) => *slot = Some(PointOutcome::Failed { error: e.into() }),
             }
         }
     });

@@ -1,7 +1,7 @@
 //! Errors of the trim layer: only "could not start". A trim that runs and fails is a
 //! [`super::TrimStatus`], not an error.
 
-#[derive(Debug, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 pub enum TrimError {
     #[error("wind speed must be a finite number in [0, 100] m/s (incompressible aerodynamics, Mach < 0.3), got {}", crate::format::fmt_num(*.0))]
     InvalidWindSpeed(f64),

@@ -1,11 +1,15 @@
 //! `aerostab bench`: where the time goes, at several tether discretizations. Figures, not
 //! assertions: the targets of issue 6 are read off this output (see BENCHMARKS.md).
 
+pub mod error;
+
+pub use error::BenchError;
+
 use std::time::Instant;
 
 use serde::Serialize;
 
-use crate::analysis::analyze;
+use crate::analysis::{analyze, AnalysisError};
 use crate::linearize::fd::{jacobian, jacobian_coloured, steps};
 use crate::linearize::split::split;
 use crate::model::loads::Loads;
@@ -65,21 +69,28 @@ fn timed(min: f64, mut f: impl FnMut()) -> f64 {
     start.elapsed().as_secs_f64() / runs as f64
 }
 
-pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<BenchRow>, String> {
+pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<BenchRow>, BenchError> {
     let u = 10.0;
     let mut rows = vec![];
     for &n in elements {
+        let failed = |wind_speed: f64| {
+            move |source: AnalysisError| BenchError::Analysis {
+                elements: n,
+                wind_speed,
+                source,
+            }
+        };
         let mut c = case.clone();
         c.tether.elements = n;
         let model = Model::from_case(&c);
         let layout = StateLayout::new(n);
         let t0 = Instant::now();
-        let t = trim(&model, u, &c.settings.trim).map_err(|e| e.to_string())?;
+        let t = trim(&model, u, &c.settings.trim).map_err(|e| failed(u)(e.into()))?;
         let trim_ms = ms(t0);
         if !t.converged() {
-            return Err(format!("n = {n}: no trim: {:?}", t.message));
+            return Err(failed(u)(AnalysisError::NoTrim { trim: Box::new(t) }));
         }
-        let seed = trim(&model, u - 1.0, &c.settings.trim).map_err(|e| e.to_string())?;
+        let seed = trim(&model, u - 1.0, &c.settings.trim).map_err(|e| failed(u - 1.0)(e.into()))?;
         let continuation = |reuse: bool| {
             let mut s = c.settings.trim.clone();
             s.reuse_jacobian = reuse;
@@ -116,7 +127,7 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
         };
         let (values_longitudinal, values_lateral) = (values(0), values(1));
         let t0 = Instant::now();
-        analyze(&model, u, &c.settings).map_err(|e| e.to_string())?;
+        analyze(&model, u, &c.settings).map_err(failed(u))?;
         let analysis_ms = ms(t0);
         // The median of three runs: this shared machine's noise is ±30 % on one.
         let timings = (n <= sweep_up_to).then(|| {

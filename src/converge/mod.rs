@@ -16,6 +16,10 @@
 //!   plateau (changes at round-off level between neighbours) shows where truncation and
 //!   round-off balance.
 
+pub mod error;
+
+pub use error::ConvergeError;
+
 use nalgebra::Complex;
 use serde::Serialize;
 
@@ -75,8 +79,8 @@ pub struct ConvergenceRow {
 pub struct LumpingStudy {
     pub drag_lumping: DragLumping,
     pub rows: Vec<ConvergenceRow>,
-    /// Element counts whose analysis failed, with the reason.
-    pub failures: Vec<(usize, String)>,
+    /// Element counts whose analysis failed, with the reason (serialized as its text).
+    pub failures: Vec<(usize, ConvergeError)>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -139,7 +143,14 @@ fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -
         let c = with_elements(case, n, lumping);
         match analyze(&Model::from_case(&c), wind_speed, &c.settings) {
             Ok(a) => analyses.push((n, a)),
-            Err(e) => failures.push((n, e.to_string())),
+            Err(source) => failures.push((
+                n,
+                ConvergeError::Elements {
+                    elements: n,
+                    drag_lumping: lumping,
+                    source,
+                },
+            )),
         }
     }
     let rows = STUDIED
@@ -219,7 +230,7 @@ pub struct FdRow {
 }
 
 /// The four lowest modes of each block at the case's steps, followed over step scales.
-pub fn fd_study(model: &Model, case: &Case, wind_speed: f64) -> Result<Vec<FdRow>, String> {
+pub fn fd_study(model: &Model, case: &Case, wind_speed: f64) -> Result<Vec<FdRow>, ConvergeError> {
     let analyses: Vec<Analysis> = FD_SCALES
         .iter()
         .map(|s| {
@@ -229,7 +240,7 @@ pub fn fd_study(model: &Model, case: &Case, wind_speed: f64) -> Result<Vec<FdRow
             l.step_velocity *= s;
             l.step_angle *= s;
             l.step_rate *= s;
-            analyze(model, wind_speed, &settings).map_err(|e| e.to_string())
+            analyze(model, wind_speed, &settings).map_err(|source| ConvergeError::StepScale { scale: *s, source })
         })
         .collect::<Result<_, _>>()?;
     let base = &analyses[2];
