@@ -219,6 +219,6 @@ fn echoed_input_is_truncated() {
     let o = run(&["sweep", "cases/baseline.json", "--wind", &wind]);
     let e = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{e}");
-    assert!(e.contains("… (3000 bytes): wind speeds must be"), "{e}");
+    assert!(e.contains("… (3000 bytes): must be a finite wind speed"), "{e}");
     assert!(e.len() < 600, "{e}");
 }

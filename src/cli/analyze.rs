@@ -10,7 +10,7 @@ use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
 
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
-    super::check_wind(args.wind)?;
+    super::speeds::single("--wind", args.wind)?;
     let count = if args.fd_study {
         1.0 + crate::converge::FD_SCALES.len() as f64
     } else {

@@ -4,13 +4,12 @@ use std::path::PathBuf;
 
 use super::args::CompareArgs;
 use super::error::CliError;
-use super::speeds::parse_speeds;
+use super::speeds::sweep_speeds;
 use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
 use crate::compare::{configuration, parse_variant, sweep_all};
 use crate::report::compare_files::{compare_files, speeds_note, CompareProvenance, CompareReport};
 use crate::report::folder::write_folder;
-use crate::sweep::default_speeds;
 
 pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     let mut configs = vec![];
@@ -52,17 +51,9 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             "compare needs at least two configurations: several CASE files and/or --set-variant NAME:k=v".into(),
         ));
     }
-    let speeds = match &args.wind {
-        Some(w) => parse_speeds(w).map_err(CliError::BadArgument)?,
-        None => configs[0]
-            .case
-            .sweep
-            .as_ref()
-            .map(|s| s.wind_speeds.clone())
-            .unwrap_or_else(default_speeds),
-    };
-    let at = match &args.at {
-        Some(a) => parse_speeds(a).map_err(CliError::BadArgument)?,
+    let speeds = sweep_speeds("--wind", args.wind.as_deref(), &configs[0].case)?;
+    let at: Vec<f64> = match &args.at {
+        Some(a) => super::speeds::parse("--at", a)?.into_vec(),
         None => [1.0, 5.0, 10.0, 20.0]
             .into_iter()
             .filter(|u| speeds.contains(u))

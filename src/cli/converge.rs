@@ -58,7 +58,7 @@ fn cell(v: Option<f64>, d: usize) -> String {
 
 pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
-    super::check_wind(args.wind)?;
+    super::speeds::single("--wind", args.wind)?;
     let counts = parse_counts(&args.elements).map_err(CliError::BadArgument)?;
     let lumpings = parse_lumpings(&args.drag_lumping).map_err(CliError::BadArgument)?;
     let mut all = counts.clone();

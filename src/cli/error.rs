@@ -16,6 +16,14 @@ pub enum CliError {
     /// Echoed arguments are cut to 80 characters when displayed ([`clip_echoes`]).
     #[error("{}", clip_echoes(.0))]
     BadArgument(String),
+    /// A refused wind speed or list of them: the flag (or case field), the text given, and
+    /// the rule (exit 2).
+    #[error("{flag}{}: {source}", text.as_deref().map(|t| format!(" {}", crate::model::error::clip(t))).unwrap_or_default())]
+    WindSpeeds {
+        flag: &'static str,
+        text: Option<String>,
+        source: crate::model::wind_speeds::WindSpeedsError,
+    },
     /// A job past the time or memory budget ([`crate::budget`]): exit 2.
     #[error(transparent)]
     Budget(#[from] crate::budget::BudgetError),
@@ -42,7 +50,7 @@ pub enum CliError {
 impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Case(_) | Self::BadArgument(_) | Self::Budget(_) => 2,
+            Self::Case(_) | Self::BadArgument(_) | Self::WindSpeeds { .. } | Self::Budget(_) => 2,
             Self::Report(
                 ReportError::NotAReport { .. } | ReportError::NotAFile { .. } | ReportError::Protected { .. },
             ) => 2,

@@ -60,16 +60,3 @@ pub(crate) fn with_jobs<T: Send>(jobs: usize, f: impl FnOnce() -> T + Send) -> R
         .map_err(|e| CliError::BadArgument(format!("--jobs: {e}")))?;
     Ok(pool.install(f))
 }
-
-/// A single `--wind U`: finite and >= 0 m/s, else bad input.
-pub(crate) fn check_wind(u: f64) -> Result<(), CliError> {
-    if crate::model::wind::is_valid_wind_speed(u) {
-        Ok(())
-    } else {
-        Err(CliError::BadArgument(format!(
-            "--wind: must be a finite wind speed in [0, {}] m/s (incompressible aerodynamics, Mach < 0.3), got {}",
-            crate::trim::MAX_WIND_SPEED,
-            crate::format::fmt_num(u)
-        )))
-    }
-}

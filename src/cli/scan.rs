@@ -8,21 +8,24 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::args::ScanArgs;
 use super::error::CliError;
-use super::speeds::parse_speeds;
+use super::speeds::sweep_speeds;
 use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
 use crate::model::load_case_recorded;
 use crate::report::folder::write_folder;
 use crate::report::scan_files::{best_summary, scan_files};
 use crate::scan::{run_scan, ScanParameter};
-use crate::sweep::default_speeds;
+
+/// At most this many values in one `--param` grid.
+pub const MAX_PARAMETER_VALUES: usize = 10_000;
 
 fn parse_parameter(text: &str) -> Result<ScanParameter, String> {
     let (path, range) = text
         .split_once('=')
         .ok_or_else(|| format!("--param {text}: expected PATH=START:STOP:STEP"))?;
     // The value grid uses the wind-speed syntax but may be negative (e.g. a pitch).
-    let values = super::speeds::parse_range(range).map_err(|e| format!("--param {text}: {e}"))?;
+    let values =
+        crate::model::range::parse_range(range, MAX_PARAMETER_VALUES).map_err(|e| format!("--param {text}: {e}"))?;
     Ok(ScanParameter {
         path: path.trim().to_string(),
         values,
@@ -50,14 +53,7 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
             )));
         }
     }
-    let speeds = match &args.wind {
-        Some(w) => parse_speeds(w).map_err(CliError::BadArgument)?,
-        None => case
-            .sweep
-            .as_ref()
-            .map(|s| s.wind_speeds.clone())
-            .unwrap_or_else(default_speeds),
-    };
+    let speeds = sweep_speeds("--wind", args.wind.as_deref(), &case)?;
     // Counted before the grid is built: the product of the lengths, in f64.
     let cells: f64 = parameters.iter().map(|p| p.values.len() as f64).product();
     let ns: Vec<usize> = match parameters.iter().find(|p| p.path == "tether.elements") {

@@ -77,7 +77,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let bad = |what: &str, v: f64| {
         CliError::BadArgument(format!("--{what}: must be a finite number > 0 s, got {}", fmt_num(v)))
     };
-    super::check_wind(args.wind)?;
+    super::speeds::single("--wind", args.wind)?;
     if !(args.duration.is_finite() && args.duration > 0.0) {
         return Err(bad("duration", args.duration));
     }

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use super::args::SweepArgs;
 use super::error::CliError;
-use super::speeds::parse_speeds;
+use super::speeds::sweep_speeds;
 use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
 use crate::model::{load_case_recorded, Model};
@@ -12,18 +12,11 @@ use crate::report::folder::write_folder;
 use crate::report::plot::shapes::SweepShapes;
 use crate::report::sweep_files::{stability_summary, sweep_files_with_shapes};
 use crate::report::sweep_json::SweepReport;
-use crate::sweep::{default_speeds, run_sweep};
+use crate::sweep::run_sweep;
 
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
-    let speeds = match &args.wind {
-        Some(w) => parse_speeds(w).map_err(CliError::BadArgument)?,
-        None => case
-            .sweep
-            .as_ref()
-            .map(|s| s.wind_speeds.clone())
-            .unwrap_or_else(default_speeds),
-    };
+    let speeds = sweep_speeds("--wind", args.wind.as_deref(), &case)?;
     Estimate::sweep(case.tether.elements, &speeds, threads(args.jobs)).check("sweep", args.case.allow_long)?;
     let model = Model::from_case(&case);
     let sweep = with_jobs(args.jobs, || run_sweep(&model, &speeds, &case.settings))?;

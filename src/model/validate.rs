@@ -269,32 +269,14 @@ pub fn problems(case: &Case) -> Vec<Problem> {
 
     c.problems.extend(super::check_spec::problems(&case.checks));
     if let Some(sweep) = &case.sweep {
-        let w = &sweep.wind_speeds;
-        if w.is_empty() {
-            c.fail("sweep.wind_speeds", "must hold at least one wind speed");
-        }
-        for (i, u) in w.iter().enumerate() {
-            if c.finite(&format!("sweep.wind_speeds.{i}"), *u) && *u < 0.0 {
-                c.fail(
-                    &format!("sweep.wind_speeds.{i}"),
-                    format!("must be >= 0 m/s, got {}", fmt_num(*u)),
-                );
-            } else if *u > super::wind::MAX_WIND_SPEED {
-                c.fail(
-                    &format!("sweep.wind_speeds.{i}"),
-                    format!(
-                        "must be at most {} m/s (incompressible aerodynamics), got {}",
-                        super::wind::MAX_WIND_SPEED,
-                        fmt_num(*u)
-                    ),
-                );
+        use super::wind_speeds::{WindSpeeds, WindSpeedsError};
+        for problem in WindSpeeds::problems(&sweep.wind_speeds) {
+            match &problem {
+                WindSpeedsError::Speed { index, .. } => {
+                    c.fail(&format!("sweep.wind_speeds.{index}"), problem.to_string())
+                }
+                _ => c.fail("sweep.wind_speeds", problem.to_string()),
             }
-        }
-        if w.windows(2).any(|p| p[1] <= p[0]) {
-            c.fail(
-                "sweep.wind_speeds",
-                "must be strictly increasing (the trims are continued from one speed to the next)",
-            );
         }
     }
     let s = &case.settings;

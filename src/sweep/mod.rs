@@ -130,7 +130,7 @@ pub struct Sweep {
 
 /// Default speeds: 0, 1, …, 20 m/s.
 pub fn default_speeds() -> Vec<f64> {
-    (0..=20).map(f64::from).collect()
+    crate::model::WindSpeeds::default_sweep().into_vec()
 }
 
 /// Every speed's point: trims by continuation, in order (each from the last converged

@@ -58,12 +58,12 @@ pub fn attachment_pitch_seed(model: &Model) -> f64 {
 
 pub use crate::model::wind::MAX_WIND_SPEED;
 
+/// The one wind-speed rule ([`crate::model::wind_speeds::check_speed`]), for a library
+/// caller that passes an unchecked speed.
 fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
-    if crate::model::wind::is_valid_wind_speed(wind_speed) {
-        Ok(())
-    } else {
-        Err(TrimError::InvalidWindSpeed(wind_speed))
-    }
+    crate::model::wind_speeds::check_speed(wind_speed)
+        .map(drop)
+        .map_err(|e| TrimError::InvalidWindSpeed(e.value))
 }
 
 /// Trim from scratch: convex stage, then Newton.
