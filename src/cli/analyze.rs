@@ -10,7 +10,7 @@ use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
 
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
-    super::check_wind(args.wind)?;
+    super::speeds::single("--wind", args.wind)?;
     let count = if args.fd_study {
         1.0 + crate::converge::FD_SCALES.len() as f64
     } else {
@@ -30,8 +30,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         out(&format!("\nJSON report: {}\n", path.display()))?;
     }
     if args.fd_study {
-        let rows = crate::converge::fd_study(&model, &case, args.wind)
-            .map_err(|e| CliError::BadArgument(format!("--fd-study: {e}")))?;
+        let rows = crate::converge::fd_study(&model, &case, args.wind)?;
         let mut t = String::from("\nFD step study: |λ(h·s) − λ(h)| / |λ(h)| for s =");
         for s in crate::converge::FD_SCALES {
             t.push_str(&format!(" {s:>9}"));

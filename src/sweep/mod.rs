@@ -14,7 +14,7 @@ mod tracks;
 
 use serde::Serialize;
 
-use crate::analysis::{analyze_trim, Analysis};
+use crate::analysis::{analyze_trim, Analysis, AnalysisError};
 use crate::linearize::BlockKind;
 use crate::model::Model;
 use crate::modes::ModeMetrics;
@@ -28,10 +28,15 @@ use tracks::track_block;
 /// [`crate::budget`], which prices the bisection with it).
 pub use crate::budget::CROSSING_RESOLUTION;
 
+/// What became of one speed. A failed point is an outcome of the sweep, recorded with the
+/// analysis layer's typed reason (its text, `error.to_string()`, is what the reports print).
 #[derive(Debug, Clone)]
 pub enum PointOutcome {
     Analyzed(Box<Analysis>),
-    Failed { reason: String },
+    /// No trim, a refused linearization or an eigen failure at this speed.
+    Failed {
+        error: AnalysisError,
+    },
 }
 
 #[derive(Debug, Clone)]
@@ -128,7 +133,7 @@ pub struct Sweep {
 
 /// Default speeds: 0, 1, …, 20 m/s.
 pub fn default_speeds() -> Vec<f64> {
-    (0..=20).map(f64::from).collect()
+    crate::model::WindSpeeds::default_sweep().into_vec()
 }
 
 /// Every speed's point: trims by continuation, in order (each from the last converged
@@ -151,11 +156,11 @@ fn analyze_speeds(model: &Model, speeds: &[f64], settings: &Settings) -> Vec<Swe
                     scope.spawn(move |_| {
                         *slot = Some(match analyze_trim(model, t, settings) {
                             Ok(a) => PointOutcome::Analyzed(Box::new(a)),
-                            Err(e) => PointOutcome::Failed { reason: e.to_string() },
+                            Err(error) => PointOutcome::Failed { error },
                         });
                     });
                 }
-                Err(e) => *slot = Some(PointOutcome::Failed { reason: e.to_string() }),
+                Err(e) => *slot = Some(PointOutcome::Failed { error: e.into() }),
             }
         }
     });

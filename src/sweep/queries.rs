@@ -26,7 +26,7 @@ impl SweepPoint {
     pub fn failure(&self) -> Option<String> {
         match &self.outcome {
             PointOutcome::Analyzed(_) => None,
-            PointOutcome::Failed { reason } => Some(reason.to_string()),
+            PointOutcome::Failed { error } => Some(error.to_string()),
         }
     }
 }
