@@ -282,3 +282,36 @@ fn light_chains_give_the_massless_line_frequencies() {
         "union of the blocks vs the full matrix: {worst:e}"
     );
 }
+
+/// The trim's convex stage builds its cone program from the topology: for the two-line
+/// system, one program over both lines' elements puts the ring at (0, h) with tension T in
+/// every element (the equilibrium the system was built around).
+#[test]
+fn the_static_network_of_the_topology_finds_the_equilibrium() {
+    use aerostab::trim::conic::ClarabelBackend;
+    use aerostab::trim::convex_stage::network_of;
+    use aerostab::trim::static_network::solve_network;
+    let toy = toy(4, 1e-4);
+    let model = &toy.model;
+    let network = network_of(model).expect("a plane network");
+    assert_eq!(network.points, 3 + 2 + 1);
+    assert_eq!(network.elements.len(), 4 + 3);
+    let g = model.gravity;
+    let mut loads = vec![vec![0.0, 0.0]; network.points];
+    for (line, points) in model.lines().iter().zip(&network.node_points) {
+        for &p in points {
+            loads[p] = vec![0.0, -line.tether.node_mass * g];
+        }
+    }
+    let ring = &model.bodies()[0];
+    loads[network.body_points[0]] = vec![0.0, ring.buoyancy() - ring.lumped_mass() * g];
+    let s = solve_network(&ClarabelBackend, 2, &loads, &network.elements).expect("solves");
+    let top = &s.points[network.body_points[0]];
+    // Clarabel's default tolerances (1e-8 relative) on a 50 m geometry and the nodes'
+    // weight (1.2e-6 of the ring's pull): measured 7e-8 m and 9e-7 T; 1e-6 m and 1e-5 T.
+    assert!(top[0].abs() < 1e-6 && (top[1] - HEIGHT).abs() < 1e-6, "ring at {top:?}");
+    for (e, stretch) in s.stretch.iter().enumerate() {
+        let tension = network.elements[e].stiffness * stretch;
+        assert!((tension - TENSION).abs() < 1e-5 * TENSION, "element {e}: T = {tension}");
+    }
+}

@@ -1,7 +1,7 @@
 //! Trim: the static equilibrium `f(X*) = 0` in steady wind (MODEL.md section 7).
 //!
 //! By symmetry the trim lies in the x-z plane. The path:
-//! 1. [`convex_stage`]: pitch balance, then the tension-only chain as a second-order-cone
+//! 1. [`convex_stage`]: pitch balance, then the tension-only network as a second-order-cone
 //!    QP (Clarabel, behind [`conic::ConicBackend`]), alternated with the drag loads —
 //!    globally convergent, and the place where "no equilibrium" is detected;
 //! 2. [`newton`]: damped Newton with line search on the 2n + 1 symmetric-plane residuals
@@ -25,7 +25,7 @@ pub mod newton;
 pub mod outcome;
 pub mod pitch;
 pub mod residual;
-pub mod static_tether;
+pub mod static_network;
 pub mod summary;
 pub mod warning;
 
