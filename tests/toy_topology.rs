@@ -315,3 +315,81 @@ fn the_static_network_of_the_topology_finds_the_equilibrium() {
         assert!((tension - TENSION).abs() < 1e-5 * TENSION, "element {e}: T = {tension}");
     }
 }
+
+/// A state that is not mechanics, added as a layout entry: a first-order filter of the
+/// ring's height, `ẋ_f = (z − x_f)/τ`. It takes its name, block (mirror-even, like z) and
+/// sparsity from the layout; the trim settles it at x_f = z; the state matrix gains the
+/// eigenvalue −1/τ and keeps the mechanics' eigenvalues (the mechanics do not read it, so
+/// A is block-triangular); the coloured Jacobian still equals the plain one.
+#[test]
+fn an_auxiliary_state_is_a_layout_entry() {
+    use aerostab::model::auxiliary::{AuxiliaryError, AuxiliaryInput, AuxiliaryState, LinearAuxiliary};
+    use aerostab::model::state::Parity;
+    let tau = 2.0;
+    let filter = |reads: &str, parity| LinearAuxiliary {
+        name: "ring_filter".into(),
+        states: vec![AuxiliaryState {
+            suffix: "z".into(),
+            unit: "m".into(),
+            step: 1e-5,
+            parity,
+        }],
+        dynamics: nalgebra::DMatrix::from_element(1, 1, -1.0 / tau),
+        inputs: vec![AuxiliaryInput {
+            row: 0,
+            state: reads.into(),
+            gain: 1.0 / tau,
+        }],
+    };
+    let plain = toy(1, 1.0);
+    let mut filtered = toy(1, 1.0);
+    filtered.model = filtered
+        .model
+        .with_auxiliary(filter("ring.z", Parity::Even))
+        .expect("adds");
+    let layout = filtered.model.layout();
+    assert_eq!(layout.len(), 7);
+    assert_eq!(layout.name(6), "ring_filter.z");
+    assert_eq!(layout.entries()[6].unit, "m");
+    assert!(layout.blocks()[0].1.contains(&6), "the filter of z is longitudinal");
+    // Its row reads ring.z and itself; the ring's rows do not read it.
+    let pattern = layout.pattern();
+    assert!(pattern[layout.index_of("ring.z").unwrap()].contains(&6));
+    assert_eq!(pattern[6], vec![6]);
+
+    let trim =
+        trim_from_state(&filtered.model, 0.0, &filtered.settings.trim, &guess(&filtered, 0.5)).expect("trim starts");
+    assert!(trim.converged(), "{:?}", trim.message);
+    assert!(
+        (trim.state[6] - trim.state[2]).abs() < 1e-12,
+        "settled at the ring's height"
+    );
+    assert!(trim.state_residual < 1e-9, "the filter's row is at rest too");
+
+    let with = linearize_at_trim(&filtered);
+    let without = linearize_at_trim(&plain);
+    let long_with = eigenvalues(&with.blocks[0].matrix).unwrap();
+    assert!(
+        long_with.iter().any(|l| (l.re + 1.0 / tau).abs() < 1e-9 && l.im == 0.0),
+        "−1/τ among {long_with:?}"
+    );
+    // The same mechanics' eigenvalues, to the eigen-solver's round-off on a matrix one row
+    // larger (measured 3e-14 relative).
+    for b in 0..2 {
+        let (a, b) = (frequencies(&with.blocks[b]), frequencies(&without.blocks[b]));
+        assert_eq!(a.len(), b.len());
+        assert!(
+            a.iter().zip(&b).all(|(x, y)| relative(*x, *y) < 1e-12),
+            "{a:?} vs {b:?}"
+        );
+    }
+
+    // A mirror-even state cannot read a mirror-odd one: the block split would break.
+    let refused = toy(1, 1.0).model.with_auxiliary(filter("ring.y", Parity::Even));
+    assert!(matches!(refused, Err(AuxiliaryError::Parity { .. })), "{refused:?}");
+    let unknown = toy(1, 1.0).model.with_auxiliary(filter("ring.w", Parity::Even));
+    assert!(
+        matches!(unknown, Err(AuxiliaryError::NoSuchState { .. })),
+        "{unknown:?}"
+    );
+}

@@ -19,14 +19,17 @@ use crate::settings::LinearizeSettings;
 
 /// Step for each state [its unit].
 pub fn steps(layout: &StateLayout, settings: &LinearizeSettings, scale: f64) -> Vec<f64> {
-    (0..layout.len())
-        .map(|i| {
+    layout
+        .entries()
+        .iter()
+        .map(|e| {
             scale
-                * match layout.kind(i) {
+                * match e.kind {
                     StateKind::Position => settings.step_position,
                     StateKind::Velocity => settings.step_velocity,
                     StateKind::Angle => settings.step_angle,
                     StateKind::Rate => settings.step_rate,
+                    StateKind::Auxiliary => e.step.unwrap_or(settings.step_position),
                 }
         })
         .collect()

@@ -11,7 +11,6 @@ pub use split::{Block, BlockKind, Coupling};
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::model::state::StateKind;
 use crate::model::{ElementDamping, Model};
 use crate::settings::LinearizeSettings;
 use crate::trim::Trim;
@@ -34,8 +33,8 @@ pub struct StateMatrix {
     /// A at steps h/2 (for the error estimate and per-mode uncertainties).
     pub a_half_step: DMatrix<f64>,
     pub names: Vec<String>,
-    /// The kind of every state (its unit), from the model's layout.
-    pub kinds: Vec<StateKind>,
+    /// The unit of every state, from the model's layout.
+    pub units: Vec<String>,
     pub step_error: StepErrorEstimate,
 }
 
@@ -84,6 +83,6 @@ pub fn state_matrix(
         a,
         a_half_step,
         names,
-        kinds: layout.entries().iter().map(|e| e.kind).collect(),
+        units: layout.entries().iter().map(|e| e.unit.clone()).collect(),
     })
 }

@@ -8,6 +8,7 @@
 
 pub mod added_inertia;
 pub mod attachment;
+pub mod auxiliary;
 pub mod case;
 pub mod check_spec;
 pub mod error;

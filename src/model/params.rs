@@ -13,6 +13,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::added_inertia::lamb_added_inertia;
 use super::attachment::attachment_x_for_pitch;
+use super::auxiliary::{AuxiliaryError, LinearAuxiliary, ResolvedAuxiliary};
 use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule, DragLumping, TetherSpec};
 use super::state::StateLayout;
 use super::topology::{check_topology, Body, BodyDynamics, End, Line, TopologyError};
@@ -27,6 +28,7 @@ pub struct Model {
     pub wind: WindProfile,
     bodies: Vec<Body>,
     lines: Vec<Line>,
+    auxiliary: Vec<ResolvedAuxiliary>,
     layout: StateLayout,
 }
 
@@ -272,8 +274,67 @@ impl Model {
             wind,
             bodies,
             lines,
+            auxiliary: vec![],
             layout,
         })
+    }
+
+    /// The model with an auxiliary group of states appended to its layout
+    /// ([`super::auxiliary`]); the mechanics are unchanged.
+    pub fn with_auxiliary(mut self, group: LinearAuxiliary) -> Result<Self, AuxiliaryError> {
+        let name = || group.name.clone();
+        let m = group.states.len();
+        if group.dynamics.nrows() != m || group.dynamics.ncols() != m {
+            return Err(AuxiliaryError::Shape {
+                group: name(),
+                rows: group.dynamics.nrows(),
+                cols: group.dynamics.ncols(),
+                states: m,
+            });
+        }
+        let finite = group.dynamics.iter().all(|v| v.is_finite())
+            && group.inputs.iter().all(|i| i.gain.is_finite())
+            && group.states.iter().all(|s| s.step.is_finite() && s.step > 0.0);
+        if !finite {
+            return Err(AuxiliaryError::NotFinite { group: name() });
+        }
+        let mut reads = vec![];
+        for input in &group.inputs {
+            if input.row >= m {
+                return Err(AuxiliaryError::NoSuchRow {
+                    group: name(),
+                    row: input.row,
+                    states: m,
+                });
+            }
+            let state = self
+                .layout
+                .index_of(&input.state)
+                .ok_or_else(|| AuxiliaryError::NoSuchState {
+                    group: name(),
+                    state: input.state.clone(),
+                })?;
+            let own = &group.states[input.row];
+            if self.layout.mirror_symmetric() && self.layout.entries()[state].parity != own.parity {
+                return Err(AuxiliaryError::Parity {
+                    group: name(),
+                    suffix: own.suffix.clone(),
+                    parity: own.parity,
+                    state: input.state.clone(),
+                });
+            }
+            reads.push((input.row, state, input.gain));
+        }
+        let pairs: Vec<(usize, usize)> = reads.iter().map(|&(row, state, _)| (row, state)).collect();
+        let first = self.layout.len();
+        self.layout = self.layout.with_auxiliary(&group, &pairs);
+        self.auxiliary.push(ResolvedAuxiliary { group, first, reads });
+        Ok(self)
+    }
+
+    /// The auxiliary groups, in layout order.
+    pub fn auxiliary(&self) -> &[ResolvedAuxiliary] {
+        &self.auxiliary
     }
 
     /// The state layout of this model's topology.

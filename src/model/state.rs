@@ -24,6 +24,7 @@
 //! states of P and of the points that share an element with P (the element law is local,
 //! MODEL.md section 4; a rigid body's 12 derivatives depend on all of its 12 states).
 
+use super::auxiliary::LinearAuxiliary;
 use super::topology::{Body, End, Line};
 use crate::jacobian::{Colouring, Pattern};
 
@@ -34,6 +35,8 @@ pub enum StateKind {
     Velocity,
     Angle,
     Rate,
+    /// A state that is not mechanics ([`super::auxiliary`]): its step and unit are its own.
+    Auxiliary,
 }
 
 /// Which part of the system a state belongs to.
@@ -45,6 +48,11 @@ pub enum Owner {
         node: usize,
     },
     Body(usize),
+    /// State `state` of auxiliary group `group` ([`super::auxiliary`]).
+    Auxiliary {
+        group: usize,
+        state: usize,
+    },
 }
 
 /// How a state maps under the mirror plane y = 0.
@@ -87,6 +95,11 @@ pub struct Entry {
     /// 0, 1, 2 for the x, y, z (or φ, θ, ψ; p, q, r) component of its triple.
     pub component: usize,
     pub parity: Parity,
+    /// The unit of the state (m, m/s, rad, rad/s, or an auxiliary state's own).
+    pub unit: String,
+    /// The central-difference step of an auxiliary state (mechanical states take theirs
+    /// from the linearize settings by kind).
+    pub step: Option<f64>,
 }
 
 /// Offsets inside a rigid body's 12 states.
@@ -102,6 +115,7 @@ const KINDS: [StateKind; 4] = [
     StateKind::Angle,
     StateKind::Rate,
 ];
+const UNITS: [&str; 4] = ["m", "m/s", "rad", "rad/s"];
 /// Translations: y is odd. Rotations (about x, y, z): only the y-axis one is even.
 const TRANSLATION_PARITY: [Parity; 3] = [Parity::Even, Parity::Odd, Parity::Even];
 const ROTATION_PARITY: [Parity; 3] = [Parity::Odd, Parity::Even, Parity::Odd];
@@ -113,6 +127,14 @@ struct Point {
     len: usize,
     /// Points sharing an element with this one (itself excluded, sorted, unique).
     neighbours: Vec<usize>,
+}
+
+/// An auxiliary group's place in the layout.
+#[derive(Debug, Clone, PartialEq)]
+struct AuxiliaryBlock {
+    first: usize,
+    /// For each of its states (as a column), the group's rows that depend on it.
+    rows_of_column: Vec<Vec<usize>>,
 }
 
 /// The layout of the state vector of one topology.
@@ -130,6 +152,10 @@ pub struct StateLayout {
     body_points: Vec<usize>,
     points: Vec<Point>,
     mirror_symmetric: bool,
+    /// Per auxiliary group: its first state and its rows' dependencies on its own states.
+    auxiliary: Vec<AuxiliaryBlock>,
+    /// (mechanical column, auxiliary row) pairs: the auxiliary rows reading a mechanical state.
+    auxiliary_reads: Vec<(usize, usize)>,
     /// The colouring of `∂f/∂X` from [`Self::pattern`], computed once.
     colouring: Colouring,
 }
@@ -164,6 +190,8 @@ impl StateLayout {
                         owner: Owner::Node { line: l, node },
                         component: k % 3,
                         parity: TRANSLATION_PARITY[k % 3],
+                        unit: UNITS[k / 3].into(),
+                        step: None,
                     });
                 }
             }
@@ -190,6 +218,8 @@ impl StateLayout {
                     } else {
                         ROTATION_PARITY[k % 3]
                     },
+                    unit: UNITS[k / 3].into(),
+                    step: None,
                 });
             }
         }
@@ -231,6 +261,8 @@ impl StateLayout {
             body_points,
             points,
             mirror_symmetric,
+            auxiliary: vec![],
+            auxiliary_reads: vec![],
             colouring: Colouring::plain(0, 0),
         };
         layout.colouring = Colouring::of(Pattern::new(layout.pattern(), layout.len()));
@@ -353,6 +385,7 @@ impl StateLayout {
         match self.entries[index].owner {
             Owner::Node { line, node } => self.line_points[line] + node - 1,
             Owner::Body(b) => self.body_points[b],
+            Owner::Auxiliary { .. } => panic!("auxiliary state `{}` has no point", self.entries[index].name),
         }
     }
 
@@ -367,21 +400,61 @@ impl StateLayout {
     pub fn pattern(&self) -> Vec<Vec<usize>> {
         (0..self.len())
             .map(|j| {
-                let mut rows: Vec<usize> = self
-                    .reach(self.point_of(j))
-                    .flat_map(|q| self.points[q].first..self.points[q].first + self.points[q].len)
-                    .collect();
+                let mut rows: Vec<usize> = match self.entries[j].owner {
+                    Owner::Auxiliary { group, state } => {
+                        let block = &self.auxiliary[group];
+                        block.rows_of_column[state].iter().map(|r| block.first + r).collect()
+                    }
+                    _ => self
+                        .reach(self.point_of(j))
+                        .flat_map(|q| self.points[q].first..self.points[q].first + self.points[q].len)
+                        .collect(),
+                };
+                rows.extend(self.auxiliary_reads.iter().filter(|(c, _)| *c == j).map(|(_, r)| *r));
                 rows.sort_unstable();
+                rows.dedup();
                 rows
             })
             .collect()
+    }
+
+    /// The layout with an auxiliary group appended: its states are `{group}.{suffix}`, its
+    /// rows read its own states where `dynamics` is non-zero and the states `reads` (pairs
+    /// of group row and layout index). The colouring is rebuilt.
+    pub fn with_auxiliary(&self, group: &LinearAuxiliary, reads: &[(usize, usize)]) -> Self {
+        let mut layout = self.clone();
+        let first = layout.entries.len();
+        let index = layout.auxiliary.len();
+        for (k, s) in group.states.iter().enumerate() {
+            layout.entries.push(Entry {
+                name: format!("{}.{}", group.name, s.suffix),
+                kind: StateKind::Auxiliary,
+                owner: Owner::Auxiliary { group: index, state: k },
+                component: 0,
+                parity: s.parity,
+                unit: s.unit.clone(),
+                step: Some(s.step),
+            });
+        }
+        let m = group.states.len();
+        layout.auxiliary.push(AuxiliaryBlock {
+            first,
+            rows_of_column: (0..m)
+                .map(|c| (0..m).filter(|&r| group.dynamics[(r, c)] != 0.0).collect())
+                .collect(),
+        });
+        layout
+            .auxiliary_reads
+            .extend(reads.iter().map(|&(row, state)| (state, first + row)));
+        layout.colouring = Colouring::of(Pattern::new(layout.pattern(), layout.len()));
+        layout
     }
 
     /// The sparsity of a Jacobian whose columns are the states `columns` and whose rows are
     /// quantities attached to the states `rows` (one row per listed state): row k of column
     /// c is structurally non-zero when the points of `rows[k]` and `columns[c]` share an
     /// element or are one point. For the trim's static residual, whose rows are the loads
-    /// dual to its unknowns.
+    /// dual to its unknowns. Both lists hold mechanical states only.
     pub fn pattern_between(&self, columns: &[usize], rows: &[usize]) -> Vec<Vec<usize>> {
         let mut by_point: Vec<Vec<usize>> = vec![vec![]; self.points.len()];
         for (k, &s) in rows.iter().enumerate() {

@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! { "provenance": {…}, "title", "wind_speed": U [m/s],
-//!   "states": [names], "units": [unit of each state: "m" | "m/s" | "rad" | "rad/s"],
+//!   "states": [names], "units": [unit of each state: "m" | "m/s" | "rad" | "rad/s", or an auxiliary state's own],
 //!   "matrix_units": "A[i][j] is in units[i] / (units[j]·s)",
 //!   "frames": { "inertial": …, "body": …, "euler": … },
 //!   "trim_state": [X* in the same order and units],
@@ -25,7 +25,7 @@ use serde::Serialize;
 use super::write::{write_atomic, Delivery};
 use super::ReportError;
 use crate::analysis::Analysis;
-use crate::model::state::StateKind;
+
 use crate::model::Provenance;
 
 #[derive(Serialize)]
@@ -48,7 +48,7 @@ struct Sidecar<'a> {
     title: String,
     wind_speed: f64,
     states: &'a [String],
-    units: Vec<&'static str>,
+    units: Vec<String>,
     matrix_units: &'static str,
     frames: Frames,
     trim_state: &'a [f64],
@@ -94,17 +94,7 @@ pub fn export_matrix(
     if write_atomic(path, &bytes)? == Delivery::Stream {
         return Ok(None);
     }
-    let units = a
-        .state_matrix
-        .kinds
-        .iter()
-        .map(|kind| match kind {
-            StateKind::Position => "m",
-            StateKind::Velocity => "m/s",
-            StateKind::Angle => "rad",
-            StateKind::Rate => "rad/s",
-        })
-        .collect();
+    let units = a.state_matrix.units.clone();
     let sidecar = Sidecar {
         provenance,
         title: title.to_string(),

@@ -223,7 +223,10 @@ fn finish(
 ) -> Trim {
     let layout = model.layout();
     let scale = ResidualScale::of(model);
-    let state = state_from_unknowns(layout, &u);
+    let mut state = state_from_unknowns(layout, &u);
+    for group in model.auxiliary() {
+        group.settle(&mut state);
+    }
     let residual = full_static_residual(model, wind_speed, &scale, &state);
     let xdot = state_derivative(model, &ElementDamping::none(model.total_elements()), wind_speed, &state);
     let state_residual = crate::numeric::max_abs(xdot.iter().copied());

@@ -143,6 +143,7 @@ pub fn static_residual(model: &Model, wind_speed: f64, scale: &ResidualScale, u:
                     (body.pose.rotation * body.force)[e.component] / scale.force
                 }
                 (Owner::Body(b), _) => l.bodies[b].moment[e.component] / scale.moment,
+                (Owner::Auxiliary { .. }, _) => unreachable!("trim unknowns are positions and angles"),
             }
         })
         .collect()
