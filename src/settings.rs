@@ -1,16 +1,34 @@
-//! Numerical settings, with their defaults beside each field.
+//! Numerical settings, with their defaults beside each field, and their rules.
 //!
-//! This module only declares them (serde, defaults); it does not check them. The rules
-//! (positive tolerances, iteration limits, ranges) are checked with the rest of the case
-//! in `model::validate` when a case is read or parsed (`model::load_case`,
-//! `model::parse_case`, which also apply `--set`): a case from those is valid, settings
-//! included. A library caller that builds a `Settings` value itself gets no check.
+//! The rules (positive tolerances, iteration limits, finite-difference step ranges) live
+//! in one place, [`Settings::problems`], which lists every rule broken, each with the
+//! setting's dotted path in a case file (`settings.trim.residual_tolerance`). Two entries
+//! run it: case validation (`model::validate`, when a case is read or parsed by
+//! `model::load_case`/`model::parse_case`, which also apply `--set`, or handed to
+//! `model::Model::from_case`), so a case from those is valid, settings included; and
+//! [`Settings::validated`], for a library caller that builds or edits a `Settings` value
+//! itself. The fields stay public (serde, `--set`, tests perturb them), so the stages that
+//! take a `&Settings` (`trim`, `analysis::analyze`, `sweep::run_sweep`) trust it: a value
+//! that came from neither entry is the caller's to validate.
 //!
 //! They live in a case file's optional `settings` section, can be changed with
 //! `--set settings.trim.residual_tolerance=1e-11`, and are written into every report so
 //! that a run can be reproduced exactly.
 
+use std::fmt;
+
 use serde::{Deserialize, Serialize};
+
+use crate::format::fmt_num;
+
+/// Iteration limits above this are typos.
+pub const MAX_ITERATIONS: usize = 1000;
+
+/// Finite-difference steps for positions [m] and velocities [m/s] that give a usable
+/// state matrix.
+pub const FD_STEP_RANGE_TRANSLATION: (f64, f64) = (1e-8, 1e-2);
+/// … for Euler angles [rad] and body rates [rad/s].
+pub const FD_STEP_RANGE_ROTATION: (f64, f64) = (1e-9, 1e-3);
 
 /// All numerical settings of one run.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
@@ -172,6 +190,185 @@ impl Default for TrackSettings {
             frequency_scale: 1.0,
             min_score: 0.1,
             low_mac: 0.8,
+        }
+    }
+}
+
+/// One rule a setting breaks: its dotted path in a case file (`settings.trim.…`) and the
+/// rule in words (case validation reports it as a `model::Problem` of the same field and
+/// rule).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SettingProblem {
+    pub field: String,
+    pub rule: String,
+}
+
+impl fmt::Display for SettingProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field, self.rule)
+    }
+}
+
+/// Settings that break at least one rule of [`Settings::problems`]; all of them listed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("settings: {} problem(s):\n{}", problems.len(), problems.iter().map(|p| format!("  - {p}")).collect::<Vec<_>>().join("\n"))]
+pub struct SettingsError {
+    pub problems: Vec<SettingProblem>,
+}
+
+/// Collects the problems of [`Settings::problems`].
+struct Rules {
+    problems: Vec<SettingProblem>,
+}
+
+impl Rules {
+    fn fail(&mut self, field: &str, rule: impl Into<String>) {
+        self.problems.push(SettingProblem {
+            field: field.to_string(),
+            rule: rule.into(),
+        });
+    }
+    fn finite(&mut self, field: &str, value: f64) -> bool {
+        if !value.is_finite() {
+            self.fail(field, format!("must be a finite number, got {}", fmt_num(value)));
+            return false;
+        }
+        true
+    }
+    fn positive(&mut self, field: &str, value: f64) {
+        if self.finite(field, value) && value <= 0.0 {
+            self.fail(field, format!("must be > 0, got {}", fmt_num(value)));
+        }
+    }
+    fn non_negative(&mut self, field: &str, value: f64) {
+        if self.finite(field, value) && value < 0.0 {
+            self.fail(field, format!("must be >= 0, got {}", fmt_num(value)));
+        }
+    }
+}
+
+impl Settings {
+    /// Every rule these settings break, in a fixed order; empty when they are valid. The
+    /// one home of the settings rules: case validation lists these among a case's problems.
+    pub fn problems(&self) -> Vec<SettingProblem> {
+        let mut c = Rules { problems: vec![] };
+        let s = self;
+        // Upper bounds: a scaled residual of 1e-3 is no equilibrium, a node moving 1 m is no
+        // converged alternation, and more than 1000 iterations is a typo, not a solver setting.
+        for (field, value, hi) in [
+            ("settings.trim.residual_tolerance", s.trim.residual_tolerance, 1e-3),
+            ("settings.trim.alternation_tolerance", s.trim.alternation_tolerance, 1.0),
+            (
+                "settings.linearize.max_trim_residual",
+                s.linearize.max_trim_residual,
+                1e-3,
+            ),
+            ("settings.modes.neutral_rate", s.modes.neutral_rate, 1e-2),
+            (
+                "settings.modes.max_neutral_uncertainty",
+                s.modes.max_neutral_uncertainty,
+                1e-2,
+            ),
+        ] {
+            if c.finite(field, value) && value > hi {
+                c.fail(
+                    field,
+                    format!("must be at most {}, got {}", fmt_num(hi), fmt_num(value)),
+                );
+            }
+        }
+        c.positive("settings.trim.residual_tolerance", s.trim.residual_tolerance);
+        for (field, value) in [
+            ("settings.trim.max_newton_iterations", s.trim.max_newton_iterations),
+            ("settings.trim.max_alternations", s.trim.max_alternations),
+        ] {
+            if value == 0 {
+                c.fail(field, "must be at least 1");
+            } else if value > MAX_ITERATIONS {
+                c.fail(field, format!("must be at most {MAX_ITERATIONS}, got {value}"));
+            }
+        }
+        c.positive("settings.trim.alternation_tolerance", s.trim.alternation_tolerance);
+        // Central differences lose ε|f|/h to round-off and h²|f'''| to truncation: outside
+        // these ranges one of the two swamps the state matrix (1e-16 rad gives σ = +0.008 1/s
+        // at U = 1 m/s where the true value is −0.0009).
+        for (field, value, (lo, hi)) in [
+            (
+                "settings.linearize.step_position",
+                s.linearize.step_position,
+                FD_STEP_RANGE_TRANSLATION,
+            ),
+            (
+                "settings.linearize.step_velocity",
+                s.linearize.step_velocity,
+                FD_STEP_RANGE_TRANSLATION,
+            ),
+            (
+                "settings.linearize.step_angle",
+                s.linearize.step_angle,
+                FD_STEP_RANGE_ROTATION,
+            ),
+            (
+                "settings.linearize.step_rate",
+                s.linearize.step_rate,
+                FD_STEP_RANGE_ROTATION,
+            ),
+        ] {
+            if c.finite(field, value) && !(lo..=hi).contains(&value) {
+                c.fail(
+                    field,
+                    format!("must be in [{lo:e}, {hi:e}] (a usable central-difference step), got {value:e}"),
+                );
+            }
+        }
+        c.positive("settings.linearize.max_trim_residual", s.linearize.max_trim_residual);
+        let d = s.modes.dominance;
+        if c.finite("settings.modes.dominance", d) && !(d > 0.0 && d <= 1.0) {
+            c.fail(
+                "settings.modes.dominance",
+                format!("must be in (0, 1], got {}", fmt_num(d)),
+            );
+        }
+        let e = s.modes.max_discretization_error;
+        if c.finite("settings.modes.max_discretization_error", e) && !(e > 0.0 && e <= 1.0) {
+            c.fail(
+                "settings.modes.max_discretization_error",
+                format!("must be in (0, 1], got {}", fmt_num(e)),
+            );
+        }
+        c.non_negative("settings.modes.neutral_rate", s.modes.neutral_rate);
+        c.non_negative(
+            "settings.modes.max_neutral_uncertainty",
+            s.modes.max_neutral_uncertainty,
+        );
+        let r = s.report.zeta_resolution;
+        if c.finite("settings.report.zeta_resolution", r) && !(0.0..=0.1).contains(&r) {
+            c.fail(
+                "settings.report.zeta_resolution",
+                format!("must be in [0, 0.1], got {}", fmt_num(r)),
+            );
+        }
+        c.positive("settings.tracking.frequency_scale", s.tracking.frequency_scale);
+        for (field, v) in [
+            ("settings.tracking.min_score", s.tracking.min_score),
+            ("settings.tracking.low_mac", s.tracking.low_mac),
+        ] {
+            if c.finite(field, v) && !(0.0..=1.0).contains(&v) {
+                c.fail(field, format!("must be in [0, 1], got {}", fmt_num(v)));
+            }
+        }
+        c.problems
+    }
+
+    /// These settings when they break no rule of [`Self::problems`], else every problem:
+    /// the validating constructor for a library caller that builds or edits settings
+    /// itself (`Settings { .. }.validated()?`).
+    pub fn validated(self) -> Result<Self, SettingsError> {
+        let problems = self.problems();
+        if problems.is_empty() {
+            Ok(self)
+        } else {
+            Err(SettingsError { problems })
         }
     }
 }

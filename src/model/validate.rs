@@ -74,19 +74,9 @@ pub fn name_rule(name: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// All problems of a case; empty when it is valid.
 /// More fins than this is not an aerostat (the Aeros hull has three); the loads loop over
 /// them at every evaluation of f.
 pub const MAX_FINS: usize = 16;
-/// Iteration limits above this are typos.
-pub const MAX_ITERATIONS: usize = 1000;
-
-/// Finite-difference steps for positions [m] and velocities [m/s] that give a usable
-/// state matrix.
-pub const FD_STEP_RANGE_TRANSLATION: (f64, f64) = (1e-8, 1e-2);
-/// … for Euler angles [rad] and body rates [rad/s].
-pub const FD_STEP_RANGE_ROTATION: (f64, f64) = (1e-9, 1e-3);
-
 /// The principal moments of every real mass distribution satisfy the triangle inequality
 /// I₁ + I₂ ≥ I₃ (I₁ + I₂ − I₃ = 2∫z² dm ≥ 0 in principal axes). A tensor that breaks it
 /// is no body's, and near the edge (ixz² → ixx·izz) the state matrix reaches 1e12.
@@ -108,6 +98,8 @@ fn triangle_rule(i: &super::case::InertiaSpec) -> Option<String> {
     })
 }
 
+/// All problems of a case, settings included ([`crate::settings::Settings::problems`]);
+/// empty when it is valid.
 pub fn problems(case: &Case) -> Vec<Problem> {
     let mut c = Checker { problems: vec![] };
     if let Err(rule) = name_rule(&case.name) {
@@ -279,111 +271,10 @@ pub fn problems(case: &Case) -> Vec<Problem> {
             }
         }
     }
-    let s = &case.settings;
-    // Upper bounds: a scaled residual of 1e-3 is no equilibrium, a node moving 1 m is no
-    // converged alternation, and more than 1000 iterations is a typo, not a solver setting.
-    for (field, value, hi) in [
-        ("settings.trim.residual_tolerance", s.trim.residual_tolerance, 1e-3),
-        ("settings.trim.alternation_tolerance", s.trim.alternation_tolerance, 1.0),
-        (
-            "settings.linearize.max_trim_residual",
-            s.linearize.max_trim_residual,
-            1e-3,
-        ),
-        ("settings.modes.neutral_rate", s.modes.neutral_rate, 1e-2),
-        (
-            "settings.modes.max_neutral_uncertainty",
-            s.modes.max_neutral_uncertainty,
-            1e-2,
-        ),
-    ] {
-        if c.finite(field, value) && value > hi {
-            c.fail(
-                field,
-                format!("must be at most {}, got {}", fmt_num(hi), fmt_num(value)),
-            );
-        }
-    }
-    c.positive("settings.trim.residual_tolerance", s.trim.residual_tolerance);
-    for (field, value) in [
-        ("settings.trim.max_newton_iterations", s.trim.max_newton_iterations),
-        ("settings.trim.max_alternations", s.trim.max_alternations),
-    ] {
-        if value == 0 {
-            c.fail(field, "must be at least 1");
-        } else if value > MAX_ITERATIONS {
-            c.fail(field, format!("must be at most {MAX_ITERATIONS}, got {value}"));
-        }
-    }
-    c.positive("settings.trim.alternation_tolerance", s.trim.alternation_tolerance);
-    // Central differences lose ε|f|/h to round-off and h²|f'''| to truncation: outside
-    // these ranges one of the two swamps the state matrix (1e-16 rad gives σ = +0.008 1/s
-    // at U = 1 m/s where the true value is −0.0009).
-    for (field, value, (lo, hi)) in [
-        (
-            "settings.linearize.step_position",
-            s.linearize.step_position,
-            FD_STEP_RANGE_TRANSLATION,
-        ),
-        (
-            "settings.linearize.step_velocity",
-            s.linearize.step_velocity,
-            FD_STEP_RANGE_TRANSLATION,
-        ),
-        (
-            "settings.linearize.step_angle",
-            s.linearize.step_angle,
-            FD_STEP_RANGE_ROTATION,
-        ),
-        (
-            "settings.linearize.step_rate",
-            s.linearize.step_rate,
-            FD_STEP_RANGE_ROTATION,
-        ),
-    ] {
-        if c.finite(field, value) && !(lo..=hi).contains(&value) {
-            c.fail(
-                field,
-                format!("must be in [{lo:e}, {hi:e}] (a usable central-difference step), got {value:e}"),
-            );
-        }
-    }
-    c.positive("settings.linearize.max_trim_residual", s.linearize.max_trim_residual);
-    let d = s.modes.dominance;
-    if c.finite("settings.modes.dominance", d) && !(d > 0.0 && d <= 1.0) {
-        c.fail(
-            "settings.modes.dominance",
-            format!("must be in (0, 1], got {}", fmt_num(d)),
-        );
-    }
-    let e = s.modes.max_discretization_error;
-    if c.finite("settings.modes.max_discretization_error", e) && !(e > 0.0 && e <= 1.0) {
-        c.fail(
-            "settings.modes.max_discretization_error",
-            format!("must be in (0, 1], got {}", fmt_num(e)),
-        );
-    }
-    c.non_negative("settings.modes.neutral_rate", s.modes.neutral_rate);
-    c.non_negative(
-        "settings.modes.max_neutral_uncertainty",
-        s.modes.max_neutral_uncertainty,
-    );
-    let r = s.report.zeta_resolution;
-    if c.finite("settings.report.zeta_resolution", r) && !(0.0..=0.1).contains(&r) {
-        c.fail(
-            "settings.report.zeta_resolution",
-            format!("must be in [0, 0.1], got {}", fmt_num(r)),
-        );
-    }
-    c.positive("settings.tracking.frequency_scale", s.tracking.frequency_scale);
-    for (field, v) in [
-        ("settings.tracking.min_score", s.tracking.min_score),
-        ("settings.tracking.low_mac", s.tracking.low_mac),
-    ] {
-        if c.finite(field, v) && !(0.0..=1.0).contains(&v) {
-            c.fail(field, format!("must be in [0, 1], got {}", fmt_num(v)));
-        }
-    }
+    c.problems.extend(case.settings.problems().into_iter().map(|p| Problem {
+        field: p.field,
+        rule: p.rule,
+    }));
     c.problems.extend(super::magnitude::magnitude_problems(case));
 
     if c.problems.is_empty() {
