@@ -24,7 +24,7 @@ fn main() -> Result<(), String> {
     for n in counts {
         let mut case = load_case(std::path::Path::new(path), &[]).map_err(|e| e.to_string())?;
         case.tether.elements = n;
-        let model = Model::from_case(&case);
+        let model = Model::from_case(&case).map_err(|e| e.to_string())?;
         let s = &case.settings.trim;
         for u in [0.0, 10.0] {
             let position = nalgebra::Vector3::new(0.0, 0.0, model.tether().length);

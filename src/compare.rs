@@ -74,18 +74,24 @@ pub struct ConfigurationSweep {
     pub sweep: Sweep,
 }
 
-pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Vec<ConfigurationSweep> {
-    configurations
+/// Every configuration's sweep, in order. Every case is validated ([`Model::from_case`])
+/// before any sweep runs: an invalid one is an error (bad input), not an outcome.
+pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Result<Vec<ConfigurationSweep>, CaseError> {
+    let models = configurations
+        .iter()
+        .map(|c| Model::from_case(&c.case))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(configurations
         .into_iter()
-        .map(|c| {
-            let model = Model::from_case(&c.case);
+        .zip(models)
+        .map(|(c, model)| {
             let sweep = run_sweep(&model, speeds, &c.case.settings);
             ConfigurationSweep {
                 configuration: c,
                 sweep,
             }
         })
-        .collect()
+        .collect())
 }
 
 /// The named modes compared, per block (longitudinal, then lateral): the first

@@ -97,7 +97,7 @@ pub fn run_scan(
         .par_iter()
         .zip(designs.par_iter())
         .map(|(c, design)| {
-            let sweep = run_sweep(&Model::from_case(c), speeds, &c.settings);
+            let sweep = run_sweep(&Model::from_validated(c), speeds, &c.settings);
             // Indexed by the point's position in the sweep, which is the speed's in `speeds`.
             let least = sweep.least_damped_per_point();
             let min_zeta: Vec<Option<f64>> = least.iter().map(|l| l.as_ref().map(|l| l.zeta)).collect();

@@ -17,7 +17,7 @@ fn compare(variant: &[&str]) -> CompareReport {
         configuration(&path, "variant".into(), variant.iter().map(|s| s.to_string()).collect()).unwrap(),
     ];
     let speeds = default_speeds();
-    let sweeps = sweep_all(configs, &speeds);
+    let sweeps = sweep_all(configs, &speeds).unwrap();
     let variants = [("variant".to_string(), variant.iter().map(|s| s.to_string()).collect())];
     let provenance = CompareProvenance::new(&sweeps, &[], &variants);
     CompareReport::new(&sweeps, &[1.0, 10.0], provenance)
@@ -92,7 +92,7 @@ fn every_named_mode_of_every_configuration_is_compared() {
         configuration(&path, "baseline".into(), vec![]).unwrap(),
         configuration(&path, "fine".into(), vec!["tether.elements=12".into()]).unwrap(),
     ];
-    let sweeps = sweep_all(configs, &[0.0, 2.0, 5.0, 10.0]);
+    let sweeps = sweep_all(configs, &[0.0, 2.0, 5.0, 10.0]).unwrap();
     let provenance = CompareProvenance::new(&sweeps, &[], &[("fine".into(), vec!["tether.elements=12".into()])]);
     let r = CompareReport::new(&sweeps, &[5.0], provenance);
     let compared: Vec<(BlockKind, &str)> = r.modes.iter().map(|m| (m.block, m.name.as_str())).collect();

@@ -70,7 +70,7 @@ fn vectors() -> Value {
 fn baseline() -> Model {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/baseline.json");
     let case = aerostab::model::load_case(&path, &[]).unwrap_or_else(|e| panic!("loading {}: {e}", path.display()));
-    Model::from_case(&case)
+    Model::from_case(&case).expect("baseline model builds")
 }
 
 fn num(v: &Value, key: &str) -> f64 {

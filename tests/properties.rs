@@ -39,7 +39,7 @@ proptest! {
             format!("tether.damping_rule={}", rules[rule]),
         ];
         let case = parse_case(&baseline_text(), "baseline", &overrides).expect("inside the physical ranges");
-        let model = Model::from_case(&case);
+        let model = Model::from_case(&case).expect("a parsed case builds");
         match aerostab::analysis::analyze(&model, wind, &case.settings) {
             Ok(a) => {
                 for m in a.modes() {
@@ -78,7 +78,7 @@ proptest! {
         // Either a valid case or an error naming what is wrong; nothing else.
         match parse_case(&text, "mutated", &[]) {
             Ok(case) => {
-                let _ = Model::from_case(&case);
+                prop_assert!(Model::from_case(&case).is_ok());
             }
             Err(e) => prop_assert!(!e.to_string().is_empty()),
         }

@@ -28,7 +28,7 @@ fn differences_below_the_resolution_are_ties_in_compare() {
         configuration(&path, "baseline".into(), vec![]).unwrap(),
         configuration(&path, "nudged".into(), vec![nudged.clone()]).unwrap(),
     ];
-    let sweeps = sweep_all(configs, &[0.0, 1.0, 2.0, 4.0, 8.0]);
+    let sweeps = sweep_all(configs, &[0.0, 1.0, 2.0, 4.0, 8.0]).unwrap();
     let provenance = CompareProvenance::new(&sweeps, &[], &[("nudged".into(), vec![nudged])]);
     let r = CompareReport::new(&sweeps, &[4.0], provenance);
     assert_eq!(r.zeta_resolution, 1e-3);

@@ -109,7 +109,7 @@ fn overdamped_pendulum_roots_keep_the_name_at_any_element_count() {
     for n in [10, 40] {
         let elements = format!("tether.elements={n}");
         let (case, _) = common::baseline(&["aerostat.freeze_rotation=true", &elements]);
-        let a = aerostab::analysis::analyze(&Model::from_case(&case), 5.0, &case.settings).unwrap();
+        let a = aerostab::analysis::analyze(&Model::from_case(&case).unwrap(), 5.0, &case.settings).unwrap();
         let slow = common::mode(&a, Lateral, "pendulum.slow");
         let fast = common::mode(&a, Lateral, "pendulum.fast");
         assert_eq!(slow.eigenvalue[1], 0.0);

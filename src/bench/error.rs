@@ -1,8 +1,11 @@
 //! Errors of `bench`: an analysis a timing needs could not be completed (no trim at the
-//! bench speed, a refused linearization, an eigen failure). Timings are never partial: the
-//! bench stops at the first such count.
+//! bench speed, a refused linearization, an eigen failure), or the case at a count is not
+//! valid. Timings are never partial: the bench stops at the first such count.
+
+use std::sync::Arc;
 
 use crate::analysis::AnalysisError;
+use crate::model::CaseError;
 
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum BenchError {
@@ -13,4 +16,8 @@ pub enum BenchError {
         wind_speed: f64,
         source: AnalysisError,
     },
+    /// The case with `elements` tether elements is not a valid case (`Model::from_case`);
+    /// shared (`Arc`) to keep the error `Clone`.
+    #[error("n = {elements}: {source}")]
+    Case { elements: usize, source: Arc<CaseError> },
 }

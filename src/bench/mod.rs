@@ -5,6 +5,7 @@ pub mod error;
 
 pub use error::BenchError;
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use serde::Serialize;
@@ -82,7 +83,10 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
         };
         let mut c = case.clone();
         c.tether.elements = n;
-        let model = Model::from_case(&c);
+        let model = Model::from_case(&c).map_err(|e| BenchError::Case {
+            elements: n,
+            source: Arc::new(e),
+        })?;
         let layout = model.layout();
         let t0 = Instant::now();
         let t = trim(&model, u, &c.settings.trim).map_err(|e| failed(u)(e.into()))?;

@@ -31,8 +31,9 @@ use reference::{analytic, evaluate, label, undetermined, Expectation};
 pub use result::CheckResult;
 use stability::StabilityCheck;
 
+/// The analysis of a case [`run_checks`] has validated.
 fn run(case: &Case, u: f64) -> Result<Analysis, CheckError> {
-    let model = Model::from_case(case);
+    let model = Model::from_validated(case);
     analyze(&model, u, &case.settings).map_err(|source| CheckError::Analysis {
         case: case.name.clone(),
         wind_speed: u,
@@ -130,12 +131,19 @@ pub fn sweep_speeds(checks: &[StabilityCheck]) -> Vec<f64> {
 
 /// Every check of a case: its own (in the file's order), `--fail-on-unstable`'s, then the
 /// automatic analytic ones and the undetermined analyses.
+/// A case that is not valid ([`Model::from_case`]) is one failed `invalid` result naming
+/// every problem, and nothing is analysed.
 pub fn run_checks(case: &Case, fail_on_unstable: bool) -> Vec<CheckResult> {
+    if let Err(e) = Model::from_case(case) {
+        let mut r = CheckResult::new(&case.name, "case".into(), "invalid", String::new(), String::new());
+        r.reason = Some(e.to_string());
+        return vec![r];
+    }
     let mut cache: Vec<(f64, Result<Analysis, CheckError>)> =
         reference_speeds(case).into_iter().map(|u| (u, run(case, u))).collect();
     let stability = stability_checks(case, fail_on_unstable);
     let sweep = (!stability.is_empty()).then(|| {
-        let model = Model::from_case(case);
+        let model = Model::from_validated(case);
         run_sweep(&model, &sweep_speeds(&stability), &case.settings)
     });
     let mut pending = stability.iter();

@@ -17,7 +17,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
         1.0
     };
     Estimate::sequential(case.tether.elements, count).check("analyze", args.case.allow_long)?;
-    let model = Model::from_case(&case);
+    let model = Model::from_validated(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
     out(&text::render_analysis(&provenance.title(&case.name), &a))?;
     if let Some(path) = &args.json {

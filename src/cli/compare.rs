@@ -71,7 +71,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         .reduce(Estimate::then)
         .expect("at least two configurations")
         .check("compare", args.allow_long)?;
-    let sweeps = with_jobs(args.jobs, || sweep_all(configs, &speeds))?;
+    let sweeps = with_jobs(args.jobs, || sweep_all(configs, &speeds))??;
     let provenance = CompareProvenance::new(&sweeps, &args.overrides, &variants);
     let report = CompareReport::new(&sweeps, &at, provenance);
     // Each comparison its own folder: `compare-` + every label, + the common `--set`s.

@@ -100,7 +100,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     Estimate::sequential(case.tether.elements, 1.0)
         .plus(crate::budget::SIMULATE_SECONDS, samples * 2.0 * 7.0 * 8.0)
         .check("simulate", args.case.allow_long)?;
-    let model = Model::from_case(&case);
+    let model = Model::from_validated(&case);
     let a = analyze(&model, args.wind, &case.settings)?;
     let s = simulate(&model, &a, perturbation, args.duration, args.interval)?;
     let dir = args.out.clone().unwrap_or_else(|| {

@@ -18,7 +18,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
     let speeds = sweep_speeds("--wind", args.wind.as_deref(), &case)?;
     Estimate::sweep(case.tether.elements, &speeds, threads(args.jobs)).check("sweep", args.case.allow_long)?;
-    let model = Model::from_case(&case);
+    let model = Model::from_validated(&case);
     let sweep = with_jobs(args.jobs, || run_sweep(&model, &speeds, &case.settings))?;
     let folder = provenance.folder_name(&case.name);
     let report = SweepReport::recorded(&case, &sweep, provenance);

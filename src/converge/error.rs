@@ -4,8 +4,11 @@
 
 use serde::{Serialize, Serializer};
 
+use std::sync::Arc;
+
 use crate::analysis::AnalysisError;
 use crate::model::case::DragLumping;
+use crate::model::CaseError;
 
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum ConvergeError {
@@ -16,6 +19,16 @@ pub enum ConvergeError {
         elements: usize,
         drag_lumping: DragLumping,
         source: AnalysisError,
+    },
+    /// The case with `elements` tether elements and the lumping `drag_lumping` is not a
+    /// valid case (`Model::from_case`: e.g. a tether whose free-node weight the aerostat
+    /// cannot hold up at that count); nothing was analysed. Shared (`Arc`) to keep the
+    /// error `Clone`.
+    #[error("{source}")]
+    Case {
+        elements: usize,
+        drag_lumping: DragLumping,
+        source: Arc<CaseError>,
     },
     /// The analysis with every finite-difference step multiplied by `scale` did not complete.
     #[error("FD step study, steps × {scale}: {source}")]

@@ -141,7 +141,21 @@ fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -
     let mut failures = vec![];
     for &n in counts {
         let c = with_elements(case, n, lumping);
-        match analyze(&Model::from_case(&c), wind_speed, &c.settings) {
+        let model = match Model::from_case(&c) {
+            Ok(model) => model,
+            Err(e) => {
+                failures.push((
+                    n,
+                    ConvergeError::Case {
+                        elements: n,
+                        drag_lumping: lumping,
+                        source: std::sync::Arc::new(e),
+                    },
+                ));
+                continue;
+            }
+        };
+        match analyze(&model, wind_speed, &c.settings) {
             Ok(a) => analyses.push((n, a)),
             Err(source) => failures.push((
                 n,

@@ -14,8 +14,10 @@ use nalgebra::{Matrix3, Vector3};
 use super::added_inertia::lamb_added_inertia;
 use super::attachment::attachment_x_for_pitch;
 use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule, DragLumping, TetherSpec};
+use super::error::{clip, CaseError, Problem};
 use super::state::StateLayout;
 use super::topology::{check_topology, Body, BodyDynamics, End, Line, TopologyError};
+use super::validate;
 use super::wind::WindProfile;
 
 #[derive(Debug, Clone)]
@@ -149,8 +151,38 @@ impl Tether {
 }
 
 impl Model {
-    /// Derive the model from a case that passed [`super::validate`].
-    pub fn from_case(case: &Case) -> Self {
+    /// The model of a case, validated first as a case file is: every problem of
+    /// [`super::validate::problems`] (settings included), each naming its field and rule, in
+    /// a [`CaseError::Invalid`] whose `path` is `case "<name>"`; a valid case is then derived.
+    /// Like a solver's `build()`, this is the library's entry: bad data is an error here,
+    /// never a panic later.
+    pub fn from_case(case: &Case) -> Result<Self, CaseError> {
+        let invalid = |problems| CaseError::Invalid {
+            path: format!("case {:?}", clip(&case.name)),
+            problems,
+        };
+        let problems = validate::problems(case);
+        if !problems.is_empty() {
+            return Err(invalid(problems));
+        }
+        Self::derive(case).map_err(|problem| invalid(vec![problem]))
+    }
+
+    /// The model of a case this crate has validated already ([`super::load_case`],
+    /// [`super::parse_case`] and `scan::design_case` return only valid cases), without
+    /// validating it a second time. Crate-internal: a library caller goes through
+    /// [`Self::from_case`].
+    ///
+    /// # Panics
+    /// When the case breaks a rule of [`super::validate`] that [`Self::derive`] needs (a
+    /// caller's bug: the case did not come from the loaders).
+    pub(crate) fn from_validated(case: &Case) -> Self {
+        Self::derive(case).unwrap_or_else(|p| panic!("a validated case derives a model, but {p}"))
+    }
+
+    /// Derive the model of a case. Every step that needs a rule of [`super::validate`] to
+    /// hold checks it and names the field, so an unvalidated case is an error, not a panic.
+    fn derive(case: &Case) -> Result<Self, Problem> {
         let env = &case.environment;
         let rho = env.air_density;
         let g = env.gravity;
@@ -177,9 +209,10 @@ impl Model {
             0.0,
             i.izz + added_inertia[2],
         );
-        let inertia_inverse = inertia
-            .try_inverse()
-            .expect("validated inertia tensor is positive definite");
+        let inertia_inverse = inertia.try_inverse().ok_or_else(|| Problem {
+            field: "aerostat.inertia".into(),
+            rule: "the inertia tensor (added inertia included) must be positive definite; it is singular".into(),
+        })?;
         let centre_of_buoyancy = Vector3::from(a.centre_of_buoyancy);
         let pull = buoyancy - lumped_mass * g;
         let x_l = match (a.attachment.x, a.attachment.pitch_deg) {
@@ -192,7 +225,12 @@ impl Model {
                 centre_of_buoyancy.z,
                 pull,
             ),
-            (None, None) => unreachable!("validation requires x or pitch_deg"),
+            (None, None) => {
+                return Err(Problem {
+                    field: "aerostat.attachment".into(),
+                    rule: "give exactly one of `x` (metres) and `pitch_deg` (zero-wind trim pitch)".into(),
+                })
+            }
         };
         let h = &a.hull;
         let f = &a.fins;
@@ -252,8 +290,10 @@ impl Model {
                 point: attachment,
             },
         }];
-        Model::new(rho, g, WindProfile::from(&env.wind), bodies, lines)
-            .expect("the single-tether topology is well formed")
+        Model::new(rho, g, WindProfile::from(&env.wind), bodies, lines).map_err(|e| Problem {
+            field: "tether".into(),
+            rule: e.to_string(),
+        })
     }
 
     /// A model of any topology; its state layout is built here.

@@ -409,7 +409,7 @@ mod tests {
     fn single_tether(elements: usize) -> Model {
         let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/baseline.json")).unwrap();
         let n = [format!("tether.elements={elements}")];
-        Model::from_case(&parse_case(&text, "baseline.json", &n).unwrap())
+        Model::from_case(&parse_case(&text, "baseline.json", &n).unwrap()).unwrap()
     }
 
     /// The thesis' layout (MODEL.md section 6) and its long/lat split (section 9).

@@ -18,7 +18,7 @@ pub fn case_path(name: &str) -> PathBuf {
 pub fn baseline(overrides: &[&str]) -> (Case, Model) {
     let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let case = load_case(&case_path("baseline.json"), &overrides).expect("baseline case loads");
-    let model = Model::from_case(&case);
+    let model = Model::from_case(&case).expect("baseline model builds");
     (case, model)
 }
 
