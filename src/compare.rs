@@ -88,12 +88,19 @@ pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Vec<Conf
         .collect()
 }
 
-/// The named modes compared, per block (longitudinal, then lateral): the first
+/// The named modes compared, per block (in the sweeps' block order, the first sweep's
+/// first: longitudinal, then lateral for the single tether): the first
 /// configuration's [`Sweep::mode_names`], then the names only later configurations have,
 /// in their order.
 pub fn compared_modes(sweeps: &[ConfigurationSweep]) -> Vec<(BlockKind, String)> {
+    let mut blocks: Vec<BlockKind> = vec![];
+    for kind in sweeps.iter().flat_map(|s| s.sweep.blocks()) {
+        if !blocks.contains(&kind) {
+            blocks.push(kind);
+        }
+    }
     let mut out = vec![];
-    for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
+    for block in blocks {
         for s in sweeps {
             for name in s.sweep.mode_names(block) {
                 if !out.contains(&(block, name.clone())) {

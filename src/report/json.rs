@@ -24,7 +24,7 @@
 //!   "element_damping": [b_e …],                        N·s/m, fixed at the trim
 //!   "state_matrix": { "size": 6n+6, "states": [names], "step_error": { "max_change", "relative" } },
 //!   "coupling": { "longitudinal_from_lateral", "lateral_from_longitudinal", "matrix_max", "relative" },
-//!   "blocks": { "longitudinal" | "lateral": { "states": [names], "eigenvalues": [[re, im] …],
+//!   "blocks": { "longitudinal" | "lateral" | "full": { "states": [names], "eigenvalues": [[re, im] …],
 //!               "least_damped": mode name | null, "stable": bool } },
 //!   "modes": [{ "block", "name", "eigenvalue": [re, im], "sigma", "omega_d", "omega_n",
 //!               "zeta", "period_n", "period_d", "time_to_half", "time_to_double",
@@ -43,6 +43,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::block_map::BlockMap;
 use crate::analysis::Analysis;
 use crate::linearize::{Coupling, StepErrorEstimate};
 use crate::model::{Case, Provenance};
@@ -114,12 +115,6 @@ pub struct BlockReport<'a> {
 }
 
 #[derive(Debug, Serialize)]
-pub struct Blocks<'a> {
-    pub longitudinal: BlockReport<'a>,
-    pub lateral: BlockReport<'a>,
-}
-
-#[derive(Debug, Serialize)]
 pub struct AnalyzeReport<'a> {
     pub tool: ToolInfo,
     pub provenance: Provenance,
@@ -131,7 +126,8 @@ pub struct AnalyzeReport<'a> {
     pub element_damping: &'a [f64],
     pub state_matrix: MatrixReport<'a>,
     pub coupling: Coupling,
-    pub blocks: Blocks<'a>,
+    /// Keyed by block name, in the analysis' block order.
+    pub blocks: BlockMap<BlockReport<'a>>,
     pub modes: Vec<&'a Mode>,
     /// No mode unstable or undetermined.
     pub stable: bool,
@@ -173,10 +169,7 @@ impl<'a> AnalyzeReport<'a> {
                 step_error: a.state_matrix.step_error,
             },
             coupling: a.coupling,
-            blocks: Blocks {
-                longitudinal: block_report(&a.blocks[0]),
-                lateral: block_report(&a.blocks[1]),
-            },
+            blocks: BlockMap::of(&a.blocks, |b| b.kind, block_report),
             modes: a.modes().collect(),
             stable: a.stable(),
             verdict: a.verdict(),

@@ -6,12 +6,13 @@
 //! - `sweep`: the record `report.json` and `modes.csv` ([`sweep_json`]) and the report
 //!   folder with its plots and page ([`sweep_files`]);
 //! - `compare`: [`compare_files`]; `scan`: [`scan_files`]; `simulate`: [`simulation_files`];
-//! - the pieces: SVG plots ([`plot`]), self-contained HTML pages ([`html`]);
+//! - the pieces: one JSON object per block ([`block_map`]), SVG plots ([`plot`]), self-contained HTML pages ([`html`]);
 //! - writing: every single file atomically ([`write`]), every report folder as a whole
 //!   ([`folder`], with [`resolve`] (output paths), [`lock`] (the writers' lock), [`stale`]
 //!   (what killed runs left), [`marker`] (what makes a folder a report) and [`swap`]
 //!   (putting the new folder in place)).
 
+pub mod block_map;
 pub mod compare_files;
 pub mod folder;
 pub mod html;

@@ -7,7 +7,8 @@
 //!   "matrix_units": "A[i][j] is in units[i] / (units[j]·s)",
 //!   "frames": { "inertial": …, "body": …, "euler": … },
 //!   "trim_state": [X* in the same order and units],
-//!   "longitudinal": [0-based indices], "lateral": [0-based indices] }
+//!   "longitudinal": [0-based indices], "lateral": [0-based indices] }   one field per block:
+//!                                        `"full"` alone for a trim without symmetry
 //! ```
 //!
 //! Check in Python: `A = np.load("a.npy"); meta = json.load(open("a.states.json"))`,
@@ -22,6 +23,7 @@ use std::path::{Path, PathBuf};
 use npyz::WriterBuilder;
 use serde::Serialize;
 
+use super::block_map::BlockMap;
 use super::write::{write_atomic, Delivery};
 use super::ReportError;
 use crate::analysis::Analysis;
@@ -52,8 +54,9 @@ struct Sidecar<'a> {
     matrix_units: &'static str,
     frames: Frames,
     trim_state: &'a [f64],
-    longitudinal: &'a [usize],
-    lateral: &'a [usize],
+    /// One field per block, named by the block, in the analysis' block order.
+    #[serde(flatten)]
+    blocks: BlockMap<&'a [usize]>,
 }
 
 /// The sidecar's path: `a.npy` → `a.states.json`.
@@ -114,8 +117,7 @@ pub fn export_matrix(
         matrix_units: "A[i][j] is in units[i] / (units[j]·s)",
         frames: FRAMES,
         trim_state: &a.trim.state,
-        longitudinal: &a.blocks[0].indices,
-        lateral: &a.blocks[1].indices,
+        blocks: BlockMap::of(&a.blocks, |b| b.kind, |b| b.indices.as_slice()),
     };
     let text = serde_json::to_string_pretty(&sidecar).expect("sidecar serializes");
     let sidecar = sidecar_path(path);

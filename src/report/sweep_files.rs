@@ -20,12 +20,25 @@ use crate::linearize::BlockKind;
 /// How many of each block's lowest modes the plots show (unless all are asked for).
 pub const PLOTTED_MODES: usize = 6;
 
+/// The single tether's plots from the record: its two blocks' root loci
+/// ([`root_locus_file`]), damping and period.
 pub const PLOT_FILES: [&str; 4] = [
     "root-locus-longitudinal.svg",
     "root-locus-lateral.svg",
     "damping.svg",
     "period.svg",
 ];
+
+/// The root locus of block `kind`: `root-locus-<block>.svg` ([`PLOT_FILES`] for the single
+/// tether's two blocks).
+pub fn root_locus_file(kind: BlockKind) -> String {
+    format!("root-locus-{}.svg", kind.as_str())
+}
+
+/// The mode shapes of block `kind`: `mode-shapes-<block>.svg` ([`SHAPE_FILES`]).
+pub fn mode_shape_file(kind: BlockKind) -> String {
+    format!("mode-shapes-{}.svg", kind.as_str())
+}
 
 /// The tracked modes a plot shows for a block: branches with at least two points and a
 /// defined frequency, the [`PLOTTED_MODES`] lowest by median ω_n (or all).
@@ -107,6 +120,7 @@ fn plot_error(plot: &str) -> impl Fn(String) -> ReportError + '_ {
 pub const CAMPBELL_FILE: &str = "campbell.svg";
 pub const TRIM_FILE: &str = "trim.svg";
 /// The figures drawn from the analyses ([`SweepShapes`]).
+/// (The single tether's: the trim shapes, then its two blocks' [`mode_shape_file`]s.)
 pub const SHAPE_FILES: [&str; 3] = [
     "tether-shapes.svg",
     "mode-shapes-longitudinal.svg",
@@ -138,8 +152,8 @@ pub fn sweep_files_with_shapes(
 }
 
 fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) -> Result<Files, ReportError> {
-    let long = block_series(report, BlockKind::Longitudinal, all_modes);
-    let lat = block_series(report, BlockKind::Lateral, all_modes);
+    let blocks = report.blocks();
+    let series: Vec<Vec<Series>> = blocks.iter().map(|&b| block_series(report, b, all_modes)).collect();
     let name = &report.title;
     let mut figures: Vec<Figure> = vec![];
     let mut add = |section, file: &str, svg: Result<String, String>, caption: String| -> Result<(), ReportError> {
@@ -151,10 +165,11 @@ fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) ->
         });
         Ok(())
     };
-    for (file, block, series) in [(PLOT_FILES[0], "longitudinal", &long), (PLOT_FILES[1], "lateral", &lat)] {
+    for (kind, series) in blocks.iter().zip(&series) {
+        let block = kind.as_str();
         add(
             "Root loci",
-            file,
+            &root_locus_file(*kind),
             root_locus::draw(&format!("{name}: root locus, {block} block"), series),
             format!("Root locus of the {block} block: eigenvalues λ = σ + iω_d [1/s] of the plotted tracked modes over the sweep, with rays of constant ζ; σ > 0 (unstable) shaded."),
         )?;
@@ -170,18 +185,15 @@ fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) ->
                 .collect(),
         )
     };
-    let panels = [
-        curves::Panel {
-            title: "longitudinal".into(),
-            series: &long,
-            unstable: bisected(BlockKind::Longitudinal),
-        },
-        curves::Panel {
-            title: "lateral".into(),
-            series: &lat,
-            unstable: bisected(BlockKind::Lateral),
-        },
-    ];
+    let panels: Vec<curves::Panel> = blocks
+        .iter()
+        .zip(&series)
+        .map(|(&kind, series)| curves::Panel {
+            title: kind.as_str().into(),
+            series,
+            unstable: bisected(kind),
+        })
+        .collect();
     for (file, q, what, caption) in [
         (PLOT_FILES[2], Quantity::Damping, "damping ratio", "Damping ratio ζ [–] of each plotted tracked mode against wind speed U [m/s]; ζ < 0 and the bisected instability ranges shaded."),
         (PLOT_FILES[3], Quantity::Period, "natural period", "Natural period τ_n = 2π/ω_n [s] (log scale) of each plotted tracked mode against wind speed U [m/s]."),
@@ -207,10 +219,8 @@ fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) ->
             tether_shape::draw(&format!("{name}: tether at each trim"), &shapes.tethers),
             "The tether's nodes in the x–z plane [m] at every analysed wind speed (one curve per U, equal scales on both axes); ▲ the anchor (ground point), ○ the aerostat's c.m., joined to the attachment point; the brown line is the ground.".into(),
         )?;
-        for (file, block) in [
-            (SHAPE_FILES[1], BlockKind::Longitudinal),
-            (SHAPE_FILES[2], BlockKind::Lateral),
-        ] {
+        for &block in &blocks {
+            let file = &mode_shape_file(block);
             let modes: Vec<ModeShape> = shapes.modes.iter().filter(|m| m.block == block).cloned().collect();
             let speeds: Vec<String> = shapes.mode_speeds.iter().map(|u| format!("{u}")).collect();
             add(
@@ -403,7 +413,7 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
         }
         page.svg(&f.file, &f.svg, &f.caption);
     }
-    for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
+    for block in r.blocks() {
         page.h2(&format!("Modes, {} block", block.as_str()));
         let tracks = plotted_tracks(r, block, all_modes);
         let mut header: Vec<String> = vec!["U [m/s]".into()];

@@ -17,7 +17,7 @@
 //!                          "top_tension", "safety_factor", "blow_down_deg",
 //!                          "validity_warnings" } | null,
 //!                "coupling": relative coupling | null,
-//!                "eigenvalues": { "longitudinal": [[re, im] …], "lateral": […] } | null }],
+//!                "eigenvalues": { "longitudinal": [[re, im] …], "lateral": […] } | null }],  one key per block
 //!   "tracked_modes": [{ "key", "id", "block", "name", "flags": ["…"],
 //!                       "points": [{ "wind_speed", "name", "sigma", "omega_d", "omega_n",
 //!                                    "zeta", "period_n", "period_d", "confidence", "mac",
@@ -38,6 +38,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::block_map::BlockMap;
 use super::json::ToolInfo;
 use crate::linearize::BlockKind;
 use crate::model::{Case, Provenance};
@@ -69,11 +70,8 @@ pub struct TrimRecord {
     pub validity_warnings: Vec<crate::trim::ValidityWarning>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct BlockEigenvalues {
-    pub longitudinal: Vec<[f64; 2]>,
-    pub lateral: Vec<[f64; 2]>,
-}
+/// Each block's eigenvalues `[re, im]` [1/s], keyed by block name in the analysis' order.
+pub type BlockEigenvalues = BlockMap<Vec<[f64; 2]>>;
 
 /// A point's outcome as recorded: `"analyzed"` or `"failed"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -139,6 +137,22 @@ pub struct SweepReport {
     pub least_damped: Vec<LeastDampedRecord>,
     pub points: Vec<PointRecord>,
     pub tracked_modes: Vec<TrackRecord>,
+}
+
+/// The blocks of the single-tether topology every [`Case`] describes (its x–z mirror plane):
+/// the blocks of a record with no analysed point.
+const CASE_BLOCKS: [BlockKind; 2] = [BlockKind::Longitudinal, BlockKind::Lateral];
+
+impl SweepReport {
+    /// The blocks the analyses carry, in their order: the keys of the first analysed
+    /// point's eigenvalues; [`CASE_BLOCKS`] when no point was analysed.
+    pub fn blocks(&self) -> Vec<BlockKind> {
+        self.points
+            .iter()
+            .find_map(|p| p.eigenvalues.as_ref())
+            .map(|e| e.kinds().collect())
+            .unwrap_or_else(|| CASE_BLOCKS.to_vec())
+    }
 }
 
 impl PointRecord {
@@ -216,10 +230,7 @@ impl SweepReport {
                         validity_warnings: a.summary.validity_warnings.clone(),
                     }),
                     coupling: Some(a.coupling.relative),
-                    eigenvalues: Some(BlockEigenvalues {
-                        longitudinal: eigen(&a.blocks[0].eigenvalues),
-                        lateral: eigen(&a.blocks[1].eigenvalues),
-                    }),
+                    eigenvalues: Some(BlockMap::of(&a.blocks, |b| b.kind, |b| eigen(&b.eigenvalues))),
                 },
                 PointOutcome::Failed { .. } => PointRecord {
                     wind_speed: p.wind_speed,

@@ -177,7 +177,7 @@ fn analyze_speeds(model: &Model, speeds: &[f64], settings: &Settings) -> Vec<Swe
 pub fn run_sweep(model: &Model, speeds: &[f64], settings: &Settings) -> Sweep {
     let points = analyze_speeds(model, speeds, settings);
     let mut tracks = vec![];
-    for kind in [BlockKind::Longitudinal, BlockKind::Lateral] {
+    for (kind, _) in model.layout().blocks() {
         tracks.extend(track_block(&points, kind, settings, tracks.len()));
     }
     let instability_ranges = instability_ranges(model, &points, &tracks, settings);

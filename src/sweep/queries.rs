@@ -143,6 +143,16 @@ pub(super) fn least_damped_of(a: &Analysis) -> Option<LeastDamped> {
 }
 
 impl Sweep {
+    /// The blocks the analyses carry, in their order (those of the first analysed point;
+    /// every point of one model has the same); none when no point was analysed.
+    pub fn blocks(&self) -> Vec<BlockKind> {
+        self.points
+            .iter()
+            .find_map(|p| p.analysis())
+            .map(|a| a.blocks.iter().map(|b| b.kind).collect())
+            .unwrap_or_default()
+    }
+
     /// The sweep's wind speeds, in point order [m/s].
     pub fn speeds(&self) -> Vec<f64> {
         self.points.iter().map(|p| p.wind_speed).collect()

@@ -103,7 +103,7 @@ impl SweepShapes {
         let analysed: Vec<f64> = tethers.iter().map(|t| t.wind_speed).collect();
         let mode_speeds = chosen_speeds(&analysed);
         let mut modes = vec![];
-        for block in [BlockKind::Longitudinal, BlockKind::Lateral] {
+        for block in sweep.blocks() {
             for name in SHAPE_MODES {
                 for &u in &mode_speeds {
                     // The track of that name with a point at this speed: the main one
