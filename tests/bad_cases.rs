@@ -5,7 +5,9 @@
 //! command runs in a fresh temporary folder (`{tmp}` in an argument is that folder),
 //! which must still be empty afterwards.
 
-use std::process::Command;
+mod common;
+
+use std::ffi::OsStr;
 
 #[test]
 fn every_bad_input_is_rejected_with_a_clear_message() {
@@ -31,13 +33,10 @@ fn every_bad_input_is_rejected_with_a_clear_message() {
             .iter()
             .map(|v| v.as_str().unwrap().replace("{tmp}", &tmp_text))
             .collect();
-        let mut cmd = Command::new(env!("CARGO_BIN_EXE_aerostab"));
-        cmd.current_dir(&tmp)
-            .arg(command[0])
-            .arg(&file)
-            .args(&command[1..])
-            .args(&args);
-        let out = cmd.output().unwrap();
+        let mut argv: Vec<&OsStr> = vec![OsStr::new(command[0]), file.as_ref()];
+        argv.extend(command[1..].iter().map(OsStr::new));
+        argv.extend(args.iter().map(OsStr::new));
+        let out = common::run_binary_output(argv, Some(&tmp));
         let stderr = String::from_utf8_lossy(&out.stderr);
         let code = out.status.code().unwrap_or(-1);
         let expected = entry["exit"].as_i64().unwrap() as i32;

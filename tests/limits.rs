@@ -4,19 +4,13 @@
 //! each refusal is checked by its exit code and message.
 
 use std::os::unix::process::CommandExt;
-use std::process::{Command, Output};
+use std::process::Output;
 
-/// The binary, or `AEROSTAB_BIN` (to confirm a test fails on an old build).
-fn bin() -> String {
-    std::env::var("AEROSTAB_BIN").unwrap_or_else(|_| env!("CARGO_BIN_EXE_aerostab").to_string())
-}
+mod common;
 
+/// The binary ([`common::binary`]: `AEROSTAB_BIN` when set) in the crate's root.
 fn run(args: &[&str]) -> Output {
-    Command::new(bin())
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
+    common::run_binary_output(args, Some(common::manifest_dir()))
 }
 
 fn stderr(o: &Output) -> String {
@@ -137,10 +131,13 @@ fn scan_ranges_count_without_overflow() {
 #[test]
 fn a_sweep_with_4_jobs_runs_within_a_4_gib_address_space() {
     let out = temp("rlimit");
-    let mut cmd = Command::new(bin());
-    cmd.args(["sweep", "cases/baseline.json", "--jobs", "4", "--out"])
-        .arg(&out)
-        .current_dir(env!("CARGO_MANIFEST_DIR"));
+    let mut cmd = common::binary_command(
+        ["sweep", "cases/baseline.json", "--jobs", "4", "--out"]
+            .map(std::ffi::OsStr::new)
+            .into_iter()
+            .chain([out.as_os_str()]),
+        Some(common::manifest_dir()),
+    );
     // SAFETY: setrlimit is async-signal-safe; nothing else runs between fork and exec.
     unsafe {
         cmd.pre_exec(|| {

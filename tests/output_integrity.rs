@@ -227,12 +227,14 @@ fn concurrent_writers_into_one_folder_all_succeed_and_leave_no_debris() {
     }
     // Two processes at once.
     let spawn = || {
-        Command::new(env!("CARGO_BIN_EXE_aerostab"))
-            .args(["sweep", &baseline(), "--wind", "0,1", "--out", dir.to_str().unwrap()])
-            .stdout(Stdio::null())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap()
+        common::binary_command(
+            ["sweep", &baseline(), "--wind", "0,1", "--out", dir.to_str().unwrap()],
+            None,
+        )
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
     };
     let (a, b) = (spawn(), spawn());
     for c in [a, b] {
@@ -443,8 +445,7 @@ fn devices_are_written_through_and_folders_refused() {
 #[test]
 fn a_stdout_that_cannot_be_written_fails_the_run() {
     let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(["check", &baseline()])
+    let o = common::binary_command(["check", &baseline()], None)
         .stdout(full)
         .stderr(Stdio::piped())
         .output()
@@ -456,8 +457,7 @@ fn a_stdout_that_cannot_be_written_fails_the_run() {
 
 #[test]
 fn a_closed_pipe_exits_1_with_a_short_message_and_no_panic() {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(["analyze", &baseline(), "--wind", "1"])
+    let mut c = common::binary_command(["analyze", &baseline(), "--wind", "1"], None)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()

@@ -6,7 +6,6 @@
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use aerostab::model::provenance::fnv1a64;
 use common::TempDir;
@@ -17,11 +16,7 @@ fn baseline_file() -> PathBuf {
 }
 
 fn run_in(dir: &Path, args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .unwrap();
+    let out = common::run_binary_output(args, Some(dir));
     assert!(
         out.status.success(),
         "{args:?}: {}",

@@ -28,8 +28,8 @@
 //! tether-33m over 0:100:1, 0:100:0.5 or 0:100:0.1, so no grid inside the ceiling shows it.
 
 use std::fs::File;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::path::Path;
+use std::process::Stdio;
 use std::time::{Duration, Instant};
 
 mod common;
@@ -38,12 +38,6 @@ use common::TempDir;
 
 /// Wall-clock limit of one run; the reproducers take well under a second.
 const LIMIT: Duration = Duration::from_secs(15);
-
-fn bin() -> PathBuf {
-    std::env::var_os("AEROSTAB_BIN")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_aerostab")))
-}
 
 fn case(name: &str) -> String {
     format!("{}/cases/{name}", env!("CARGO_MANIFEST_DIR"))
@@ -62,9 +56,7 @@ struct Run {
 fn run(dir: &TempDir, args: &[&str]) -> Run {
     let out_path = dir.0.join(".stdout");
     let err_path = dir.0.join(".stderr");
-    let mut child = Command::new(bin())
-        .args(args)
-        .current_dir(&dir.0)
+    let mut child = common::binary_command(args, Some(&dir.0))
         .stdin(Stdio::null())
         .stdout(File::create(&out_path).unwrap())
         .stderr(File::create(&err_path).unwrap())

@@ -66,19 +66,23 @@ fn the_best_design_maximizes_the_worst_case_damping() {
 #[test]
 fn scan_command_writes_a_stability_map() {
     let dir = std::env::temp_dir().join(format!("aerostab-scan-{}", std::process::id()));
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args([
+    let out = common::run_binary_output(
+        [
             "scan",
             "cases/baseline.json",
             "--param",
             "aerostat.attachment.pitch_deg=-8:-2:3",
             "--param",
             "tether.length=100:300:200",
-        ])
-        .args(["--wind", "0:4:2", "--jobs", "2", "--out", dir.to_str().unwrap()])
-        .output()
-        .unwrap();
+            "--wind",
+            "0:4:2",
+            "--jobs",
+            "2",
+            "--out",
+            dir.to_str().unwrap(),
+        ],
+        Some(common::manifest_dir()),
+    );
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stdout).contains("best design"));
     let svg = std::fs::read_to_string(dir.join("stability-map.svg")).unwrap();
@@ -93,13 +97,17 @@ fn scan_command_writes_a_stability_map() {
         ["--param", "aerostat.attachment.pitch_deg"],
         ["--param", "tether.lenght=1:2:1"],
     ] {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_aerostab"))
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .args(["scan", "cases/baseline.json"])
-            .args(bad)
-            .args(["--out", dir.to_str().unwrap()])
-            .output()
-            .unwrap();
+        let out = common::run_binary_output(
+            [
+                "scan",
+                "cases/baseline.json",
+                bad[0],
+                bad[1],
+                "--out",
+                dir.to_str().unwrap(),
+            ],
+            Some(common::manifest_dir()),
+        );
         assert_eq!(
             out.status.code(),
             Some(2),

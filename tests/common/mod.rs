@@ -3,7 +3,9 @@
 
 pub mod svg;
 
-use std::path::PathBuf;
+use std::ffi::OsStr;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 use aerostab::analysis::{analyze, Analysis};
 use aerostab::linearize::BlockKind;
@@ -53,19 +55,53 @@ pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
-/// Run the `aerostab` binary (in `cwd` when given): (exit code, stdout, stderr).
-pub fn run_binary(args: &[&str], cwd: Option<&std::path::Path>) -> (i32, String, String) {
-    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_aerostab"));
+/// The binary under test: `AEROSTAB_BIN` when set (to confirm a test fails on an old
+/// build), else the one cargo built for these tests.
+pub fn binary() -> PathBuf {
+    std::env::var_os("AEROSTAB_BIN")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_aerostab")))
+}
+
+/// The one way the tests start the binary: a [`Command`] for it with `args`, in `cwd` when
+/// given; the caller adds stdin/stdout/stderr, a pre-exec hook, or spawns it. Runs to
+/// completion: [`run_binary_output`], [`run_binary`].
+pub fn binary_command<I, S>(args: I, cwd: Option<&Path>) -> Command
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    let mut cmd = Command::new(binary());
     cmd.args(args);
     if let Some(dir) = cwd {
         cmd.current_dir(dir);
     }
-    let out = cmd.output().expect("binary runs");
+    cmd
+}
+
+/// Run the binary to completion (in `cwd` when given): its [`Output`].
+pub fn run_binary_output<I, S>(args: I, cwd: Option<&Path>) -> Output
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    binary_command(args, cwd).output().expect("binary runs")
+}
+
+/// Run the `aerostab` binary (in `cwd` when given): (exit code, stdout, stderr).
+pub fn run_binary(args: &[&str], cwd: Option<&Path>) -> (i32, String, String) {
+    let out = run_binary_output(args, cwd);
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
+}
+
+/// The crate's root, where `cases/` is: the working directory of runs that name
+/// `cases/…` relatively.
+pub fn manifest_dir() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
 /// A fresh folder under the system temp dir (`aerostab-<tag>-<pid>`), removed on drop.
