@@ -9,6 +9,47 @@ use aerostab::modes::eigen::{eigen_decomposition, eigenvalues};
 use common::analysis;
 use nalgebra::Complex;
 
+/// Relative agreement of a finite-difference entry (or the h-vs-h/2 step change) with its
+/// closed form: central differences are at their plateau with ~1e-8 relative error
+/// (truncation ~h², round-off ~ε/h; `finite_difference_step_study`), so 1e-6 is a clear
+/// margin above it and far below any physics error.
+const FD_RELATIVE: f64 = 1e-6;
+
+/// The coupling left between the blocks of a mirror-symmetric trim, relative to max|A|:
+/// finite-difference round-off of entries that are exactly zero (the same ~1e-8 plateau as
+/// [`FD_RELATIVE`]; `block_eigenvalues_are_the_full_matrix_eigenvalues` sees ~1e-15).
+const COUPLING_RELATIVE: f64 = 1e-6;
+
+/// Block versus full-matrix eigenvalues, relative to the largest |λ|: the coupling entries
+/// are ~1e-15 of max|A|, so the eigenvalues move by that order times the conditioning;
+/// 1e-9 leaves room for κ up to ~1e6.
+const BLOCK_SPLIT_RELATIVE: f64 = 1e-9;
+
+/// ‖Av − λv‖ relative to ‖A‖ (Frobenius) for a computed eigenpair: faer's solver is
+/// backward stable, ~ε‖A‖ times the block size (≤ 42) and a small constant.
+const EIGENPAIR_RESIDUAL: f64 = 1e-10;
+
+/// |‖v‖ − 1| of a returned eigenvector: it is normalized in f64 (a few ε).
+const UNIT_NORM: f64 = 1e-12;
+
+/// Distance of a complex eigenvalue's conjugate partner, relative to |λ|: the block is
+/// real, so the solver returns exact conjugates up to its backward error (~ε‖A‖κ).
+const CONJUGATE_RELATIVE: f64 = 1e-9;
+
+/// The relative part of the agreement of two estimates of the same FD uncertainty (first
+/// order versus a second eigenvalue solve; probe versus whole analysis): the first-order
+/// remainder is ~κ²‖ΔA‖²/gap, seen ≤ 1 % for uncertainties well above round-off.
+const FD_UNCERTAINTY_RELATIVE: f64 = 0.05;
+
+/// The absolute floor [1/s] of the probe's FD-uncertainty agreement, for an uncertainty so
+/// small that 5 % of it is below the round-off of two eigen-solves of the same block
+/// (~ε|λ|, ~1e-15 1/s for these modes' |λ| of order 1 1/s); not measured separately.
+const FD_UNCERTAINTY_FLOOR: f64 = 1e-12;
+
+/// The probe's eigenvalue against the whole analysis', relative to |λ|: inverse iteration
+/// converges to the solver's eigenvalue up to round-off (~ε κ), 1e-10 with margin.
+const PROBE_RELATIVE: f64 = 1e-10;
+
 /// Vertical tether at U = 0: the node stiffnesses are known in closed form.
 /// Axial: dF_z/dz_i = −2k; transverse: dF_x/dx_i = −(T_i/l_i + T_(i+1)/l_(i+1));
 /// damping: dF_z/dvz_i = −(b_i + b_(i+1)). The FD error is ~1e-8 relative (the step study
@@ -28,15 +69,24 @@ fn zero_wind_tether_entries_match_the_closed_form() {
         let n = layout.node(i);
         let axial = -2.0 * k / m;
         assert!(
-            common::rel(am[(n + 5, n + 2)], axial) < 1e-6,
+            common::rel(am[(n + 5, n + 2)], axial) < FD_RELATIVE,
             "node {i} axial {}",
             am[(n + 5, n + 2)]
         );
         let transverse = -(t[i - 1] / length(i - 1) + t[i] / length(i)) / m;
-        assert!(common::rel(am[(n + 3, n)], transverse) < 1e-6, "node {i} transverse");
-        assert!(common::rel(am[(n + 4, n + 1)], transverse) < 1e-6, "node {i} lateral");
+        assert!(
+            common::rel(am[(n + 3, n)], transverse) < FD_RELATIVE,
+            "node {i} transverse"
+        );
+        assert!(
+            common::rel(am[(n + 4, n + 1)], transverse) < FD_RELATIVE,
+            "node {i} lateral"
+        );
         let damping = -(a.damping.0[i - 1] + a.damping.0[i]) / m;
-        assert!(common::rel(am[(n + 5, n + 5)], damping) < 1e-6, "node {i} damping");
+        assert!(
+            common::rel(am[(n + 5, n + 5)], damping) < FD_RELATIVE,
+            "node {i} damping"
+        );
     }
 }
 
@@ -44,7 +94,11 @@ fn zero_wind_tether_entries_match_the_closed_form() {
 fn symmetric_trim_decouples_longitudinal_and_lateral() {
     for u in [0.0, 1.0, 10.0, 20.0] {
         let a = analysis(u, &[]);
-        assert!(a.coupling.relative < 1e-6, "U = {u}: coupling {:?}", a.coupling);
+        assert!(
+            a.coupling.relative < COUPLING_RELATIVE,
+            "U = {u}: coupling {:?}",
+            a.coupling
+        );
         assert_eq!(a.blocks[0].states.len(), 4 * 10 + 2);
         assert_eq!(a.blocks[1].states.len(), 2 * 10 + 4);
     }
@@ -80,7 +134,7 @@ fn block_eigenvalues_are_the_full_matrix_eigenvalues() {
     let worst = worst_match(&full, &union);
     // Coupling entries are ~1e-15 of max|A|; eigenvalue perturbation of that order.
     assert!(
-        worst < 1e-9 * scale,
+        worst < BLOCK_SPLIT_RELATIVE * scale,
         "worst eigenvalue mismatch {worst:e} (scale {scale:e})"
     );
 }
@@ -95,8 +149,13 @@ fn eigenpairs_satisfy_av_equals_lambda_v_and_come_in_conjugate_pairs() {
         let cblock = block.map(|x| Complex::new(x, 0.0));
         for p in eigen_decomposition(&block).unwrap() {
             let r = (&cblock * &p.vector - &p.vector * p.value).norm();
-            assert!(r < 1e-10 * norm, "{:?}: ‖Av − λv‖ = {r:e} for λ = {}", b.kind, p.value);
-            assert!((p.vector.norm() - 1.0).abs() < 1e-12);
+            assert!(
+                r < EIGENPAIR_RESIDUAL * norm,
+                "{:?}: ‖Av − λv‖ = {r:e} for λ = {}",
+                b.kind,
+                p.value
+            );
+            assert!((p.vector.norm() - 1.0).abs() < UNIT_NORM);
         }
         for l in b.eigenvalues.iter().filter(|l| l.im != 0.0) {
             let partner = b
@@ -104,7 +163,11 @@ fn eigenpairs_satisfy_av_equals_lambda_v_and_come_in_conjugate_pairs() {
                 .iter()
                 .map(|o| (o - l.conj()).norm())
                 .fold(f64::INFINITY, f64::min);
-            assert!(partner < 1e-9 * l.norm(), "{:?}: no conjugate for {l}", b.kind);
+            assert!(
+                partner < CONJUGATE_RELATIVE * l.norm(),
+                "{:?}: no conjugate for {l}",
+                b.kind
+            );
         }
         // One mode per conjugate pair / real eigenvalue.
         let reals = b.eigenvalues.iter().filter(|l| l.im == 0.0).count();
@@ -119,7 +182,7 @@ fn finite_difference_step_study() {
     for u in [1.0, 10.0] {
         let a = analysis(u, &[]);
         assert!(
-            a.state_matrix.step_error.relative < 1e-6,
+            a.state_matrix.step_error.relative < FD_RELATIVE,
             "U = {u}: {:?}",
             a.state_matrix.step_error
         );
@@ -127,7 +190,7 @@ fn finite_difference_step_study() {
             for m in a.block(kind).modes.iter().take(4) {
                 let lambda = m.metrics.omega_n;
                 assert!(
-                    m.fd_uncertainty < 1e-6 * lambda,
+                    m.fd_uncertainty < FD_RELATIVE * lambda,
                     "U = {u} {kind:?} {}: |Δλ| = {:e} vs |λ| = {lambda}",
                     m.name,
                     m.fd_uncertainty
@@ -190,7 +253,7 @@ fn first_order_fd_uncertainty_matches_the_half_step_eigenvalues() {
                 // Each eigenvalue solve is backward stable: ~ε‖A‖ backward error, κε‖A‖ in λ.
                 let roundoff = 4.0 * f64::EPSILON * norm * mode.condition;
                 assert!(
-                    (mode.fd_uncertainty - exact).abs() <= 0.05 * exact + roundoff,
+                    (mode.fd_uncertainty - exact).abs() <= FD_UNCERTAINTY_RELATIVE * exact + roundoff,
                     "U = {u} {set:?} {:?} {} (κ {:.3e}): first order {:e}, h/2 eigenvalues {:e}",
                     b.kind,
                     mode.name,
@@ -225,13 +288,14 @@ fn probe_finds_the_whole_analysis_mode() {
             .expect("the probe is sure");
         let lambda = Complex::new(m.eigenvalue[0], m.eigenvalue[1]);
         assert!(
-            (p.eigenvalue - lambda).norm() < 1e-10 * lambda.norm(),
+            (p.eigenvalue - lambda).norm() < PROBE_RELATIVE * lambda.norm(),
             "U = {u} {name}: {} vs {lambda}",
             p.eigenvalue
         );
         assert_eq!(p.metrics.stability, m.metrics.stability, "U = {u} {name}");
         assert!(
-            (p.fd_uncertainty - m.fd_uncertainty).abs() <= 0.05 * m.fd_uncertainty + 1e-12,
+            (p.fd_uncertainty - m.fd_uncertainty).abs()
+                <= FD_UNCERTAINTY_RELATIVE * m.fd_uncertainty + FD_UNCERTAINTY_FLOOR,
             "U = {u} {name}: {:e} vs {:e}",
             p.fd_uncertainty,
             m.fd_uncertainty
