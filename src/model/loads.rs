@@ -230,6 +230,7 @@ pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &
         let tether = &line.tether;
         let n = tether.elements;
         let bodies = &out.bodies;
+        let base = layout.line_offset(l);
         // Node 0 (bottom end) .. node n (top end).
         let node = |i: usize| -> (Vector3<f64>, Vector3<f64>) {
             if i == 0 {
@@ -237,7 +238,7 @@ pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &
             } else if i == n {
                 end_point(&line.top, bodies)
             } else {
-                let k = layout.line_node(l, i);
+                let k = base + 6 * (i - 1);
                 (
                     Vector3::new(x[k], x[k + 1], x[k + 2]),
                     Vector3::new(x[k + 3], x[k + 4], x[k + 5]),

@@ -43,9 +43,10 @@ pub fn state_derivative_into(
     let l = &*loads;
     for (line, (spec, line_loads)) in model.lines().iter().zip(&l.lines).enumerate() {
         let node_mass = spec.tether.node_mass;
-        for i in 1..spec.tether.elements {
-            let k = layout.line_node(line, i);
-            let acc = line_loads.node_forces[i - 1] / node_mass;
+        let base = layout.line_offset(line);
+        for (i, force) in line_loads.node_forces.iter().enumerate() {
+            let k = base + 6 * i;
+            let acc = force / node_mass;
             for c in 0..3 {
                 xdot[k + c] = x[k + 3 + c];
                 xdot[k + 3 + c] = acc[c];

@@ -299,7 +299,14 @@ impl StateLayout {
         self.line_elements[line]
     }
 
+    /// Index of line `line`'s node 1 (its free nodes follow, 6 states each).
+    #[inline]
+    pub fn line_offset(&self, line: usize) -> usize {
+        self.line_offsets[line]
+    }
+
     /// Index of free node `node`'s x (1 … n−1) on line `line`; velocity starts 3 later.
+    #[inline]
     pub fn line_node(&self, line: usize, node: usize) -> usize {
         debug_assert!(node >= 1 && node < self.line_elements[line]);
         self.line_offsets[line] + 6 * (node - 1)
