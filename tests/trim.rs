@@ -6,6 +6,57 @@ use aerostab::model::attachment::zero_wind_pitch;
 use aerostab::model::{loads::loads, ElementDamping};
 use aerostab::trim::{trim, TrimStatus, TrimSummary};
 use common::baseline;
+use common::tolerance::LATERAL_RESIDUAL;
+
+/// The zero-wind trim pitch against θ₀ [rad]: x_l is solved from eq. 2.9 with the very
+/// pull the trim finds, so only the trim's round-off remains. Measured 1.4e-17 rad
+/// (`zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch`).
+const ZERO_WIND_PITCH: f64 = 1e-9;
+
+/// x of a node or the attachment point of the zero-wind (vertical) trim [m]: zero up to the
+/// round-off of positions ~L = 300 m solved by Newton (~ε L ≈ 7e-14 m per operation).
+/// Measured ≤ 4.7e-15 m (nodes), 5.3e-15 m (attachment).
+const ON_AXIS_X: f64 = 1e-9;
+
+/// y of a node of the zero-wind trim [m]: the trim's unknowns lie in the x–z plane and y is
+/// never moved from zero. Measured exactly 0.
+const ON_AXIS_Y: f64 = 1e-12;
+
+/// Top tension against the net lift F_b − m_a g, relative: the trim's force balance at the
+/// top, to Newton's round-off. Measured 4.1e-13.
+const TOP_TENSION_RELATIVE: f64 = 1e-9;
+
+/// Tension step between adjacent elements against one node weight [N]: a difference of two
+/// tensions of the order of the net lift, each to the trim's round-off (~ε T × the handful of
+/// Newton terms).
+/// Measured ≤ 1.7e-9 N (n = 10).
+const TENSION_STEP: f64 = 1e-8;
+
+/// MODEL.md section 2 quotes x_l = 0.766 m (three decimals, "0.766 m in the model"), so the
+/// model's value is within half a unit of the last printed digit [m]. Measured 0.765903 m.
+const QUOTED_ATTACHMENT_X: f64 = 5e-4;
+
+/// eq. 2.9 evaluated at the x_l solved from it gives θ₀ back [rad]: a closed-form round
+/// trip of a few ε on |θ₀| = 0.07 rad. Measured exactly 0.
+const PITCH_ROUND_TRIP: f64 = 1e-14;
+
+/// The aerostat's own loads plus the top element's pull, relative to the net lift: the
+/// trim's residual (scaled, ≤ settings.trim.residual_tolerance = 1e-10) evaluated again by
+/// `loads`. Measured ≤ 1.1e-12 (U = 1 … 20 m/s).
+const TOP_BALANCE_RELATIVE: f64 = 1e-7;
+
+/// Pitch of the trim from scratch against the one by continuation [deg]: the same root,
+/// each polished by Newton to round-off. Measured 2.5e-14 deg.
+const SAME_ROOT_PITCH_DEG: f64 = 1e-6;
+
+/// The scaled trim residual of the run with Jacobian reuse, polished to round-off rather than
+/// stopped at the tolerance: round-off of the scaled residual is ~1e-12 (settings.rs); seen
+/// with reuse ≤ 2.1e-12 (without ≤ 1.5e-11, not bounded here).
+const POLISHED_RESIDUAL: f64 = 1e-11;
+
+/// Trim states with and without Jacobian reuse [m, rad]: round-off of the positions, seen
+/// ≤ 7e-11 m (with 33 vs 77 Jacobians).
+const SAME_TRIM_STATE: f64 = 1e-9;
 
 /// Round-off level of the node accelerations: positions ~L carry an error of ~ε L, which
 /// the element stiffness k turns into a force error k ε L on a node of mass μℓ₀; ×10 for
@@ -24,7 +75,7 @@ fn zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch() {
     // Pitch exactly θ₀ = −4° (the attachment x_l was solved from eq. 2.9 with this pull).
     let theta0 = (-4.0f64).to_radians();
     assert!(
-        (s.pitch_deg.to_radians() - theta0).abs() < 1e-9,
+        (s.pitch_deg.to_radians() - theta0).abs() < ZERO_WIND_PITCH,
         "pitch {}",
         s.pitch_deg
     );
@@ -33,14 +84,14 @@ fn zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch() {
     for i in 1..model.tether().elements {
         let k = layout.node(i);
         assert!(
-            t.state[k].abs() < 1e-9 && t.state[k + 1].abs() < 1e-12,
+            t.state[k].abs() < ON_AXIS_X && t.state[k + 1].abs() < ON_AXIS_Y,
             "node {i} off the axis"
         );
     }
-    assert!(s.attachment_position[0].abs() < 1e-9);
+    assert!(s.attachment_position[0].abs() < ON_AXIS_X);
     // Top tension = net lift F_b − m_a g; each element below carries one node weight less.
     assert!(
-        (s.top_tension - model.net_lift()).abs() < 1e-9 * model.net_lift(),
+        (s.top_tension - model.net_lift()).abs() < TOP_TENSION_RELATIVE * model.net_lift(),
         "T_top {}",
         s.top_tension
     );
@@ -48,7 +99,7 @@ fn zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch() {
     for e in 1..model.tether().elements {
         let diff = s.element_tensions[e] - s.element_tensions[e - 1];
         assert!(
-            (diff - w).abs() < 1e-8,
+            (diff - w).abs() < TENSION_STEP,
             "element {e}: tension step {diff} vs node weight {w}"
         );
     }
@@ -65,7 +116,11 @@ fn zero_wind_trim_is_a_vertical_tether_at_the_eq_2_9_pitch() {
 fn attachment_point_from_the_zero_wind_pitch() {
     let (_, model) = baseline(&[]);
     let a = &model.aerostat();
-    assert!((a.attachment.x - 0.766).abs() < 5e-4, "x_l = {}", a.attachment.x);
+    assert!(
+        (a.attachment.x - 0.766).abs() < QUOTED_ATTACHMENT_X,
+        "x_l = {}",
+        a.attachment.x
+    );
     let back = zero_wind_pitch(
         a.attachment.x,
         a.attachment.z,
@@ -74,7 +129,7 @@ fn attachment_point_from_the_zero_wind_pitch() {
         a.centre_of_buoyancy.z,
         model.net_lift(),
     );
-    assert!((back - (-4.0f64).to_radians()).abs() < 1e-14);
+    assert!((back - (-4.0f64).to_radians()).abs() < PITCH_ROUND_TRIP);
 }
 
 #[test]
@@ -91,7 +146,7 @@ fn trims_in_wind_are_symmetric_equilibria() {
         );
         // Lateral residual: exactly symmetric loads, so only round-off of zero.
         assert!(
-            t.lateral_residual < 1e-12,
+            t.lateral_residual < LATERAL_RESIDUAL,
             "U = {u}: lateral residual {:e}",
             t.lateral_residual
         );
@@ -109,7 +164,10 @@ fn trims_in_wind_are_symmetric_equilibria() {
         let l = loads(&model, &ElementDamping::none(model.tether().elements), u, &t.state);
         let other = l.aerostat().pose.rotation * l.aerostat().own.force;
         let tether = l.tether().elements.last().unwrap().force_on_top;
-        assert!((other + tether).norm() < 1e-7 * model.net_lift(), "U = {u}");
+        assert!(
+            (other + tether).norm() < TOP_BALANCE_RELATIVE * model.net_lift(),
+            "U = {u}"
+        );
     }
 }
 
@@ -195,7 +253,7 @@ fn far_pitched_trim_is_found_from_scratch_and_by_continuation() {
     let continued = aerostab::trim::trim_from(&model, 23.0, &case.settings.trim, &seed).unwrap();
     let pitch = |t: &aerostab::trim::Trim| TrimSummary::of(&model, t).pitch_deg;
     assert!(pitch(&scratch) < -25.0, "θ = {}", pitch(&scratch));
-    assert!((pitch(&scratch) - pitch(&continued)).abs() < 1e-6);
+    assert!((pitch(&scratch) - pitch(&continued)).abs() < SAME_ROOT_PITCH_DEG);
     let s = TrimSummary::of(&model, &scratch);
     assert!(
         s.validity_warnings
@@ -234,12 +292,9 @@ fn jacobian_reuse_gives_the_same_trims_with_fewer_jacobians() {
         jacobians(&reused),
         jacobians(&fresh)
     );
-    // Round-off of the scaled residual is ~1e-12 (settings.rs); seen with reuse ≤ 2.1e-12,
-    // without ≤ 1.5e-11. The states then agree to round-off of the positions (seen ≤ 7e-11 m,
-    // with 33 vs 77 Jacobians).
     for (a, b) in reused.iter().zip(&fresh) {
         assert!(
-            a.residual < 1e-11,
+            a.residual < POLISHED_RESIDUAL,
             "U = {}: residual {:e} not polished",
             a.wind_speed,
             a.residual
@@ -250,7 +305,7 @@ fn jacobian_reuse_gives_the_same_trims_with_fewer_jacobians() {
             .zip(&b.state)
             .map(|(x, y)| (x - y).abs())
             .fold(0.0, f64::max);
-        assert!(d < 1e-9, "U = {}: states differ by {d:e}", a.wind_speed);
+        assert!(d < SAME_TRIM_STATE, "U = {}: states differ by {d:e}", a.wind_speed);
     }
 }
 

@@ -9,6 +9,13 @@ use aerostab::trim::newton::{self, JacobianMethod, NewtonStatus, Reuse};
 use aerostab::trim::residual::{static_residual, unknowns_from_state, ResidualScale, ROUND_OFF_MARGIN};
 use aerostab::trim::{trim, TrimStatus};
 use common::baseline;
+use common::tolerance::LATERAL_RESIDUAL;
+
+/// Banded against dense Newton from the same convex stage, max |Δ| over the unknowns [m]:
+/// both end at round-off of the same root, where a residual error ε k L moves a node by
+/// ~ε L (1e-13 m), so 1e-9 m is far above it (the reason is the doc of
+/// `banded_and_dense_newton_reach_the_same_trim`). Measured exactly 0 (n = 10, 100; U = 0, 10).
+const SAME_TRIM: f64 = 1e-9;
 
 /// 2000 elements (4001 unknowns) trim at rest and in wind, with the 3-D residual at the
 /// round-off floor of the scaled residual (ε k L / net lift, `ResidualScale::round_off`).
@@ -25,7 +32,11 @@ fn two_thousand_elements_trim_at_rest_and_in_wind() {
             t.residual,
             scale.round_off
         );
-        assert!(t.lateral_residual <= 1e-12, "U = {u}: lateral {:e}", t.lateral_residual);
+        assert!(
+            t.lateral_residual <= LATERAL_RESIDUAL,
+            "U = {u}: lateral {:e}",
+            t.lateral_residual
+        );
     }
 }
 
@@ -68,7 +79,10 @@ fn banded_and_dense_newton_reach_the_same_trim() {
                 .zip(&dense.u)
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max);
-            assert!(difference <= 1e-9, "n = {n} U = {u}: states differ by {difference:e} m");
+            assert!(
+                difference <= SAME_TRIM,
+                "n = {n} U = {u}: states differ by {difference:e} m"
+            );
         }
     }
 }

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod svg;
+pub mod tolerance;
 
 use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
