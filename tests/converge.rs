@@ -6,6 +6,27 @@ mod common;
 use aerostab::converge::{converge, fd_study};
 use aerostab::linearize::BlockKind::{Lateral, Longitudinal};
 
+/// Observed Richardson order of the harmonics' periods against 2: the lumped chain's
+/// sin(x)/x error is O(1/n²), and its O(1/n⁴) next term moves the observed order slightly
+/// above 2 (more for k = 2). Measured 2.0010 (k = 1) and 2.0039 (k = 2), both blocks.
+const ORDER_TWO: f64 = 0.1;
+
+/// τ_limit / τ_continuum against sqrt(T_top/T_mean), relative: the uniform-tension continuum
+/// leaves out the tether's own inertia distribution beyond the mean-tension estimate (the
+/// test's doc). Measured 1.298e-3 … 1.303e-3 (k = 1, 2, both blocks): the margin is small on
+/// purpose, the bound is the size of the physics left out.
+const CONTINUUM_RELATIVE: f64 = 1.5e-3;
+
+/// Relative change of the low modes' λ when every FD step is scaled by ½ … 2: central
+/// differences on their plateau (truncation ~h², round-off ~ε/h). Measured ≤ 2.2e-9 at
+/// U = 1 m/s (8 modes); 1e-7 is well above that and below any step-dependence worth seeing.
+const FD_PLATEAU_RELATIVE: f64 = 1e-7;
+
+/// σ_k / cos²(kπ/2n) against its mean over k = 3 … 9, relative: the cos² law holds for the
+/// chain alone, the rest is the harmonics' small coupling with the aerostat; measured "the
+/// same to 3 %" when the law was found (the test's doc).
+const COS_SQUARED_SPREAD: f64 = 0.03;
+
 /// Rotation frozen, zero wind: the harmonics converge at order 2, and the extrapolated
 /// limit is the continuum string — up to the tension falling down the tether, which the
 /// uniform-tension continuum formula leaves out: τ_limit / τ_continuum ≈ sqrt(T_top/T_mean)
@@ -26,11 +47,11 @@ fn harmonics_converge_at_order_two_to_the_continuum() {
             let name = format!("tether_harmonic_{k}");
             let row = c.rows.iter().find(|r| r.block == block && r.mode == name).unwrap();
             let order = row.observed_order.expect("three counts");
-            assert!((order - 2.0).abs() < 0.1, "{block:?} {name}: order {order}");
+            assert!((order - 2.0).abs() < ORDER_TWO, "{block:?} {name}: order {order}");
             let continuum = common::mode(&a, block, &name).reference.as_ref().unwrap().continuum;
             let limit = row.period_limit.unwrap();
             assert!(
-                common::rel(limit / continuum, tension_factor) < 1.5e-3,
+                common::rel(limit / continuum, tension_factor) < CONTINUUM_RELATIVE,
                 "{block:?} {name}: {limit} vs {continuum} × {tension_factor}"
             );
         }
@@ -52,11 +73,10 @@ fn finite_difference_steps_sit_on_a_plateau() {
     let rows = fd_study(&model, &case, 1.0).unwrap();
     assert_eq!(rows.len(), 8);
     for r in rows {
-        // h/2 … 2h change the low modes by less than 1e-7 relative (measured ~1e-9).
         for (s, change) in aerostab::converge::FD_SCALES.iter().zip(&r.relative_change) {
             if (0.5..=2.0).contains(s) {
                 assert!(
-                    *change < 1e-7,
+                    *change < FD_PLATEAU_RELATIVE,
                     "{:?} {}: step ×{s} changes λ by {change:e}",
                     r.block,
                     r.mode
@@ -85,7 +105,10 @@ fn chain_harmonics_lose_damping_as_cos_squared() {
         .collect();
     let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
     for (k, r) in (3..).zip(&ratios) {
-        assert!(common::rel(*r, mean) < 0.03, "k = {k}: σ/cos² = {r} vs mean {mean}");
+        assert!(
+            common::rel(*r, mean) < COS_SQUARED_SPREAD,
+            "k = {k}: σ/cos² = {r} vs mean {mean}"
+        );
     }
     // And the reports' least-damped mode is never an unresolved harmonic.
     for b in &a.blocks {

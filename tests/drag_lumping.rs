@@ -10,6 +10,31 @@ use aerostab::linearize::BlockKind::{Lateral, Longitudinal};
 use aerostab::model::case::DragLumping::{self, ElementMean, Node};
 use aerostab::modes::discretization::Harmonic;
 
+/// Measured ζ error of harmonic 1 against `Harmonic::error` [ζ, absolute]: the issue's
+/// 1 point, because harmonic 1's lateral form shares energy with the roll, which the
+/// chain-only bound leaves out. Measured ≤ 6.1e-3 (element_mean, lateral).
+const ZETA_ERROR_HARMONIC_1: f64 = 1e-2;
+
+/// The same for harmonics 2 and 3: the issue's 0.5 points. Measured ≤ 5.2e-4.
+const ZETA_ERROR_HIGHER: f64 = 5e-3;
+
+/// Measured ζ error of harmonics 2 and 3 against the issue's quoted numbers (−8 %, −17 %,
+/// +1.7 %, +3.8 %, printed to a point or a tenth): 1 point. Measured ≤ 6.3e-3 (harmonic 3).
+const ZETA_ERROR_QUOTED: f64 = 0.01;
+
+/// The period's error against ω_err/(1 − ω_err) from the bound's ω error: the issue's 0.3
+/// points. Measured ≤ 1.6e-3 (harmonic 1, lateral, element_mean).
+const PERIOD_ERROR: f64 = 3e-3;
+
+/// The two lumpings' Richardson limits of ζ, relative: both converge to the continuum, with
+/// the extrapolation's O(1/n⁴) remainder left. Measured ≤ 7.6e-5 (harmonic 1).
+const SAME_LIMIT_RELATIVE: f64 = 3e-3;
+
+/// Trim tensions under the two lumpings, relative: the loads at rest in uniform wind are the
+/// same (only the linearized drag differs), so the trims are equal to round-off. Measured
+/// exactly 0 (top and every element).
+const SAME_TRIM_RELATIVE: f64 = 1e-9;
+
 /// The issue's numbers: at n = 10, element_mean under-damps harmonic 2 by ≈ 8 % and 3 by
 /// ≈ 17 %, node lumping is within ≈ 2 % and 4 % (over-damped, from ω alone); and the
 /// measured ζ error matches the expected one within 0.5 percentage points for harmonics 2
@@ -34,7 +59,11 @@ fn measured_errors_match_the_expected_bound() {
                 let bound = Harmonic::Transverse(k).error(10, lumping);
                 assert_eq!(row.expected_error, Some(bound));
                 let signed = if lumping == ElementMean { -1.0 } else { 1.0 } * bound.zeta.unwrap();
-                let tolerance = if k == 1 { 1e-2 } else { 5e-3 };
+                let tolerance = if k == 1 {
+                    ZETA_ERROR_HARMONIC_1
+                } else {
+                    ZETA_ERROR_HIGHER
+                };
                 assert!(
                     (measured - signed).abs() < tolerance,
                     "{lumping:?} {block:?} {name}: ζ error {measured} vs expected {signed}"
@@ -42,7 +71,7 @@ fn measured_errors_match_the_expected_bound() {
                 if k > 1 {
                     let issue = expected_zeta_error(lumping, k);
                     assert!(
-                        (measured - issue).abs() < 0.01,
+                        (measured - issue).abs() < ZETA_ERROR_QUOTED,
                         "{lumping:?} {name}: {measured} vs {issue}"
                     );
                 }
@@ -50,7 +79,7 @@ fn measured_errors_match_the_expected_bound() {
                 let omega = bound.omega;
                 let period = row.case_period_error.unwrap();
                 assert!(
-                    (period - omega / (1.0 - omega)).abs() < 3e-3,
+                    (period - omega / (1.0 - omega)).abs() < PERIOD_ERROR,
                     "{name}: τ {period} vs ω {omega}"
                 );
             }
@@ -60,7 +89,7 @@ fn measured_errors_match_the_expected_bound() {
     for (a, b) in c.studies[0].rows.iter().zip(&c.studies[1].rows) {
         if a.mode.starts_with("tether_harmonic_") {
             let (za, zb) = (a.zeta_limit.unwrap(), b.zeta_limit.unwrap());
-            assert!(common::rel(za, zb) < 3e-3, "{}: {za} vs {zb}", a.mode);
+            assert!(common::rel(za, zb) < SAME_LIMIT_RELATIVE, "{}: {za} vs {zb}", a.mode);
         }
     }
 }
@@ -72,13 +101,13 @@ fn the_trim_does_not_depend_on_the_lumping() {
     let node = common::analysis(10.0, &["tether.drag_lumping=node"]);
     let (a, b) = (&mean.summary, &node.summary);
     assert!(
-        common::rel(a.top_tension, b.top_tension) < 1e-9,
+        common::rel(a.top_tension, b.top_tension) < SAME_TRIM_RELATIVE,
         "{} vs {}",
         a.top_tension,
         b.top_tension
     );
     for (x, y) in a.element_tensions.iter().zip(&b.element_tensions) {
-        assert!(common::rel(*x, *y) < 1e-9);
+        assert!(common::rel(*x, *y) < SAME_TRIM_RELATIVE);
     }
     // …but the harmonics' damping differs (the node form keeps all of it).
     let zeta = |a: &aerostab::analysis::Analysis| common::mode(a, Lateral, "tether_harmonic_2").metrics.zeta.unwrap();

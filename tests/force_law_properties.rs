@@ -11,6 +11,23 @@ use aerostab::model::loads::loads;
 use aerostab::model::ElementDamping;
 use nalgebra::Vector3;
 
+/// Munk centre of pressure at α = 1e-4 against −I₃/I₁, relative: the allowance is for the
+/// small-α limit, but no α-dependence shows at α = 1e-4; measured 3.3e-16 (round-off).
+const MUNK_CENTRE_RELATIVE: f64 = 1e-6;
+
+/// Cross-flow centre of pressure against J₂/J₁, relative: a ratio of the same two integrals,
+/// at any α, to round-off. Measured exactly 0 (α = 0.1).
+const CROSS_FLOW_CENTRE_RELATIVE: f64 = 1e-12;
+
+/// An identity of the load assembly evaluated in f64 (normal force ∥ ĉ, tether moment = r × F,
+/// body force = Rᵀ × inertial force), relative to the vector's norm: a few ε of each term.
+/// Measured ≤ 6.6e-17 (normal ∥ ĉ, 12 directions), 1.1e-16 (r × F), 1.2e-16 (R F) at U = 8 m/s.
+const ASSEMBLY_RELATIVE: f64 = 1e-9;
+
+/// A fin's moment against r × F [N·m], absolute: the fin law forms its moment as exactly that
+/// product of the same numbers. Measured exactly 0 (every fin, w = ±0.5 m/s).
+const FIN_MOMENT: f64 = 1e-12;
+
 #[test]
 fn no_airflow_no_load_and_no_nan() {
     let (_, model) = common::baseline(&[]);
@@ -44,12 +61,18 @@ fn hull_potential_term_is_destabilizing_and_cross_flow_term_stabilizing() {
     let h = &model.aerostat().hull;
     let x = centre_of_pressure_ahead_of_nose(&model, 1e-4);
     // Munk: ahead of the nose by −I₃/I₁ ≈ 5.3 m (small-α limit; 1e-6 relative at α = 1e-4).
-    assert!(x > 0.0 && common::rel(x, -h.i3 / h.i1) < 1e-6, "x_cp = {x}");
+    assert!(
+        x > 0.0 && common::rel(x, -h.i3 / h.i1) < MUNK_CENTRE_RELATIVE,
+        "x_cp = {x}"
+    );
     let (_, model) = common::baseline(&["aerostat.hull.efficiency=0"]);
     let h = &model.aerostat().hull;
     let x = centre_of_pressure_ahead_of_nose(&model, 0.1);
     // Cross-flow drag alone: J₂/J₁ ≈ 8.6 m behind the nose, at any α.
-    assert!(x < 0.0 && common::rel(-x, h.j2 / h.j1) < 1e-12, "x_cp = {x}");
+    assert!(
+        x < 0.0 && common::rel(-x, h.j2 / h.j1) < CROSS_FLOW_CENTRE_RELATIVE,
+        "x_cp = {x}"
+    );
 }
 
 #[test]
@@ -64,7 +87,7 @@ fn normal_force_opposes_the_cross_flow_in_every_direction() {
         let normal = Vector3::new(0.0, f.y, f.z);
         assert!(normal.dot(&cross) < 0.0, "direction {k}");
         assert!(
-            normal.cross(&cross).norm() < 1e-9 * normal.norm(),
+            normal.cross(&cross).norm() < ASSEMBLY_RELATIVE * normal.norm(),
             "direction {k}: not along ĉ"
         );
     }
@@ -80,7 +103,7 @@ fn fin_lift_opposes_the_local_cross_flow() {
             let v = Vector3::new(10.0, 0.0, 0.0) + normal * w;
             let l = fin_load(fin, model.rho, &v, &Vector3::zeros());
             assert!(l.force.dot(&normal) * w < 0.0, "{} w = {w}", fin.name);
-            assert!((l.moment - fin.position.cross(&l.force)).norm() < 1e-12);
+            assert!((l.moment - fin.position.cross(&l.force)).norm() < FIN_MOMENT);
         }
     }
 }
@@ -99,8 +122,8 @@ fn tether_moment_on_the_aerostat_is_r_cross_f() {
     let tether_force = l.aerostat().force - l.aerostat().own.force;
     let tether_moment = l.aerostat().moment - l.aerostat().own.moment;
     let expected = model.aerostat().attachment.cross(&tether_force);
-    assert!((tether_moment - expected).norm() < 1e-9 * expected.norm());
+    assert!((tether_moment - expected).norm() < ASSEMBLY_RELATIVE * expected.norm());
     // And the body force is the inertial top-element force in body components.
     let inertial = l.tether().elements.last().unwrap().force_on_top;
-    assert!((l.aerostat().pose.rotation * tether_force - inertial).norm() < 1e-9 * inertial.norm());
+    assert!((l.aerostat().pose.rotation * tether_force - inertial).norm() < ASSEMBLY_RELATIVE * inertial.norm());
 }
