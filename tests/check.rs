@@ -5,7 +5,18 @@
 
 mod common;
 
+use common::tolerance::BISECTED_SPEED;
 use common::{case_path, run_binary, TempDir};
+
+/// The report's relative deviation [%] against (got − 40)/40 × 100 recomputed here from the
+/// printed `got`: the same f64 formula on the same numbers. Measured exactly 0.
+const DEVIATION_PERCENT: f64 = 1e-9;
+
+/// The baseline's least ζ over [4, 20] m/s against 0.0122, the value quoted in the note of
+/// the `min_zeta` check in `cases/baseline.json` ("zeta = 0.0122 at 4 m/s", three significant
+/// figures, ±5e-5): 5e-4 is ten printed digits, room for the grid's sampling of the minimum.
+/// Measured 0.0121554.
+const QUOTED_MIN_ZETA: f64 = 5e-4;
 
 fn check(args: &[&str]) -> (i32, String, String) {
     run_binary(
@@ -79,7 +90,7 @@ fn a_miss_is_shown_in_the_tolerances_unit_and_named_in_the_summary() {
     assert_eq!(r["deviation"]["unit"], "%");
     let dev = r["deviation"]["value"].as_f64().unwrap();
     let got = r["got"].as_f64().unwrap();
-    assert!((dev - (got - 40.0) / 40.0 * 100.0).abs() < 1e-9, "{r}");
+    assert!((dev - (got - 40.0) / 40.0 * 100.0).abs() < DEVIATION_PERCENT, "{r}");
     assert_eq!(
         r["tolerance"],
         serde_json::json!({"value": 5.0, "kind": "relative", "unit": "%"})
@@ -144,8 +155,14 @@ fn tether_33m_fails_with_fail_on_unstable_naming_its_range() {
     let range = &r["unstable_ranges"][0];
     assert_eq!(range["mode"], "pendulum");
     // README: 3.38–17.27 m/s, bisected to 0.01 m/s.
-    assert!((range["from"].as_f64().unwrap() - 3.38).abs() < 0.02, "{range}");
-    assert!((range["to"].as_f64().unwrap() - 17.27).abs() < 0.02, "{range}");
+    assert!(
+        (range["from"].as_f64().unwrap() - 3.38).abs() < BISECTED_SPEED,
+        "{range}"
+    );
+    assert!(
+        (range["to"].as_f64().unwrap() - 17.27).abs() < BISECTED_SPEED,
+        "{range}"
+    );
 }
 
 #[test]
@@ -170,7 +187,7 @@ fn a_stability_check_finds_the_bisected_window_and_fails_on_overload() {
     assert_eq!(r[0]["kind"], "no_unstable");
     assert_eq!(r[0]["passed"], false);
     let from = r[0]["unstable_ranges"][0]["from"].as_f64().unwrap();
-    assert!((from - 1.37).abs() < 0.02 && from > 1.0, "{}", r[0]);
+    assert!((from - 1.37).abs() < BISECTED_SPEED && from > 1.0, "{}", r[0]);
     assert_eq!(r[1]["passed"], false);
     let reason = r[1]["reason"].as_str().unwrap();
     assert!(reason.starts_with("overload at U = 57"), "{reason}");
@@ -193,7 +210,11 @@ fn a_stability_check_finds_the_bisected_window_and_fails_on_overload() {
     assert!(r[2]["got"].as_f64().unwrap() < 0.0, "{}", r[2]);
     assert_eq!(r[2]["over"]["step"], 0.5, "the default step");
     assert_eq!(r[3]["passed"], true, "{}", r[3]);
-    assert!((r[3]["got"].as_f64().unwrap() - 0.0122).abs() < 5e-4, "{}", r[3]);
+    assert!(
+        (r[3]["got"].as_f64().unwrap() - 0.0122).abs() < QUOTED_MIN_ZETA,
+        "{}",
+        r[3]
+    );
     assert_eq!(r[3]["deviation"]["kind"], "absolute");
 }
 

@@ -14,6 +14,23 @@ use common::{case_path, run_binary, TempDir};
 
 use common::svg::{rects, Box4};
 
+/// The largest amplitude of a normalized shape against 1: the envelope is divided by its own
+/// maximum, which then is exactly 1. Measured exactly 0.
+const NORMALIZED_MAX: f64 = 1e-12;
+
+/// Position along the tether (0 anchor, 1 top) of harmonic 1's largest amplitude against ½:
+/// the chain's sin(π s) shape peaks mid-tether; ±0.2 is two node spacings at n = 10, room
+/// for the aerostat's coupling to move it. Measured 0.5.
+const HARMONIC_1_PEAK_POSITION: f64 = 0.2;
+
+/// Harmonic 1's peak amplitude: the tether carries the normalized maximum (1), not the
+/// aerostat. Measured 1.0.
+const HARMONIC_1_PEAK_VALUE: f64 = 0.99;
+
+/// Amplitudes of x, z and θ in a lateral mode: not states of the lateral block, so exactly
+/// zero after the block split. Measured exactly 0 (roll at U = 5 m/s).
+const NOT_IN_BLOCK: f64 = 1e-9;
+
 fn texts(svg: &str) -> Vec<String> {
     let doc = roxmltree::Document::parse(svg).unwrap();
     doc.descendants()
@@ -160,7 +177,7 @@ fn mode_shapes_are_the_physical_ones() {
     };
     for m in &shapes.modes {
         let max = m.envelope.iter().map(|p| p.1).chain(m.aerostat).fold(0.0, f64::max);
-        assert!((max - 1.0).abs() < 1e-12, "normalized: {max}");
+        assert!((max - 1.0).abs() < NORMALIZED_MAX, "normalized: {max}");
         assert_eq!(m.envelope[0], (0.0, 0.0), "the anchor does not move");
     }
     // The pendulum swings the line about the anchor: amplitude grows along the tether.
@@ -170,12 +187,15 @@ fn mode_shapes_are_the_physical_ones() {
     // The first harmonic bulges in the middle of the tether, the aerostat nearly still.
     let h = shape(BlockKind::Lateral, "tether_harmonic_1", 5.0);
     let peak = h.envelope.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
-    assert!((peak.0 - 0.5).abs() <= 0.2 && peak.1 > 0.99, "{peak:?}");
+    assert!(
+        (peak.0 - 0.5).abs() <= HARMONIC_1_PEAK_POSITION && peak.1 > HARMONIC_1_PEAK_VALUE,
+        "{peak:?}"
+    );
     assert!(h.envelope[n].1 < 0.3 && h.aerostat.iter().all(|v| *v < 0.3));
     // Roll: the aerostat's roll dominates its motion; lateral modes have no x, z, θ.
     let r = shape(BlockKind::Lateral, "roll", 5.0);
     assert!(r.aerostat[3] > r.aerostat[0] && r.aerostat[3] > r.aerostat[5]);
-    assert!(r.aerostat[0] < 1e-9 && r.aerostat[2] < 1e-9 && r.aerostat[4] < 1e-9);
+    assert!(r.aerostat[0] < NOT_IN_BLOCK && r.aerostat[2] < NOT_IN_BLOCK && r.aerostat[4] < NOT_IN_BLOCK);
 }
 
 #[test]

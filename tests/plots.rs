@@ -9,6 +9,20 @@ use common::{case_path, run_binary, TempDir};
 
 use common::svg::{attr, rects, Box4};
 
+/// The σ > 0 shade's right edge against the zoom frame's [px]: it runs to the frame, drawn
+/// inside its stroke on the whole-pixel grid. Measured 1.0 px (1629 against 1630).
+const FRAME_EDGE_PX: f64 = 1.0;
+
+/// The unstable band's ends read back from the damping plot [m/s] against README's
+/// 1.37–3.34 m/s: the pixel grid (one pixel is 20 m/s over the panel width, a few
+/// hundredths of m/s) plus the bisection's 0.01 m/s, a few pixels in all. Measured
+/// 1.355–3.318 m/s.
+const BAND_EDGE: f64 = 0.1;
+
+/// log10 of a parsed tick label against the nearest integer: a label such as "0.01" parsed
+/// and logged in f64 is a decade to a few ε. Measured exactly 0.
+const DECADE_LOG10: f64 = 1e-9;
+
 fn circles(svg: &str, fill: &str) -> Vec<(f64, f64)> {
     let doc = roxmltree::Document::parse(svg).unwrap();
     doc.descendants()
@@ -130,7 +144,7 @@ fn lateral_root_locus_zooms_on_the_unstable_pendulum() {
         .filter(|r| meets(r, &zoom))
         .collect();
     assert_eq!(shade.len(), 1);
-    assert!((shade[0].2 - zoom.2).abs() <= 1.0 && shade[0].0 > zoom.0);
+    assert!((shade[0].2 - zoom.2).abs() <= FRAME_EDGE_PX && shade[0].0 > zoom.0);
     assert!(pendulum.iter().filter(|p| contains(&shade[0], **p)).count() >= 5);
 }
 
@@ -222,7 +236,7 @@ fn damping_and_period_plots_show_the_answer() {
     let from = (bands[0].0 - lateral.0) / px_per_ms;
     let to = (bands[0].2 - lateral.0) / px_per_ms;
     assert!(
-        (from - 1.37).abs() < 0.1 && (to - 3.34).abs() < 0.1,
+        (from - 1.37).abs() < BAND_EDGE && (to - 3.34).abs() < BAND_EDGE,
         "band {from}–{to} m/s"
     );
     // Period on a log axis: the y tick labels are decades.
@@ -237,7 +251,7 @@ fn damping_and_period_plots_show_the_answer() {
     assert!(y_ticks.len() >= 4, "{y_ticks:?}");
     for v in &y_ticks {
         let e = v.log10();
-        assert!((e - e.round()).abs() < 1e-9, "tick {v} is not a decade");
+        assert!((e - e.round()).abs() < DECADE_LOG10, "tick {v} is not a decade");
     }
 }
 

@@ -11,6 +11,12 @@ use aerostab::report::compare_files::{CompareProvenance, CompareReport};
 use aerostab::report::sweep_json::{modes_csv, SweepReport, CSV_HEADER};
 use aerostab::scan::{run_scan, ScanParameter};
 use aerostab::sweep::{run_sweep, ModePoint};
+use common::tolerance::BISECTED_SPEED;
+
+/// Worst ζ of the baseline against a 1e-4 mass nudge: the compare's default
+/// `settings.report.zeta_resolution` (asserted = 1e-3 in the test), so that the two are tied
+/// by the report's own rule. Measured ≤ 2.7e-5 (the nudge moves ζ by that much).
+const ZETA_RESOLUTION: f64 = 1e-3;
 
 fn sweep_report(speeds: &[f64]) -> SweepReport {
     let (case, model) = common::baseline(&[]);
@@ -35,7 +41,12 @@ fn differences_below_the_resolution_are_ties_in_compare() {
     let mut differing = 0;
     for m in r.modes.iter().filter(|m| !m.ranking.top.is_empty()) {
         let (a, b) = (m.rows[0].worst_zeta.unwrap(), m.rows[1].worst_zeta.unwrap());
-        assert!((a - b).abs() < 1e-3, "{} {}: {a} vs {b}", m.block.as_str(), m.name);
+        assert!(
+            (a - b).abs() < ZETA_RESOLUTION,
+            "{} {}: {a} vs {b}",
+            m.block.as_str(),
+            m.name
+        );
         differing += usize::from(a != b);
         assert!(m.ranking.tied, "{} {}: {:?}", m.block.as_str(), m.name, m.ranking);
         assert!(
@@ -183,7 +194,10 @@ fn ranges_that_reach_an_end_of_the_sweep_are_open() {
     let [range] = r.instability_ranges.as_slice() else {
         panic!("{:?}", r.instability_ranges)
     };
-    assert!((range.from - 1.37).abs() < 0.02 && range.to == 3.0, "{range:?}");
+    assert!(
+        (range.from - 1.37).abs() < BISECTED_SPEED && range.to == 3.0,
+        "{range:?}"
+    );
     assert!(!range.open_start && range.open_end);
     assert_eq!(
         range.describe(),
@@ -198,7 +212,10 @@ fn ranges_that_reach_an_end_of_the_sweep_are_open() {
     let [range] = r.instability_ranges.as_slice() else {
         panic!("{:?}", r.instability_ranges)
     };
-    assert!(range.from == 2.0 && (range.to - 3.34).abs() < 0.02, "{range:?}");
+    assert!(
+        range.from == 2.0 && (range.to - 3.34).abs() < BISECTED_SPEED,
+        "{range:?}"
+    );
     assert!(range.open_start && !range.open_end);
     assert_eq!(
         range.describe(),

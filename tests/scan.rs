@@ -4,6 +4,7 @@
 mod common;
 
 use aerostab::scan::{run_scan, ScanParameter};
+use common::tolerance::BISECTED_SPEED;
 
 fn pitch_scan(jobs: usize) -> aerostab::scan::Scan {
     let (case, _) = common::baseline(&[]);
@@ -49,7 +50,10 @@ fn the_best_design_maximizes_the_worst_case_damping() {
     let baseline = scan.points.iter().find(|p| p.design == [-4.0]).unwrap();
     let r = &baseline.instability_ranges;
     assert!(
-        r.len() == 1 && r[0].mode == "pendulum" && (r[0].from - 1.37).abs() < 0.02 && (r[0].to - 3.34).abs() < 0.02,
+        r.len() == 1
+            && r[0].mode == "pendulum"
+            && (r[0].from - 1.37).abs() < BISECTED_SPEED
+            && (r[0].to - 3.34).abs() < BISECTED_SPEED,
         "{r:?}"
     );
     assert!(baseline.worst_zeta.unwrap() < 0.0);

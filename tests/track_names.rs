@@ -6,6 +6,30 @@ use aerostab::linearize::BlockKind::Lateral;
 use aerostab::model::Model;
 use aerostab::sweep::{run_sweep, Sweep};
 
+/// A track's median ω under two grids, relative: the spans differ (0–20 against 0–25 m/s, or
+/// every other speed), so the median moves with the span; 25 % still tells neighbouring
+/// modes apart. Measured ≤ 0.133 (lateral.roll.2; 0.12 longitudinal.pendulum), mixed pieces
+/// left out.
+const SAME_MODE_OMEGA: f64 = 0.25;
+
+/// Median ω [rad/s] below which a track is neutral (the zero-wind yaw: ω is round-off, a
+/// relative comparison is meaningless). Measured 5.3e-9 (lateral.yaw.2), 1.8e-6 (a mixed
+/// yaw+roll piece); the smallest other median is the lateral pendulum's 0.108.
+const NEUTRAL_OMEGA: f64 = 1e-3;
+
+/// −λ [1/s] of the overdamped lateral pendulum's slow root (rotation frozen, U = 5 m/s):
+/// this model's value to three significant figures, measured with
+/// `cargo test --release --test track_names overdamped -- --nocapture` printing the
+/// eigenvalues: −0.029838 (n = 10), −0.029837 (n = 40).
+const SLOW_ROOT: f64 = 0.0298;
+/// Five units of the last printed digit (1.7 %): the n = 10 and 40 values differ by 6e-7,
+/// the two roots by a factor 13, so the bound names the root without pinning digits.
+const SLOW_ROOT_TOLERANCE: f64 = 5e-4;
+/// −λ [1/s] of the fast root, measured the same way: −0.37889 (n = 10), −0.37891 (n = 40).
+const FAST_ROOT: f64 = 0.379;
+/// 1.3 %, the same reasoning as [`SLOW_ROOT_TOLERANCE`] (n = 10 against 40: 1.2e-5).
+const FAST_ROOT_TOLERANCE: f64 = 5e-3;
+
 fn sweep(speeds: &[f64]) -> Sweep {
     let (case, model) = common::baseline(&[]);
     run_sweep(&model, speeds, &case.settings)
@@ -91,7 +115,7 @@ fn keys_are_the_same_for_any_grid() {
             // The same mode: median ω within 25 % (the spans differ: 0–20 against 0–25);
             // the short mixed pieces of the high harmonics are left out.
             assert!(
-                a.1.starts_with("mixed:") || common::rel(a.2, b.2) < 0.25 || a.2 < 1e-3,
+                a.1.starts_with("mixed:") || common::rel(a.2, b.2) < SAME_MODE_OMEGA || a.2 < NEUTRAL_OMEGA,
                 "{}: ω {} vs {}",
                 a.0,
                 a.2,
@@ -114,12 +138,12 @@ fn overdamped_pendulum_roots_keep_the_name_at_any_element_count() {
         let fast = common::mode(&a, Lateral, "pendulum.fast");
         assert_eq!(slow.eigenvalue[1], 0.0);
         assert!(
-            (slow.eigenvalue[0] + 0.0298).abs() < 5e-4,
+            (slow.eigenvalue[0] + SLOW_ROOT).abs() < SLOW_ROOT_TOLERANCE,
             "n = {n}: {:?}",
             slow.eigenvalue
         );
         assert!(
-            (fast.eigenvalue[0] + 0.379).abs() < 5e-3,
+            (fast.eigenvalue[0] + FAST_ROOT).abs() < FAST_ROOT_TOLERANCE,
             "n = {n}: {:?}",
             fast.eigenvalue
         );
