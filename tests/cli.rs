@@ -7,6 +7,12 @@ fn aerostab(args: &[&str]) -> (i32, String, String) {
     common::run_binary(args, Some(std::path::Path::new(env!("CARGO_MANIFEST_DIR"))))
 }
 
+/// The reported coupling between the blocks, relative to max|A|: finite-difference round-off
+/// of entries that are exactly zero at a mirror-symmetric trim (the ~1e-8 plateau of
+/// `COUPLING_RELATIVE` in tests/linearization.rs, same value, same reason). Measured
+/// 2.7e-15 (`analyze cases/baseline.json` at U = 5 m/s).
+const COUPLING_RELATIVE: f64 = 1e-6;
+
 fn temp_dir(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("aerostab-test-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
@@ -55,7 +61,7 @@ fn json_report_has_the_documented_fields() {
         assert!(!v["trim"][key].is_null(), "trim.{key}");
     }
     assert_eq!(v["trim"]["status"], "converged");
-    assert!(v["coupling"]["relative"].as_f64().unwrap() < 1e-6);
+    assert!(v["coupling"]["relative"].as_f64().unwrap() < COUPLING_RELATIVE);
     let long = v["blocks"]["longitudinal"]["eigenvalues"].as_array().unwrap();
     let lat = v["blocks"]["lateral"]["eigenvalues"].as_array().unwrap();
     assert_eq!(long.len() + lat.len(), 66);

@@ -14,6 +14,10 @@ fn baseline_sweep() -> (aerostab::model::Case, Sweep) {
     (case, sweep)
 }
 
+/// The largest relative change of a named track's |λ| over one 1 m/s step: a branch that
+/// jumps by more than a quarter has switched modes. Measured ≤ 0.050 over 1–20 m/s.
+const CONTINUITY: f64 = 0.25;
+
 /// The named modes of MODEL.md section 11: each must be one branch over 1–20 m/s.
 const NAMED: [(BlockKind, &str); 8] = [
     (Longitudinal, "pendulum"),
@@ -56,7 +60,7 @@ fn named_modes_are_tracked_over_the_whole_sweep() {
             for w in piece.points.windows(2).filter(|w| w[0].wind_speed >= 1.0) {
                 let (a, b) = (w[0].metrics.omega_n, w[1].metrics.omega_n);
                 assert!(
-                    (a - b).abs() < 0.25 * a.max(b),
+                    (a - b).abs() < CONTINUITY * a.max(b),
                     "{block:?} {name}: |λ| {a} → {b} at U = {}",
                     w[1].wind_speed
                 );

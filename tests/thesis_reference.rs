@@ -92,6 +92,11 @@ fn axial_spring_is_reported_with_its_pitch_mixing() {
 /// sin(kπ/2n)/(kπ/2n), 1.6 % for k = 2 at n = 10).
 const POINT_MASS_TOLERANCE: f64 = 0.015;
 
+/// |λ| [1/s] of the zero-wind yaw: rotation about the vertical tether costs nothing, so λ is
+/// zero but for the finite-difference round-off of a zero stiffness. Measured 5.3e-9 1/s;
+/// 1e-4 1/s is a period of 17 h, far from any physical mode.
+const NEUTRAL_YAW_OMEGA: f64 = 1e-4;
+
 #[test]
 fn point_mass_limit_at_zero_wind() {
     let a = analysis(0.0, &["aerostat.freeze_rotation=true"]);
@@ -140,7 +145,7 @@ fn zero_wind_is_neutral_not_unstable() {
     assert!(!yaw.is_empty(), "neutral yaw expected");
     for m in yaw {
         assert_eq!(m.metrics.stability, Stability::Neutral);
-        assert!(m.metrics.omega_n < 1e-4);
+        assert!(m.metrics.omega_n < NEUTRAL_YAW_OMEGA);
     }
     assert_eq!(mode(&a, Longitudinal, "pendulum").metrics.stability, Stability::Neutral);
     assert_eq!(mode(&a, Lateral, "pendulum").metrics.stability, Stability::Neutral);
