@@ -5,6 +5,23 @@ mod common;
 use aerostab::linearize::BlockKind::Lateral;
 use aerostab::simulate::{simulate, Perturbation};
 
+/// Worst normalized RMS difference, linear against nonlinear, for the thesis perturbation
+/// at U = 10 m/s (thesis Figure 3.1 shows the two close): 10 %. Measured 6.2 % (x).
+const LINEAR_AGREEMENT: f64 = 0.10;
+
+/// The gap after halving the perturbation, as a fraction of the full one: a quadratic
+/// nonlinearity halves it (0.5); 0.6 allows the cubic and the RMS normalization. Measured 0.49.
+const HALVED_GAP: f64 = 0.6;
+
+/// step × |λ|max ≤ 1 (RK4's stability on the stiffest mode) up to the round-off of a step
+/// computed as 1/|λ|max, a few ε. Measured 0.9985 (U = 10 m/s, step 0.1 s).
+const STEP_LIMIT_ROUND_OFF: f64 = 1e-12;
+
+/// Nonlinear growth of the unstable lateral pendulum over 1200 s against exp(σ·1200),
+/// relative: the envelope is read from sampled peaks in 200 s windows and the other modes'
+/// transient is not quite gone at t = 100 s. Measured 1.1 % (×6.49 against ×6.42, U = 2 m/s).
+const GROWTH_RELATIVE: f64 = 0.10;
+
 fn worst(agreement: &[Option<f64>; 6]) -> f64 {
     agreement.iter().flatten().fold(0.0_f64, |m, v| m.max(*v))
 }
@@ -21,12 +38,12 @@ fn linear_and_nonlinear_agree_and_the_gap_shrinks_with_the_perturbation() {
     assert!(full.validity_warnings.is_empty(), "{:?}", full.validity_warnings);
     assert!(full.agreement.iter().all(|v| v.is_some()), "every variable is excited");
     let w1 = worst(&full.agreement);
-    assert!(w1 < 0.10, "worst normalized RMS difference {w1}");
+    assert!(w1 < LINEAR_AGREEMENT, "worst normalized RMS difference {w1}");
     let half = simulate(&model, &a, Perturbation::THESIS.scaled(0.5), 60.0, 0.1).unwrap();
     let w2 = worst(&half.agreement);
-    assert!(w2 < 0.6 * w1, "halving the perturbation: {w1} → {w2}");
+    assert!(w2 < HALVED_GAP * w1, "halving the perturbation: {w1} → {w2}");
     // The step keeps RK4 stable on the stiffest mode.
-    assert!(full.step * full.fastest_eigenvalue <= 1.0 + 1e-12);
+    assert!(full.step * full.fastest_eigenvalue <= 1.0 + STEP_LIMIT_ROUND_OFF);
 }
 
 /// The baseline's lateral pendulum is unstable at U = 2 m/s in the linear analysis; the
@@ -60,7 +77,7 @@ fn the_linear_instability_grows_in_the_nonlinear_run_too() {
     let expected = (sigma * 1200.0).exp();
     assert!(growth > 1.5, "it grows: ×{growth}");
     assert!(
-        common::rel(growth, expected) < 0.10,
+        common::rel(growth, expected) < GROWTH_RELATIVE,
         "nonlinear growth ×{growth} vs linear ×{expected}"
     );
 }

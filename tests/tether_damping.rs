@@ -11,6 +11,12 @@ mod common;
 use aerostab::linearize::BlockKind::Longitudinal;
 use common::{analysis, mode, rel};
 
+/// The axial spring's ζ against the point-mass estimate, relative: the chain's own mass
+/// (m_t/3 ≈ 0.3 % of M) and the tension falling down the tether shift the estimate slightly;
+/// the 1/√n law itself is exact for the series chain. Measured 0.51 % (kelvin_voigt, n = 10
+/// and 40) and 0.50 % (trim_tension); 3 % allows the n-independent shift six times over.
+const POINT_MASS_DAMPING: f64 = 0.03;
+
 fn axial_zeta(rule: &str, n: usize) -> f64 {
     let a = analysis(
         0.0,
@@ -23,8 +29,6 @@ fn axial_zeta(rule: &str, n: usize) -> f64 {
     mode(&a, Longitudinal, "axial_spring").metrics.zeta.unwrap()
 }
 
-/// 3 %: the chain's own mass (m_t/3 ≈ 0.3 % of M) and the tension falling down the
-/// tether shift the estimate slightly; the 1/√n law itself is exact for the series chain.
 #[test]
 fn per_element_rule_falls_like_one_over_root_n_and_kelvin_voigt_does_not() {
     let (_, model) = common::baseline(&[]);
@@ -35,12 +39,12 @@ fn per_element_rule_falls_like_one_over_root_n_and_kelvin_voigt_does_not() {
     for n in [10, 40] {
         let kv = axial_zeta("kelvin_voigt", n);
         assert!(
-            rel(kv, expected_kv) < 0.03,
+            rel(kv, expected_kv) < POINT_MASS_DAMPING,
             "kelvin_voigt n = {n}: {kv} vs {expected_kv}"
         );
         let thesis = axial_zeta("trim_tension", n);
         assert!(
-            rel(thesis, expected_kv / (n as f64).sqrt()) < 0.03,
+            rel(thesis, expected_kv / (n as f64).sqrt()) < POINT_MASS_DAMPING,
             "trim_tension n = {n}: {thesis}"
         );
     }
