@@ -13,8 +13,9 @@ const LINEAR_AGREEMENT: f64 = 0.10;
 /// nonlinearity halves it (0.5); 0.6 allows the cubic and the RMS normalization. Measured 0.49.
 const HALVED_GAP: f64 = 0.6;
 
-/// step × |λ|max ≤ 1 (RK4's stability on the stiffest mode) up to the round-off of a step
-/// computed as 1/|λ|max, a few ε. Measured 0.9985 (U = 10 m/s, step 0.1 s).
+/// h × |λ|max ≤ 1 (RK4's stability on the stiffest mode), h = Δt_out / ceil(Δt_out |λ|max)
+/// (src/simulate.rs), up to the round-off of that quotient when Δt_out |λ|max is an integer,
+/// a few ε. Measured h |λ|max = 0.9985 (U = 10 m/s, Δt_out = 0.1 s).
 const STEP_LIMIT_ROUND_OFF: f64 = 1e-12;
 
 /// Nonlinear growth of the unstable lateral pendulum over 1200 s against exp(σ·1200),
