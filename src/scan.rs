@@ -14,7 +14,7 @@ use serde::Serialize;
 
 use crate::model::{parse_case, Case, CaseError, Model, Provenance};
 use crate::ranking::rank;
-use crate::sweep::{run_sweep, UnstableRange};
+use crate::sweep::{run_sweep, InstabilityRange};
 
 /// One scanned parameter: a dotted case path and its values.
 #[derive(Debug, Clone, Serialize)]
@@ -32,7 +32,7 @@ pub struct ScanPoint {
     pub min_zeta: Vec<Option<f64>>,
     /// The mode holding that minimum at each speed.
     pub least_damped: Vec<Option<String>>,
-    pub instability_ranges: Vec<UnstableRange>,
+    pub instability_ranges: Vec<InstabilityRange>,
     /// Smallest `min_zeta` over the speeds above zero (None when a speed failed).
     pub worst_zeta: Option<f64>,
     /// Speeds without a trim, with the reason.

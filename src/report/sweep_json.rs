@@ -44,11 +44,11 @@ use crate::linearize::BlockKind;
 use crate::model::{Case, Provenance};
 use crate::modes::Stability;
 use crate::settings::Settings;
-use crate::sweep::{LeastDamped, ModePoint, PointOutcome, Sweep, TrackedMode, UnstableRange};
+use crate::sweep::{InstabilityRange, LeastDamped, ModePoint, PointOutcome, Sweep, TrackedMode};
 
-/// An instability range as recorded: the sweep's [`UnstableRange`] (its ends bisected,
+/// An instability range as recorded: the sweep's [`InstabilityRange`] (its ends bisected,
 /// `open_start`/`open_end` where it runs into an end of its branch), serialized as it is.
-pub type RangeRecord = UnstableRange;
+pub type RangeRecord = InstabilityRange;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LeastDampedRecord {

@@ -59,34 +59,33 @@ pub(super) fn instability_ranges(
         .collect();
     let mut ranges = vec![];
     for (ti, t) in tracks.iter().enumerate() {
+        // (speed, is the branch's first point) of the open range's start.
         let mut start = t
             .points
             .first()
             .filter(|p| unstable(p.metrics.stability))
-            .map(|p| p.wind_speed);
+            .map(|p| (p.wind_speed, true));
+        let range = |(from, open_start): (f64, bool), to: f64, open_end: bool| InstabilityRange {
+            block: t.block,
+            mode: t.name.clone(),
+            key: t.key.clone(),
+            id: t.id,
+            from,
+            to,
+            open_start,
+            open_end,
+        };
         for (tr, &speed) in transitions.iter().zip(&speeds).filter(|(tr, _)| tr.track == ti) {
             if tr.onset {
-                start = Some(speed);
+                start = Some((speed, false));
             } else {
-                ranges.push(InstabilityRange {
-                    block: t.block,
-                    mode: t.name.clone(),
-                    key: t.key.clone(),
-                    id: t.id,
-                    from: start.take().unwrap_or(t.points[0].wind_speed),
-                    to: speed,
-                });
+                let from = start.take().unwrap_or((t.points[0].wind_speed, true));
+                ranges.push(range(from, speed, false));
             }
         }
         if let Some(from) = start {
-            ranges.push(InstabilityRange {
-                block: t.block,
-                mode: t.name.clone(),
-                key: t.key.clone(),
-                id: t.id,
-                from,
-                to: t.points.last().map(|p| p.wind_speed).unwrap_or(from),
-            });
+            let to = t.points.last().map(|p| p.wind_speed).unwrap_or(from.0);
+            ranges.push(range(from, to, true));
         }
     }
     ranges.sort_by(|a, b| a.from.total_cmp(&b.from));

@@ -21,7 +21,7 @@ use crate::modes::ModeMetrics;
 use crate::settings::Settings;
 use crate::trim::{trim, trim_from, Trim};
 use crossing::instability_ranges;
-pub use queries::{Branch, ModePoint, UnstableRange};
+pub use queries::{Branch, ModePoint};
 use tracks::track_block;
 
 /// Bisection stops when the bracket is narrower than this [m/s] (defined in
@@ -102,7 +102,12 @@ impl TrackedMode {
     }
 }
 
-#[derive(Debug, Clone, Serialize)]
+/// An instability range of one tracked mode, with whether each end is a crossing:
+/// `open_start` when the mode is already unstable at the first speed of its branch (`from`
+/// is that speed), `open_end` when it is still unstable at the branch's last speed (`to` is
+/// that speed: the range goes on past the sweep). Both are set where the range is built
+/// ([`crossing`]), from the branch's points, not by comparing speeds.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct InstabilityRange {
     pub block: BlockKind,
     pub mode: String,
@@ -112,7 +117,25 @@ pub struct InstabilityRange {
     pub id: usize,
     /// [m/s]; bisected to [`CROSSING_RESOLUTION`] where the range starts inside the sweep.
     pub from: f64,
+    /// [m/s]; bisected likewise where the range ends inside the sweep.
     pub to: f64,
+    /// Unstable from the branch's first speed on: `from` is no crossing.
+    pub open_start: bool,
+    /// Unstable to the branch's last speed: `to` is no crossing.
+    pub open_end: bool,
+}
+
+impl InstabilityRange {
+    /// "1.37–3.34 m/s", "≥ 1.95 m/s, to the end of the sweep", "≤ 3.10 m/s, from the
+    /// start of the sweep", or "over the whole sweep (0.00–20.00 m/s)".
+    pub fn describe(&self) -> String {
+        match (self.open_start, self.open_end) {
+            (false, false) => format!("{:.2}–{:.2} m/s", self.from, self.to),
+            (false, true) => format!("≥ {:.2} m/s, to the end of the sweep", self.from),
+            (true, false) => format!("≤ {:.2} m/s, from the start of the sweep", self.to),
+            (true, true) => format!("over the whole sweep ({:.2}–{:.2} m/s)", self.from, self.to),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Serialize)]

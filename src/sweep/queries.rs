@@ -1,7 +1,7 @@
 //! Queries on a finished [`Sweep`]: what each point's outcome is, whether a tracked mode
 //! is resolved at a point, a track's points as the rankings read them ([`ModePoint`]: ζ,
 //! period, stability, resolved), a named mode's whole branch ([`Branch`]), the named modes
-//! of a block, the instability ranges with their open ends ([`UnstableRange`]) and the
+//! of a block, the instability ranges with their open ends ([`InstabilityRange`]) and the
 //! least-damped mode of each point.
 //!
 //! Contract: these are the only readings of a sweep that scan and compare rank with; the
@@ -9,7 +9,7 @@
 //! addressed by their index in the sweep's speed list ([`TrackedPoint::point`]), never by
 //! comparing wind speeds.
 
-use serde::{Deserialize, Serialize};
+use super::InstabilityRange;
 
 use super::{LeastDamped, PointOutcome, Sweep, SweepPoint, TrackedMode, TrackedPoint};
 use crate::analysis::Analysis;
@@ -87,41 +87,6 @@ impl Branch {
     /// Some point of the branch counts for a worst ζ ([`ModePoint::rankable`]).
     pub fn has_rankable_point(&self) -> bool {
         self.points.iter().any(ModePoint::rankable)
-    }
-}
-
-/// An instability range with whether each end is a crossing: `open_start` when the mode is
-/// already unstable at the first speed of its branch (`from` is that speed), `open_end`
-/// when it is still unstable at the branch's last speed (`to` is that speed: the range
-/// goes on past the sweep).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct UnstableRange {
-    pub block: BlockKind,
-    pub mode: String,
-    /// The track's stable key ([`TrackedMode::key`]).
-    pub key: String,
-    /// The track's internal index.
-    pub id: usize,
-    /// [m/s]
-    pub from: f64,
-    /// [m/s]
-    pub to: f64,
-    /// Unstable from the branch's first speed on: `from` is no crossing.
-    pub open_start: bool,
-    /// Unstable to the branch's last speed: `to` is no crossing.
-    pub open_end: bool,
-}
-
-impl UnstableRange {
-    /// "1.37–3.34 m/s", "≥ 1.95 m/s, to the end of the sweep", "≤ 3.10 m/s, from the
-    /// start of the sweep", or "over the whole sweep (0.00–20.00 m/s)".
-    pub fn describe(&self) -> String {
-        match (self.open_start, self.open_end) {
-            (false, false) => format!("{:.2}–{:.2} m/s", self.from, self.to),
-            (false, true) => format!("≥ {:.2} m/s, to the end of the sweep", self.from),
-            (true, false) => format!("≤ {:.2} m/s, from the start of the sweep", self.to),
-            (true, true) => format!("over the whole sweep ({:.2}–{:.2} m/s)", self.from, self.to),
-        }
     }
 }
 
@@ -269,28 +234,8 @@ impl Sweep {
     }
 
     /// The instability ranges, each with whether its ends are crossings or the ends of its
-    /// branch ([`UnstableRange`]).
-    pub fn unstable_ranges(&self) -> Vec<UnstableRange> {
-        self.instability_ranges
-            .iter()
-            .map(|r| {
-                let track = self.tracks.iter().find(|t| t.id == r.id && t.block == r.block);
-                // The range's end is the branch's end point itself (its speed copied), not
-                // a bisected crossing, exactly when the two are equal.
-                let unstable_at = |p: Option<&TrackedPoint>, u: f64| {
-                    p.is_some_and(|p| p.wind_speed == u && p.metrics.stability == Stability::Unstable)
-                };
-                UnstableRange {
-                    block: r.block,
-                    mode: r.mode.clone(),
-                    key: r.key.clone(),
-                    id: r.id,
-                    from: r.from,
-                    to: r.to,
-                    open_start: unstable_at(track.and_then(|t| t.points.first()), r.from),
-                    open_end: unstable_at(track.and_then(|t| t.points.last()), r.to),
-                }
-            })
-            .collect()
+    /// branch.
+    pub fn unstable_ranges(&self) -> Vec<InstabilityRange> {
+        self.instability_ranges.clone()
     }
 }
