@@ -216,31 +216,50 @@ pub struct SettingsError {
     pub problems: Vec<SettingProblem>,
 }
 
-/// Collects the problems of [`Settings::problems`].
-struct Rules {
-    problems: Vec<SettingProblem>,
+/// A problem a [`Rules`] collects: a field and the rule it breaks.
+pub trait FieldProblem {
+    fn of(field: String, rule: String) -> Self;
 }
 
-impl Rules {
-    fn fail(&mut self, field: &str, rule: impl Into<String>) {
-        self.problems.push(SettingProblem {
-            field: field.to_string(),
-            rule: rule.into(),
-        });
+impl FieldProblem for SettingProblem {
+    fn of(field: String, rule: String) -> Self {
+        Self { field, rule }
     }
-    fn finite(&mut self, field: &str, value: f64) -> bool {
+}
+
+/// Collects problems, field by field, with the common number rules: for
+/// [`Settings::problems`] and for the case validation (`model::validate`), so a rule reads
+/// the same wherever it is checked.
+pub struct Rules<P> {
+    pub problems: Vec<P>,
+}
+
+impl<P> Default for Rules<P> {
+    fn default() -> Self {
+        Self { problems: vec![] }
+    }
+}
+
+impl<P: FieldProblem> Rules<P> {
+    pub fn new() -> Self {
+        Self::default()
+    }
+    pub fn fail(&mut self, field: &str, rule: impl Into<String>) {
+        self.problems.push(P::of(field.to_string(), rule.into()));
+    }
+    pub fn finite(&mut self, field: &str, value: f64) -> bool {
         if !value.is_finite() {
             self.fail(field, format!("must be a finite number, got {}", fmt_num(value)));
             return false;
         }
         true
     }
-    fn positive(&mut self, field: &str, value: f64) {
+    pub fn positive(&mut self, field: &str, value: f64) {
         if self.finite(field, value) && value <= 0.0 {
             self.fail(field, format!("must be > 0, got {}", fmt_num(value)));
         }
     }
-    fn non_negative(&mut self, field: &str, value: f64) {
+    pub fn non_negative(&mut self, field: &str, value: f64) {
         if self.finite(field, value) && value < 0.0 {
             self.fail(field, format!("must be >= 0, got {}", fmt_num(value)));
         }
@@ -251,7 +270,7 @@ impl Settings {
     /// Every rule these settings break, in a fixed order; empty when they are valid. The
     /// one home of the settings rules: case validation lists these among a case's problems.
     pub fn problems(&self) -> Vec<SettingProblem> {
-        let mut c = Rules { problems: vec![] };
+        let mut c: Rules<SettingProblem> = Rules::new();
         let s = self;
         // Upper bounds: a scaled residual of 1e-3 is no equilibrium, a node moving 1 m is no
         // converged alternation, and more than 1000 iterations is a typo, not a solver setting.

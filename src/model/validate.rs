@@ -4,6 +4,7 @@
 use super::case::{AddedInertiaSpec, Case, WindSpec};
 use super::error::Problem;
 use crate::format::fmt_num;
+use crate::settings::{FieldProblem, Rules};
 
 /// More elements than this make the state matrix (6n+6)² dense and the lumped chain finer
 /// than the physics needs (the harmonics of interest converge by n ≈ 40).
@@ -13,34 +14,16 @@ pub const MAX_ELEMENTS: usize = 2000;
 /// aerostat's height is not a physical wind (at 1e-300 m it overflows to ∞ and the loads to NaN).
 pub const MIN_REFERENCE_HEIGHT: f64 = 1e-3;
 
-struct Checker {
-    problems: Vec<Problem>,
+/// The case's problem collector: the settings' [`Rules`] (one set of number rules).
+type Checker = Rules<Problem>;
+
+impl FieldProblem for Problem {
+    fn of(field: String, rule: String) -> Self {
+        Self { field, rule }
+    }
 }
 
 impl Checker {
-    fn fail(&mut self, field: &str, rule: impl Into<String>) {
-        self.problems.push(Problem {
-            field: field.to_string(),
-            rule: rule.into(),
-        });
-    }
-    fn finite(&mut self, field: &str, value: f64) -> bool {
-        if !value.is_finite() {
-            self.fail(field, format!("must be a finite number, got {}", fmt_num(value)));
-            return false;
-        }
-        true
-    }
-    fn positive(&mut self, field: &str, value: f64) {
-        if self.finite(field, value) && value <= 0.0 {
-            self.fail(field, format!("must be > 0, got {}", fmt_num(value)));
-        }
-    }
-    fn non_negative(&mut self, field: &str, value: f64) {
-        if self.finite(field, value) && value < 0.0 {
-            self.fail(field, format!("must be >= 0, got {}", fmt_num(value)));
-        }
-    }
     fn vector(&mut self, field: &str, value: &[f64; 3]) {
         for (i, v) in value.iter().enumerate() {
             self.finite(&format!("{field}.{i}"), *v);
@@ -101,7 +84,7 @@ fn triangle_rule(i: &super::case::InertiaSpec) -> Option<String> {
 /// All problems of a case, settings included ([`crate::settings::Settings::problems`]);
 /// empty when it is valid.
 pub fn problems(case: &Case) -> Vec<Problem> {
-    let mut c = Checker { problems: vec![] };
+    let mut c = Checker::new();
     if let Err(rule) = name_rule(&case.name) {
         c.fail("name", rule);
     }
