@@ -19,7 +19,7 @@ use super::fins::{fin_load, FinLoad};
 use super::frames::body_to_inertial;
 use super::hull::hull_load;
 use super::params::{Aerostat, Model};
-use super::state::{StateLayout, EULER, POSITION, RATES, VELOCITY};
+use super::state::{EULER, POSITION, RATES, VELOCITY};
 use super::statics::gravity_buoyancy;
 use super::tether::{element_load_in, ElementDamping, ElementLoad, ElementWind};
 use super::topology::{BodyDynamics, End, PointMass};
@@ -40,11 +40,6 @@ pub struct Pose {
 }
 
 impl Pose {
-    /// The pose of rigid body `body` (of the layout's first body when that is the aerostat).
-    pub fn from_state(layout: &StateLayout, x: &[f64]) -> Self {
-        Self::of_rigid(layout.aerostat(), x)
-    }
-
     /// The pose of the rigid body whose states start at `a`.
     pub fn of_rigid(a: usize, x: &[f64]) -> Self {
         let v3 = |k: usize| Vector3::new(x[a + k], x[a + k + 1], x[a + k + 2]);

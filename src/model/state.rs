@@ -323,11 +323,6 @@ impl StateLayout {
         self.line_elements[0]
     }
 
-    /// Free nodes of the first line, n − 1.
-    pub fn free_nodes(&self) -> usize {
-        self.elements() - 1
-    }
-
     /// [`Self::line_node`] of the first line.
     pub fn node(&self, i: usize) -> usize {
         self.line_node(0, i)
