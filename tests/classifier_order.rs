@@ -5,10 +5,11 @@
 
 mod common;
 
+use aerostab::model::state::BlockKind;
 use aerostab::modes::classify::{classify, resolve_duplicates, Classification, ModeEvidence};
-use aerostab::modes::energy::{energy_shares, modal_displacement};
+use aerostab::modes::energy::{modal_displacement, modal_energy, shares_of};
 use aerostab::modes::geometry::TrimGeometry;
-use aerostab::modes::shape::SineBasis;
+use aerostab::modes::groups::Groups;
 use nalgebra::{Complex, DVector};
 use proptest::prelude::*;
 
@@ -35,6 +36,9 @@ fn claimant() -> impl Strategy<Value = Classification> {
             oscillatory,
             rate: confidence,
             yaw_share: heading,
+            pendulum: NAMES[n] == "pendulum",
+            out_of_plane: true,
+            weathervane: Some("yaw".into()),
         },
     )
 }
@@ -56,10 +60,10 @@ proptest! {
     #[test]
     fn any_claimants_resolve_without_panic_to_unique_names(
         classes in prop::collection::vec(claimant(), 0..24),
-        lateral in any::<bool>(),
+        block in prop_oneof![Just(BlockKind::Longitudinal), Just(BlockKind::Lateral), Just(BlockKind::Full)],
     ) {
         let mut c = classes.clone();
-        resolve_duplicates(&mut c, lateral);
+        resolve_duplicates(&mut c, block);
         let names: Vec<String> = c.iter().map(|c| c.name.clone()).collect();
         let k = kept(&names);
         let mut dedup = k.clone();
@@ -70,7 +74,7 @@ proptest! {
     #[test]
     fn resolution_does_not_depend_on_arrival_order(
         classes in prop::collection::vec(claimant(), 1..16),
-        lateral in any::<bool>(),
+        block in prop_oneof![Just(BlockKind::Longitudinal), Just(BlockKind::Lateral), Just(BlockKind::Full)],
         seed in any::<u64>(),
     ) {
         // Distinct, finite keys: no ties for the index tie-break to settle.
@@ -84,7 +88,7 @@ proptest! {
             })
             .collect();
         let mut forward = classes.clone();
-        resolve_duplicates(&mut forward, lateral);
+        resolve_duplicates(&mut forward, block);
         // A seeded permutation (Fisher–Yates with a small LCG).
         let mut perm: Vec<usize> = (0..classes.len()).collect();
         let mut s = seed | 1;
@@ -93,7 +97,7 @@ proptest! {
             perm.swap(i, (s >> 33) as usize % (i + 1));
         }
         let mut shuffled: Vec<Classification> = perm.iter().map(|&i| classes[i].clone()).collect();
-        resolve_duplicates(&mut shuffled, lateral);
+        resolve_duplicates(&mut shuffled, block);
         for (k, &i) in perm.iter().enumerate() {
             prop_assert_eq!(&shuffled[k].name, &forward[i].name);
         }
@@ -107,7 +111,7 @@ fn random_eigenvector_sets_classify_and_resolve_without_panic() {
     let (case, model) = common::baseline(&[]);
     let trim = aerostab::trim::trim(&model, 5.0, &case.settings.trim).expect("trim starts");
     let geometry = TrimGeometry::of(&model, &trim);
-    let basis = SineBasis::new(model.tether().elements);
+    let groups = Groups::of(&model);
     let n = model.layout().len();
     let mut next = common::uniform(0x9e3779b97f4a7c15u64);
     for set in 0..200 {
@@ -123,9 +127,10 @@ fn random_eigenvector_sets_classify_and_resolve_without_panic() {
                     Complex::new(0.0, 0.0)
                 }
             });
-            let d = modal_displacement(&model, &geometry, &x);
-            let (shares, total) = energy_shares(&model, &geometry, &d);
-            if total <= 0.0 {
+            let d = modal_displacement(&model, &groups, &geometry, &x);
+            let energy = modal_energy(&model, &groups, &geometry, &d);
+            let shares = shares_of(&groups, &energy);
+            if energy.total <= 0.0 {
                 continue;
             }
             let eigenvalue = Complex::new(next(), if next() > 0.0 { next().abs() } else { 0.0 });
@@ -133,18 +138,16 @@ fn random_eigenvector_sets_classify_and_resolve_without_panic() {
                 &ModeEvidence {
                     eigenvalue,
                     shares: &shares,
-                    total,
+                    energy: &energy,
                     displacement: &d,
-                    node_mass: model.tether().node_mass,
-                    sine_basis: &basis,
-                    tether_length: model.tether().length,
+                    groups: &groups,
                 },
                 0.5,
             ));
         }
-        for lateral in [false, true] {
+        for block in [BlockKind::Longitudinal, BlockKind::Lateral, BlockKind::Full] {
             let mut c = classes.clone();
-            resolve_duplicates(&mut c, lateral);
+            resolve_duplicates(&mut c, block);
             let names: Vec<String> = c.iter().map(|c| c.name.clone()).collect();
             let k = kept(&names);
             let mut dedup = k.clone();

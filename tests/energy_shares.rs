@@ -9,6 +9,7 @@ mod common;
 
 use aerostab::modes::energy::{energy_shares, modal_displacement, EnergyShares};
 use aerostab::modes::geometry::TrimGeometry;
+use aerostab::modes::groups::Groups;
 use aerostab::trim::trim;
 use nalgebra::{Complex, DVector};
 
@@ -62,11 +63,12 @@ fn random_modal_vectors_obey_the_documented_bounds() {
         for u in [0.0, 5.0, 20.0] {
             let t = trim(&model, u, &case.settings.trim).expect("trim starts");
             let g = TrimGeometry::of(&model, &t);
+            let groups = Groups::of(&model);
             let n = model.layout().len();
             for _ in 0..200 {
                 let x = DVector::from_fn(n, |_, _| Complex::new(next(), next()));
-                let d = modal_displacement(&model, &g, &x);
-                let (s, total) = energy_shares(&model, &g, &d);
+                let d = modal_displacement(&model, &groups, &g, &x);
+                let (s, total) = energy_shares(&model, &groups, &g, &d);
                 assert!(total > 0.0);
                 assert_documented_bounds(&s, &format!("{overrides:?} U = {u}"));
                 largest_split_excess = largest_split_excess.max(s.split_excess);

@@ -393,3 +393,75 @@ fn an_auxiliary_state_is_a_layout_entry() {
         "{unknown:?}"
     );
 }
+
+/// Mode names come from the layout's groups (issue 12): the ring held by two lines is a
+/// group of its own (`ring.along` = −x, the wind frame's û; `ring.cross`; `ring.vertical`),
+/// each line's chain modes carry the line's name, direction and harmonic number, and each
+/// harmonic's discretization error is its own line's (4 and 3 elements). The chains are
+/// light and the ring heavy, so every chain mode stays on its line (the two lines have
+/// different element counts: no two chain modes coincide) and every name is unique.
+#[test]
+fn modes_are_named_per_line_and_body() {
+    use aerostab::modes::{analyze_block, discretization::Harmonic, geometry::TrimGeometry, groups::Groups};
+    let toy = toy(4, 1e-4);
+    let model = &toy.model;
+    let trim = trim_from_state(model, 0.0, &toy.settings.trim, &guess(&toy, 0.5)).expect("trim starts");
+    let damping = ElementDamping::none(model.total_elements());
+    let sm = linearize::state_matrix(model, &damping, &trim, &toy.settings.linearize).expect("linearizes");
+    let (blocks, _) = split(model.layout(), &sm.a, false);
+    let (half, _) = split(model.layout(), &sm.a_half_step, false);
+    let groups = Groups::of(model);
+    assert!(!groups.single_tether);
+    let geometry = TrimGeometry::of(model, &trim);
+    let (wx, wz, wy) = analytic(toy.k, toy.lumped);
+    let mut names = vec![];
+    for (block, half) in blocks.iter().zip(&half) {
+        let (modes, _) = analyze_block(model, &groups, &geometry, block, &half.matrix, &[], &toy.settings.modes)
+            .expect("modal analysis");
+        for m in &modes {
+            let omega = m.metrics.omega_n;
+            let expected_ring = [(wx, "ring.along"), (wz, "ring.vertical"), (wy, "ring.cross")]
+                .into_iter()
+                .find(|(w, _)| relative(omega, *w) < 1e-3);
+            if let Some((_, name)) = expected_ring {
+                assert_eq!(m.name, name, "ω = {omega}");
+                assert!(m.confidence > 0.99, "{}: {}", m.name, m.confidence);
+                assert!(m.discretization_error.is_none());
+            } else {
+                let (line, n) = if m.name.starts_with("left.") {
+                    ("left", 4)
+                } else {
+                    ("right", 3)
+                };
+                let k: usize = m.name.rsplit(".h").next().and_then(|k| k.parse().ok()).unwrap_or(0);
+                let transverse = !m.name.contains(".axial.");
+                let harmonic = if transverse {
+                    Harmonic::Transverse(k)
+                } else {
+                    Harmonic::Axial(k)
+                };
+                assert!(m.name.starts_with(line) && (1..n).contains(&k), "{}", m.name);
+                let lumping = model.lines()[0].tether.drag_lumping;
+                assert_eq!(m.discretization_error, Some(harmonic.error(n, lumping)), "{}", m.name);
+            }
+            names.push((block.kind, m.name.clone()));
+        }
+    }
+    let mut expected: Vec<(BlockKind, String)> = vec![];
+    let long = BlockKind::Longitudinal;
+    let lat = BlockKind::Lateral;
+    expected.push((long, "ring.along".into()));
+    expected.push((long, "ring.vertical".into()));
+    expected.push((lat, "ring.cross".into()));
+    for (line, n) in [("left", 4), ("right", 3)] {
+        for k in 1..n {
+            expected.push((long, format!("{line}.inplane.h{k}")));
+            expected.push((long, format!("{line}.axial.h{k}")));
+            expected.push((lat, format!("{line}.outofplane.h{k}")));
+        }
+    }
+    let key = |a: &(BlockKind, String), b: &(BlockKind, String)| a.0.as_str().cmp(b.0.as_str()).then(a.1.cmp(&b.1));
+    names.sort_by(key);
+    expected.sort_by(key);
+    assert_eq!(names, expected);
+}

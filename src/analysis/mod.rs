@@ -8,7 +8,7 @@ use nalgebra::Complex;
 
 use crate::linearize::{self, split::split, BlockKind, Coupling, LinearizeError, StateMatrix};
 use crate::model::{ElementDamping, Model};
-use crate::modes::{self, geometry::TrimGeometry, reference, Mode, ModesError};
+use crate::modes::{self, geometry::TrimGeometry, groups::Groups, reference, Mode, ModesError};
 use crate::settings::Settings;
 use crate::trim::{self, Trim, TrimError, TrimSummary};
 
@@ -130,12 +130,20 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
     let (blocks, coupling) = split(layout, &sm.a, frozen);
     let (half_blocks, _) = split(layout, &sm.a_half_step, frozen);
     let geometry = TrimGeometry::of(model, &trim);
+    let groups = Groups::of(model);
     let references = reference::references(model, summary.top_tension, &geometry);
     let modes_error = |source| AnalysisError::Modes { wind_speed: u, source };
     let analyse = |block: &linearize::Block, half: &linearize::Block| -> Result<BlockAnalysis, AnalysisError> {
-        let (modes, eigenvalues) =
-            modes::analyze_block(model, &geometry, block, &half.matrix, &references, &settings.modes)
-                .map_err(modes_error)?;
+        let (modes, eigenvalues) = modes::analyze_block(
+            model,
+            &groups,
+            &geometry,
+            block,
+            &half.matrix,
+            &references,
+            &settings.modes,
+        )
+        .map_err(modes_error)?;
         Ok(BlockAnalysis {
             kind: block.kind,
             states: block.states.iter().map(|&i| sm.names[i].clone()).collect(),

@@ -28,6 +28,7 @@ use crate::model::case::DragLumping;
 use crate::model::state::BlockKind::{self, Lateral, Longitudinal};
 use crate::model::{Case, Model};
 use crate::modes::discretization::{assess, DiscretizationError};
+use crate::modes::groups::Groups;
 
 /// The modes a study follows.
 pub const STUDIED: [(BlockKind, &str); 11] = [
@@ -167,6 +168,10 @@ fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -
             )),
         }
     }
+    // The case's own element count, with this lumping: what its harmonics are assessed at.
+    let case_groups = Model::from_case(&with_elements(case, case.tether.elements, lumping))
+        .ok()
+        .map(|m| Groups::of(&m));
     let rows = STUDIED
         .iter()
         .map(|&(block, mode)| {
@@ -202,12 +207,9 @@ fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -
             let case_point = known.iter().find(|k| k.0 == case.tether.elements);
             let case_period_error = case_point.zip(period_limit).map(|(k, l)| (k.1 - l).abs() / l);
             let case_zeta_error = case_point.and_then(|k| k.2).zip(zeta_limit).map(|(z, l)| (z - l) / l);
-            let (expected_error, resolved) = assess(
-                mode,
-                case.tether.elements,
-                lumping,
-                case.settings.modes.max_discretization_error,
-            );
+            let (expected_error, resolved) = case_groups.as_ref().map_or((None, false), |groups| {
+                assess(mode, groups, case.settings.modes.max_discretization_error)
+            });
             ConvergenceRow {
                 block,
                 mode: mode.to_string(),

@@ -19,3 +19,6 @@ pub const HARMONIC_PREFIXES: [&str; 2] = ["tether_harmonic", "axial_harmonic"];
 /// (smaller |λ|) and the faster.
 pub const OVERDAMPED_SLOW: &str = "pendulum.slow";
 pub const OVERDAMPED_FAST: &str = "pendulum.fast";
+/// The suffixes of those two names: any line's pendulum `<name>` splits into
+/// `<name>.slow` and `<name>.fast` (`leash.pendulum.cross.slow`).
+pub const OVERDAMPED_SUFFIXES: [&str; 2] = ["slow", "fast"];

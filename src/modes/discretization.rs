@@ -26,6 +26,7 @@
 
 use serde::Serialize;
 
+use super::groups::Groups;
 use crate::model::case::DragLumping;
 
 /// Expected relative errors of a mode's ω and ζ against the continuum limit.
@@ -51,16 +52,6 @@ pub enum Harmonic {
 }
 
 impl Harmonic {
-    /// `tether_harmonic_<k>` / `axial_harmonic_<k>` (k ≥ 1), else None.
-    pub fn parse(name: &str) -> Option<Self> {
-        let number = |rest: &str| rest.parse::<usize>().ok().filter(|&k| k >= 1);
-        if let Some(k) = name.strip_prefix("tether_harmonic_").and_then(number) {
-            Some(Self::Transverse(k))
-        } else {
-            name.strip_prefix("axial_harmonic_").and_then(number).map(Self::Axial)
-        }
-    }
-
     /// The expected error at `n` elements with drag lumping `lumping`.
     pub fn error(self, n: usize, lumping: DragLumping) -> DiscretizationError {
         let k = match self {
@@ -77,24 +68,35 @@ impl Harmonic {
     }
 }
 
-/// A mode's expected error and whether it is resolved, from its name: (bound, resolved).
-/// Modes that are no chain harmonic and mix none are resolved without a bound.
-pub fn assess(name: &str, n: usize, lumping: DragLumping, max_error: f64) -> (Option<DiscretizationError>, bool) {
+/// The error of one name part, if it is a line's harmonic ([`Groups::harmonic`]).
+fn part_error(part: &str, groups: &Groups) -> Option<DiscretizationError> {
+    let (line, transverse, k) = groups.harmonic(part)?;
+    let g = &groups.lines[line];
+    let h = if transverse {
+        Harmonic::Transverse(k)
+    } else {
+        Harmonic::Axial(k)
+    };
+    Some(h.error(g.elements, g.drag_lumping))
+}
+
+/// A mode's expected error and whether it is resolved, from its name: (bound, resolved),
+/// each harmonic at its own line's element count and drag lumping. Modes that are no chain
+/// harmonic and mix none are resolved without a bound.
+pub fn assess(name: &str, groups: &Groups, max_error: f64) -> (Option<DiscretizationError>, bool) {
     let within = |e: &DiscretizationError| e.bound() <= max_error;
-    if let Some(h) = Harmonic::parse(name) {
-        let e = h.error(n, lumping);
+    if let Some(e) = part_error(name, groups) {
         return (Some(e), within(&e));
     }
     let Some(parts) = name.strip_prefix("mixed:") else {
         return (None, true);
     };
-    let harmonics: Vec<Option<Harmonic>> = parts.split('+').map(Harmonic::parse).collect();
-    match harmonics.as_slice() {
-        _ if harmonics.iter().all(Option::is_none) => (None, true),
-        [Some(a), Some(b)] => {
-            let (ea, eb) = (a.error(n, lumping), b.error(n, lumping));
-            let e = if ea.bound() >= eb.bound() { ea } else { eb };
-            (Some(e), within(&ea) && within(&eb))
+    let errors: Vec<Option<DiscretizationError>> = parts.split('+').map(|p| part_error(p, groups)).collect();
+    match errors.as_slice() {
+        _ if errors.iter().all(Option::is_none) => (None, true),
+        [Some(ea), Some(eb)] => {
+            let e = if ea.bound() >= eb.bound() { *ea } else { *eb };
+            (Some(e), within(ea) && within(eb))
         }
         // A harmonic mixed with a body mode (or a name of another form): not resolved.
         _ => (None, false),
@@ -116,18 +118,31 @@ mod tests {
         assert!((mean(2).omega - 0.0164).abs() < 5e-4);
     }
 
+    /// The baseline's groups with `elements` elements and drag lumping `lumping`.
+    fn groups(elements: usize, lumping: &str) -> Groups {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/baseline.json")).unwrap();
+        let set = [
+            format!("tether.elements={elements}"),
+            format!("tether.drag_lumping={lumping}"),
+        ];
+        let case = crate::model::parse_case(&text, "baseline.json", &set).unwrap();
+        Groups::of(&crate::model::Model::from_case(&case).unwrap())
+    }
+
     #[test]
     fn mixed_harmonics_and_body_modes_are_not_resolved() {
-        let m = DragLumping::ElementMean;
-        assert_eq!(assess("mixed:tether_harmonic_9+roll", 10, m, 0.05), (None, false));
-        assert_eq!(assess("mixed:roll+tether_harmonic_1", 80, m, 0.05), (None, false));
-        assert!(assess("mixed:tether_harmonic_1+tether_harmonic_2", 80, m, 0.05).1);
-        assert!(!assess("mixed:tether_harmonic_1+tether_harmonic_9", 10, m, 0.05).1);
-        assert_eq!(assess("mixed:yaw+roll", 10, m, 0.05), (None, true));
-        assert_eq!(assess("pendulum", 10, m, 0.05), (None, true));
-        assert!(assess("tether_harmonic_1", 10, m, 0.05).1);
-        assert!(!assess("tether_harmonic_2", 10, m, 0.05).1);
-        assert!(assess("tether_harmonic_2", 10, DragLumping::Node, 0.05).1);
-        assert!(assess("axial_harmonic_3", 10, m, 0.05).1);
+        let (ten, eighty) = (groups(10, "element_mean"), groups(80, "element_mean"));
+        assert_eq!(assess("mixed:tether_harmonic_9+roll", &ten, 0.05), (None, false));
+        assert_eq!(assess("mixed:roll+tether_harmonic_1", &eighty, 0.05), (None, false));
+        assert!(assess("mixed:tether_harmonic_1+tether_harmonic_2", &eighty, 0.05).1);
+        assert!(!assess("mixed:tether_harmonic_1+tether_harmonic_9", &ten, 0.05).1);
+        assert_eq!(assess("mixed:yaw+roll", &ten, 0.05), (None, true));
+        assert_eq!(assess("pendulum", &ten, 0.05), (None, true));
+        assert!(assess("tether_harmonic_1", &ten, 0.05).1);
+        assert!(!assess("tether_harmonic_2", &ten, 0.05).1);
+        assert!(assess("tether_harmonic_2", &groups(10, "node"), 0.05).1);
+        assert!(assess("axial_harmonic_3", &ten, 0.05).1);
+        // Names of other topologies' form are no single-tether harmonics.
+        assert_eq!(assess("tether.inplane.h2", &ten, 0.05), (None, true));
     }
 }

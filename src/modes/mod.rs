@@ -10,6 +10,7 @@ pub mod energy;
 pub mod error;
 pub mod gate;
 pub mod geometry;
+pub mod groups;
 pub mod metrics;
 pub mod reference;
 pub mod sensitivity;
@@ -27,6 +28,7 @@ use crate::model::Model;
 use crate::settings::ModeSettings;
 use energy::EnergyShares;
 use geometry::TrimGeometry;
+use groups::Groups;
 use reference::Reference;
 
 /// One mode of one block: an eigenvalue with Im λ ≥ 0 (a conjugate pair counts once).
@@ -66,6 +68,7 @@ pub struct Mode {
 /// eigenvalue of the block (both members of each conjugate pair).
 pub fn analyze_block(
     model: &Model,
+    groups: &Groups,
     geometry: &TrimGeometry,
     block: &Block,
     half_step_matrix: &DMatrix<f64>,
@@ -76,7 +79,6 @@ pub fn analyze_block(
     let fd_uncertainties =
         sensitivity::fd_uncertainties(&block.matrix, half_step_matrix, &pairs.iter().collect::<Vec<_>>())?;
     let full_len = model.layout().len();
-    let sine_basis = shape::SineBasis::new(model.tether().elements);
     let evidence: Vec<_> = pairs
         .into_iter()
         .map(|p| -> Result<_, ModesError> {
@@ -84,8 +86,9 @@ pub fn analyze_block(
             for (k, &i) in block.states.iter().enumerate() {
                 full[i] = p.vector[k];
             }
-            let d = energy::modal_displacement(model, geometry, &full);
-            let (shares, total) = energy::energy_shares(model, geometry, &d);
+            let d = energy::modal_displacement(model, groups, geometry, &full);
+            let energy = energy::modal_energy(model, groups, geometry, &d);
+            let (shares, total) = (energy::shares_of(groups, &energy), energy.total);
             if !(total.is_finite() && total > 0.0) {
                 return Err(ModesError::NonFiniteEnergy {
                     re: p.value.re,
@@ -97,11 +100,9 @@ pub fn analyze_block(
                 &classify::ModeEvidence {
                     eigenvalue: p.value,
                     shares: &shares,
-                    total,
+                    energy: &energy,
                     displacement: &d,
-                    node_mass: model.tether().node_mass,
-                    sine_basis: &sine_basis,
-                    tether_length: model.tether().length,
+                    groups,
                 },
                 settings.dominance,
             );
@@ -109,7 +110,7 @@ pub fn analyze_block(
         })
         .collect::<Result<_, _>>()?;
     let mut classes: Vec<classify::Classification> = evidence.iter().map(|e| e.2.clone()).collect();
-    classify::resolve_duplicates(&mut classes, block.kind == BlockKind::Lateral);
+    classify::resolve_duplicates(&mut classes, block.kind);
     let mut modes: Vec<Mode> = evidence
         .into_iter()
         .zip(classes)
@@ -121,12 +122,8 @@ pub fn analyze_block(
                 .iter()
                 .find(|r| r.block == block.kind && r.mode == c.name)
                 .cloned();
-            let (discretization_error, resolved) = discretization::assess(
-                &c.name,
-                model.tether().elements,
-                model.tether().drag_lumping,
-                settings.max_discretization_error,
-            );
+            let (discretization_error, resolved) =
+                discretization::assess(&c.name, groups, settings.max_discretization_error);
             Mode {
                 block: block.kind,
                 name: c.name,

@@ -18,6 +18,7 @@ use serde::Serialize;
 use nalgebra::{Matrix3, Vector3};
 
 use super::geometry::TrimGeometry;
+use super::groups::Groups;
 use crate::linearize::BlockKind;
 use crate::model::Model;
 
@@ -25,7 +26,8 @@ use crate::model::Model;
 fn mass_along(model: &Model, geometry: &TrimGeometry, d: &Vector3<f64>) -> f64 {
     let a = &model.aerostat();
     let body = Matrix3::from_diagonal(&a.added_mass.add_scalar(a.mass));
-    (d.transpose() * geometry.rotation * body * geometry.rotation.transpose() * d)[(0, 0)]
+    let r = geometry.attitude(0).rotation;
+    (d.transpose() * r * body * r.transpose() * d)[(0, 0)]
 }
 
 /// Reference periods [s] of one named mode.
@@ -69,7 +71,12 @@ pub fn x_tan_x_root(c: f64, k: usize) -> f64 {
 /// Highest harmonic number listed.
 pub const HARMONICS: usize = 3;
 
+/// The references of the single tether (MODEL.md section 12); none for another topology,
+/// whose modes these formulas do not describe.
 pub fn references(model: &Model, top_tension: f64, geometry: &TrimGeometry) -> Vec<Reference> {
+    if !Groups::of(model).single_tether {
+        return vec![];
+    }
     let a = &model.aerostat();
     let t = &model.tether();
     let tau = std::f64::consts::TAU;
@@ -83,7 +90,7 @@ pub fn references(model: &Model, top_tension: f64, geometry: &TrimGeometry) -> V
     let c_transverse = (top_tension / mu).sqrt();
     let c_axial = (t.axial_stiffness / mu).sqrt();
     let n = t.elements as f64;
-    let top = geometry.frames.last().expect("n >= 1");
+    let top = geometry.top_frame(0);
     let mut out = vec![];
     for (block, m, d) in [
         (BlockKind::Longitudinal, m_x, top[1]),

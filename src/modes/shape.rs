@@ -1,12 +1,13 @@
-//! The tether's mode shape along its length (MODEL.md section 11).
+//! A line's mode shape along its length (MODEL.md section 11).
 //!
-//! For one displacement component u(s) along the chain (s_i = iℓ₀, node 0 the anchor at
-//! rest, node n the attachment point): remove the straight line through the anchor and
-//! the top, `r_i = u_i − u_n s_i/L`, then project the remainder on the discrete sine
-//! modes, `c_k = (2/n) Σ_{i=1}^{n−1} r_i sin(kπ i/n)` (exactly orthogonal on the nodes,
-//! k = 1 … n−1). The mass-weighted energy of the line (tether nodes plus the aerostat's
-//! share in that direction) against the remainder tells a pendulum-like mode (the line)
-//! from a harmonic; the largest |c_k| gives the harmonic number.
+//! For one displacement component u(s) along a chain of n elements (s_i = iℓ₀, node 0
+//! the bottom end, node n the top end; an anchored end is at rest): remove the straight
+//! line through the two ends, `r_i = u_i − u_0 − (u_n − u_0) s_i/L`, then project the
+//! remainder on the discrete sine modes, `c_k = (2/n) Σ_{i=1}^{n−1} r_i sin(kπ i/n)`
+//! (exactly orthogonal on the nodes, k = 1 … n−1). The mass-weighted energy of the line
+//! (the nodes' straight-line part plus the carried body's share in that direction)
+//! against the remainder tells a pendulum-like mode (the line) from a harmonic; the
+//! largest |c_k| gives the harmonic number.
 
 use nalgebra::Complex;
 use serde::Serialize;
@@ -66,20 +67,20 @@ impl SineBasis {
     }
 }
 
-/// Shape of component values `u` at nodes 1 … n (`u[n−1]` at the attachment point), node
-/// mass `node_mass`, and `aerostat_energy` (the aerostat's energy in this direction);
-/// `basis` is [`SineBasis::new`]`(n)`.
-pub fn analyze_shape(u: &[C], node_mass: f64, aerostat_energy: f64, basis: &SineBasis) -> ShapeAnalysis {
-    let n = u.len();
+/// Shape of component values `u` at nodes 0 … n (`u[0]` at the bottom end, `u[n]` at the
+/// top end), node mass `node_mass`, and `body_energy` (the carried body's energy in this
+/// direction, 0 without one); `basis` is [`SineBasis::new`]`(n)`.
+pub fn analyze_shape(u: &[C], node_mass: f64, body_energy: f64, basis: &SineBasis) -> ShapeAnalysis {
+    let n = u.len() - 1;
     assert_eq!(basis.n, n, "sine basis for {} elements, shape of {n}", basis.n);
-    let top = u[n - 1];
-    let mut line_energy = aerostat_energy.max(0.0);
+    let (bottom, top) = (u[0], u[n]);
+    let mut line_energy = body_energy.max(0.0);
     let mut remainder_energy = 0.0;
     let remainder: Vec<C> = (1..n)
         .map(|i| {
-            let line = top * (i as f64 / n as f64);
+            let line = bottom + (top - bottom) * (i as f64 / n as f64);
             line_energy += node_mass * line.norm_sqr();
-            let r = u[i - 1] - line;
+            let r = u[i] - line;
             remainder_energy += node_mass * r.norm_sqr();
             r
         })
@@ -112,20 +113,39 @@ mod tests {
     #[test]
     fn straight_line_is_a_pendulum() {
         let n = 10;
-        let u = real((1..=n).map(|i| i as f64 / n as f64).collect());
+        let u = real((0..=n).map(|i| i as f64 / n as f64).collect());
         let s = analyze_shape(&u, 1.0, 0.0, &SineBasis::new(n));
         assert!(s.remainder_energy < 1e-24);
         assert!(s.line_fraction() > 0.999_999);
+    }
+
+    /// A line with both ends moving (a tether between two bodies): the chord between the
+    /// ends is the line part, whatever the ends do.
+    #[test]
+    fn chord_between_moving_ends_is_the_line() {
+        let n = 8;
+        let u = real((0..=n).map(|i| 0.3 + 0.5 * i as f64 / n as f64).collect());
+        let s = analyze_shape(&u, 1.0, 0.0, &SineBasis::new(n));
+        assert!(s.remainder_energy < 1e-24, "{}", s.remainder_energy);
+        let mut v: Vec<f64> = (0..=n)
+            .map(|i| (2.0 * std::f64::consts::PI * i as f64 / n as f64).sin())
+            .collect();
+        v.iter_mut()
+            .enumerate()
+            .for_each(|(i, x)| *x += 0.7 - 0.2 * i as f64 / n as f64);
+        let s = analyze_shape(&real(v), 1.0, 0.0, &SineBasis::new(n));
+        assert_eq!(s.dominant_harmonic().map(|h| h.0), Some(2));
+        assert!(s.dominant_harmonic().unwrap().1 > 0.999_999);
     }
 
     #[test]
     fn sine_shapes_give_their_harmonic_number() {
         let n = 10;
         for k in 1..n {
-            let mut u: Vec<f64> = (1..=n)
+            let mut u: Vec<f64> = (0..=n)
                 .map(|i| (k as f64 * std::f64::consts::PI * i as f64 / n as f64).sin())
                 .collect();
-            u[n - 1] = 0.0;
+            u[n] = 0.0;
             let s = analyze_shape(&real(u), 1.0, 0.0, &SineBasis::new(n));
             let (found, share) = s.dominant_harmonic().unwrap();
             assert_eq!(found, k);

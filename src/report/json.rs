@@ -28,7 +28,12 @@
 //!               "least_damped": mode name | null, "stable": bool } },
 //!   "modes": [{ "block", "name", "eigenvalue": [re, im], "sigma", "omega_d", "omega_n",
 //!               "zeta", "period_n", "period_d", "time_to_half", "time_to_double",
-//!               "stability": "stable" | "neutral" | "unstable", "energy_shares": {…},
+//!               "stability": "stable" | "neutral" | "unstable",
+//!               "energy_shares": { "tether_axial", "tether_normal", "tether_lateral",
+//!                 "aerostat_axial", "aerostat_normal", "aerostat_lateral", "roll", "pitch",
+//!                 "yaw", "split_excess", "groups": [{ "group", "direction", "share" }]
+//!                 (every line's and body's shares; only for a topology other than the
+//!                 single tether) } (modes/energy.rs),
 //!               "confidence", "harmonic", "fd_uncertainty": |λ(h/2) − λ(h)|,
 //!               "condition": κ = 1/|wᴴv| | null (defective),
 //!               "discretization_error": { "omega", "zeta": f | null } | null  expected

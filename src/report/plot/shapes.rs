@@ -20,6 +20,7 @@ use crate::model::state::{EULER, POSITION};
 use crate::model::{Model, StateLayout};
 use crate::modes::energy::modal_displacement;
 use crate::modes::geometry::TrimGeometry;
+use crate::modes::groups::Groups;
 use crate::sweep::Sweep;
 
 /// The named modes a mode-shape figure shows, in this order (each in the blocks it has).
@@ -168,10 +169,10 @@ fn mode_shape(
     full: &DVector<Complex<f64>>,
 ) -> Option<Shape> {
     let geometry = TrimGeometry::of(model, &a.trim);
-    let d = modal_displacement(model, &geometry, full);
+    let d = modal_displacement(model, &Groups::of(model), &geometry, full);
     let n = layout.elements();
     let mut envelope = vec![(0.0, 0.0)];
-    envelope.extend(d.nodes.iter().enumerate().map(|(k, c)| {
+    envelope.extend(d.lines[0][1..].iter().enumerate().map(|(k, c)| {
         (
             (k + 1) as f64 / n as f64,
             c.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt(),
