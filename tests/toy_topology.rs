@@ -78,6 +78,8 @@ fn toy(elements: usize, density_factor: f64) -> Toy {
             mass: RING_MASS,
             lumped_mass: lumped,
             buoyancy: lumped * g + 2.0 * TENSION * HEIGHT / l,
+            added_mass: 0.0,
+            drag: None,
         }),
     };
     let line = |name: &str, tether: &Tether, x: f64| Line {

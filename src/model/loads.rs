@@ -134,7 +134,7 @@ pub struct LineLoads {
 pub struct BodyLoads {
     pub pose: Pose,
     /// Everything but the lines: hull, fins, gravity and buoyancy of a rigid aerostat;
-    /// gravity and buoyancy of a point mass (body frame).
+    /// gravity, buoyancy and drag of a point mass (body frame).
     pub own: AerostatLoads,
     /// Net body-frame force, lines included [N].
     pub force: Vector3<f64>,
@@ -175,11 +175,16 @@ pub fn loads(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64]
     out
 }
 
-/// Gravity and buoyancy of a point mass, inertial [N].
-fn point_loads(p: &PointMass, gravity: f64, out: &mut AerostatLoads) {
-    out.force = Vector3::new(0.0, 0.0, p.buoyancy - p.lumped_mass * gravity);
+/// Gravity, buoyancy and drag of a point mass, inertial [N]; its air-relative velocity
+/// `v_r = ṗ − w(z)` at its own height.
+fn point_loads(model: &Model, p: &PointMass, wind_speed: f64, pose: &Pose, out: &mut AerostatLoads) {
+    let v_air = pose.velocity - model.wind.velocity(wind_speed, pose.position.z);
+    out.force = Vector3::new(0.0, 0.0, p.buoyancy - p.lumped_mass * model.gravity);
+    if let Some(drag) = &p.drag {
+        out.force += drag.force(model.rho, &v_air);
+    }
     out.moment = Vector3::zeros();
-    out.v_air = Vector3::zeros();
+    out.v_air = v_air;
     out.fins.clear();
 }
 
@@ -213,7 +218,7 @@ pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &
             }
             BodyDynamics::Point(p) => {
                 slot.pose = Pose::of_point(k, x);
-                point_loads(p, g, &mut slot.own);
+                point_loads(model, p, wind_speed, &slot.pose, &mut slot.own);
             }
         }
         slot.force = slot.own.force;

@@ -21,6 +21,7 @@ pub mod magnitude;
 pub mod mode_names;
 pub mod overrides;
 pub mod params;
+pub mod point_drag;
 pub mod provenance;
 pub mod range;
 pub mod rhs;

@@ -19,7 +19,7 @@ use super::error::{clip, CaseError, Problem};
 use super::state::StateLayout;
 use super::topology::{check_topology, Body, BodyDynamics, End, Line, TopologyError};
 use super::validate;
-use super::wind::WindProfile;
+use super::wind::{Wind, WindProfile};
 
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -27,7 +27,7 @@ pub struct Model {
     pub rho: f64,
     /// g [m/s²].
     pub gravity: f64,
-    pub wind: WindProfile,
+    pub wind: Wind,
     bodies: Vec<Body>,
     lines: Vec<Line>,
     auxiliary: Vec<ResolvedAuxiliary>,
@@ -298,11 +298,12 @@ impl Model {
         })
     }
 
-    /// A model of any topology; its state layout is built here.
+    /// A model of any topology; its state layout is built here. `wind` is a [`Wind`] or a
+    /// [`WindProfile`] (blowing toward −x, MODEL.md's frame).
     pub fn new(
         rho: f64,
         gravity: f64,
-        wind: WindProfile,
+        wind: impl Into<Wind>,
         bodies: Vec<Body>,
         lines: Vec<Line>,
     ) -> Result<Self, TopologyError> {
@@ -311,7 +312,7 @@ impl Model {
         Ok(Model {
             rho,
             gravity,
-            wind,
+            wind: wind.into(),
             bodies,
             lines,
             auxiliary: vec![],

@@ -2,7 +2,7 @@
 //!
 //! Over the topology's lines and bodies (state offsets from the model's layout):
 //! - free node i of every line: `ṙ_i = v_i`, `v̇_i = F_i / (μ ℓ₀)` (inertial);
-//! - a point mass: `ṙ = v`, `v̇ = F / m_lumped` (inertial);
+//! - a point mass: `ṙ = v`, `v̇ = F / (m_lumped + m_added)` (inertial);
 //! - auxiliary states (after the mechanics): their linear law ([`super::auxiliary`]);
 //! - a rigid aerostat's translation, body components of the c.m.'s inertial acceleration:
 //!   `inertial` form `M_e (Rᵀ r̈) = F_B`;
@@ -59,7 +59,7 @@ pub fn state_derivative_into(
             BodyDynamics::Rigid(a) => rigid_derivative(model, a, wind_speed, body_loads, &mut xdot[k..k + 12]),
             BodyDynamics::Point(p) => {
                 let pose = &body_loads.pose;
-                let acc = body_loads.force / p.lumped_mass;
+                let acc = body_loads.force / p.inertial_mass();
                 for c in 0..3 {
                     xdot[k + POSITION + c] = pose.velocity[c];
                     xdot[k + VELOCITY + c] = acc[c];

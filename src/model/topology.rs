@@ -15,6 +15,7 @@
 use nalgebra::Vector3;
 
 use super::params::{Aerostat, Tether};
+use super::point_drag::PointDrag;
 
 /// Where one end of a line is.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,7 +26,12 @@ pub enum End {
     Body { body: usize, point: Vector3<f64> },
 }
 
-/// A point mass: translation only, loaded by gravity, buoyancy and its lines.
+/// A point mass: translation only, loaded by gravity, buoyancy, its lines and, when it has
+/// one, its drag ([`super::point_drag`]; NETWORK.md section 6.2).
+///
+/// Its translation equation is `(m_lumped + m_added) p̈ = F` (NETWORK.md section 5.3: the
+/// sphere's `m_e = m + 0.5ρV` plus its lumped half-elements); its weight is `m_lumped g`.
+/// With `added_mass = 0` and no drag it is the plain point mass of issue 12.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointMass {
     /// Its own mass [kg].
@@ -35,6 +41,17 @@ pub struct PointMass {
     pub lumped_mass: f64,
     /// Upward static force (buoyancy) [N].
     pub buoyancy: f64,
+    /// Fluid added mass [kg], in the inertia only (a sphere's 0.5ρV); 0 for none.
+    pub added_mass: f64,
+    /// Aerodynamic drag, `None` for none.
+    pub drag: Option<PointDrag>,
+}
+
+impl PointMass {
+    /// The mass its translation equation divides by: lumped plus added [kg].
+    pub fn inertial_mass(&self) -> f64 {
+        self.lumped_mass + self.added_mass
+    }
 }
 
 /// How a body moves.
