@@ -19,6 +19,7 @@ pub mod load;
 pub mod loads;
 pub mod magnitude;
 pub mod mode_names;
+pub mod network;
 pub mod overrides;
 pub mod params;
 pub mod point_drag;

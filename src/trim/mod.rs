@@ -21,6 +21,7 @@ pub mod banded_lu;
 pub mod conic;
 pub mod convex_stage;
 pub mod error;
+pub mod network_lengths;
 pub mod newton;
 pub mod outcome;
 pub mod pitch;

@@ -1,0 +1,24 @@
+//! Why a network specification does not build a model.
+
+use crate::model::point_drag::PointDragError;
+use crate::model::topology::TopologyError;
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum NetworkError {
+    /// A number that breaks its rule.
+    #[error("network: {field} = {value}: {rule}")]
+    Invalid {
+        field: &'static str,
+        value: f64,
+        rule: &'static str,
+    },
+    #[error("network: {field}: {source}")]
+    Drag {
+        field: &'static str,
+        source: PointDragError,
+    },
+    #[error("network: parameter set {set} has no spherical aerostat (its aerostat is the streamlined one, not built here yet)")]
+    NoSphere { set: &'static str },
+    #[error("network: {0}")]
+    Topology(#[from] TopologyError),
+}
