@@ -333,7 +333,7 @@ impl Network {
         x
     }
 
-    /// Every element's tension at state `x` (velocities as given), per line [N].
+    /// Every element's elastic tension k(l − ℓ₀) at state `x` (no damping term), per line [N].
     pub fn element_tensions(&self, x: &[f64]) -> Vec<Vec<f64>> {
         let l = loads(&self.model, &ElementDamping::none(self.model.total_elements()), 0.0, x);
         l.lines
