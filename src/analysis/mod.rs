@@ -124,9 +124,9 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
     let u = trim.wind_speed;
     let layout = model.layout();
     let summary = TrimSummary::of(model, &trim);
-    let damping = ElementDamping::at_trim(model.tether(), model.gravity, &summary.element_tensions);
+    let damping = ElementDamping::at_trim_of_lines(model.lines(), model.gravity, &summary.element_tensions);
     let sm = linearize::state_matrix(model, &damping, &trim, &settings.linearize)?;
-    let frozen = model.aerostat().freeze_rotation;
+    let frozen = model.frozen_rotation();
     let (blocks, coupling) = split(layout, &sm.a, frozen);
     let (half_blocks, _) = split(layout, &sm.a_half_step, frozen);
     let geometry = TrimGeometry::of(model, &trim);

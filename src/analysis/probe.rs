@@ -81,9 +81,9 @@ pub fn probe_mode(
     };
     let layout = model.layout();
     let summary = TrimSummary::of(model, trim);
-    let damping = ElementDamping::at_trim(model.tether(), model.gravity, &summary.element_tensions);
+    let damping = ElementDamping::at_trim_of_lines(model.lines(), model.gravity, &summary.element_tensions);
     let sm = linearize::state_matrix(model, &damping, trim, &settings.linearize)?;
-    let frozen = model.aerostat().freeze_rotation;
+    let frozen = model.frozen_rotation();
     let of_kind = |blocks: Vec<linearize::Block>| blocks.into_iter().find(|b| b.kind == kind);
     let (Some(block), Some(half)) = (
         of_kind(split(layout, &sm.a, frozen).0),

@@ -117,6 +117,9 @@ pub struct Tether {
     pub node_mass: f64,
     pub damping_ratio: f64,
     pub damping_rule: DampingRule,
+    /// A constant damping coefficient b per element [kg/s] (NETWORK.md set B's
+    /// `T_D = b l̇`), used instead of the ζ rule when given.
+    pub constant_damping: Option<f64>,
     pub drag_lumping: DragLumping,
     pub normal_drag: f64,
     pub tangential_drag: f64,
@@ -143,6 +146,7 @@ impl Tether {
             node_mass: linear_density * element_length,
             damping_ratio: t.damping_ratio,
             damping_rule: t.damping_rule,
+            constant_damping: None,
             drag_lumping: t.drag_lumping,
             normal_drag: t.normal_drag,
             tangential_drag: t.tangential_drag,
@@ -417,6 +421,25 @@ impl Model {
     /// Elements of every line together (the length of an [`super::ElementDamping`]).
     pub fn total_elements(&self) -> usize {
         self.lines.iter().map(|l| l.tether.elements).sum()
+    }
+
+    /// One line from an anchor to one rigid body: MODEL.md's single tether, whose trim
+    /// has the plane convex stage with the pitch alternation.
+    pub fn is_single_tether(&self) -> bool {
+        self.lines.len() == 1
+            && self.bodies.len() == 1
+            && self.bodies[0].is_rigid()
+            && matches!(self.lines[0].bottom, End::Anchor(_))
+    }
+
+    /// Every rigid body's rotation is frozen (`freeze_rotation`, the point-mass limit), and
+    /// there is one: their angle and rate states leave the modal analysis.
+    pub fn frozen_rotation(&self) -> bool {
+        let mut rigid = self.bodies.iter().filter_map(|b| match &b.dynamics {
+            BodyDynamics::Rigid(a) => Some(a.freeze_rotation),
+            BodyDynamics::Point(_) => None,
+        });
+        rigid.clone().next().is_some() && rigid.all(|frozen| frozen)
     }
 
     /// The tether of the single-tether case: the first line.

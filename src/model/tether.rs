@@ -150,8 +150,24 @@ impl ElementDamping {
         Self(vec![0.0; elements])
     }
 
+    /// Every line's rule, lines in model order, with the trim's element tensions of every
+    /// line concatenated (the layout's element order).
+    pub fn at_trim_of_lines(lines: &[super::topology::Line], gravity: f64, trim_tensions: &[f64]) -> Self {
+        let mut start = 0;
+        let mut out = Vec::with_capacity(trim_tensions.len());
+        for line in lines {
+            let n = line.elements();
+            out.extend(Self::at_trim(&line.tether, gravity, &trim_tensions[start..start + n]).0);
+            start += n;
+        }
+        Self(out)
+    }
+
     /// The case's rule, with the element tensions of the trim.
     pub fn at_trim(tether: &Tether, gravity: f64, trim_tensions: &[f64]) -> Self {
+        if let Some(b) = tether.constant_damping {
+            return Self(vec![b; trim_tensions.len()]);
+        }
         let k = tether.element_stiffness;
         let zeta = tether.damping_ratio;
         let element_mass = tether.node_mass;

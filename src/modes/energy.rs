@@ -42,7 +42,7 @@ use super::geometry::TrimGeometry;
 use super::groups::{Groups, LineEnd};
 use crate::model::params::Aerostat;
 use crate::model::state::{EULER, POSITION};
-use crate::model::topology::{BodyDynamics, End, PointMass};
+use crate::model::topology::{BodyDynamics, End};
 use crate::model::Model;
 
 type C = Complex<f64>;
@@ -214,11 +214,6 @@ fn rigid_mass_matrix(
     m
 }
 
-/// The translational inertia of a point mass [kg].
-fn point_inertia(p: &PointMass) -> f64 {
-    p.lumped_mass
-}
-
 /// The mass matrix of body `b` in the coordinates of its [`BodyDisplacement`].
 pub fn body_mass_matrix(model: &Model, groups: &Groups, geometry: &TrimGeometry, b: usize) -> DMatrix<f64> {
     match &model.bodies()[b].dynamics {
@@ -237,7 +232,7 @@ pub fn body_mass_matrix(model: &Model, groups: &Groups, geometry: &TrimGeometry,
                 None => rigid_mass_matrix(a, &attitude.rotation, &geometry.wind_frame, Vector3::zeros()),
             }
         }
-        BodyDynamics::Point(p) => DMatrix::from_diagonal_element(3, 3, point_inertia(p)),
+        BodyDynamics::Point(p) => DMatrix::from_diagonal_element(3, 3, p.inertial_mass()),
     }
 }
 

@@ -8,7 +8,8 @@
 //! n̂_i = t̂_i × ê_i. For the single tether in the x-z plane ê = ŷ exactly, so the frame is
 //! MODEL.md's (t̂, t̂ × ŷ, ŷ); at zero wind t̂ = ẑ and n̂ = −x̂.
 //!
-//! Wind frame W: û along the mean wind (MODEL.md's wind blows toward −x), v̂ = ẑ × û, ŵ = ẑ.
+//! Wind frame W (NETWORK.md section 1): û the direction the mean wind blows toward (−x̂
+//! in MODEL.md's frame), v̂ = ẑ × û, ŵ = ẑ.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -91,7 +92,7 @@ impl TrimGeometry {
                 })
             })
             .collect();
-        let along = -Vector3::x();
+        let along = model.wind.direction();
         Self {
             lines,
             bodies,

@@ -22,6 +22,7 @@ pub mod conic;
 pub mod convex_stage;
 pub mod error;
 pub mod network_lengths;
+pub mod network_stage;
 pub mod newton;
 pub mod outcome;
 pub mod pitch;
@@ -72,6 +73,26 @@ fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
 pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<Trim, TrimError> {
     check_wind(wind_speed)?;
     let layout = model.layout();
+    if !model.is_single_tether() {
+        return Ok(
+            match network_stage::network_stage(model, wind_speed, settings, &ClarabelBackend) {
+                Ok(stage) => polish(
+                    model,
+                    wind_speed,
+                    settings,
+                    unknowns_from_state(layout, &stage.state),
+                    Some(stage.record),
+                    None,
+                ),
+                Err(failure) => {
+                    let u = vec![0.0; residual::trim_unknowns(layout).len()];
+                    let mut t = finish(model, wind_speed, u, failure.status, 0, None);
+                    t.message = Some(outcome::brief(failure.message));
+                    t
+                }
+            },
+        );
+    }
     match convex_stage::convex_stage(model, wind_speed, settings, &ClarabelBackend) {
         Ok(stage) => Ok(polish(
             model,

@@ -161,7 +161,11 @@ fn rope(m: &TetherMaterial, length: f64, elements: usize) -> Tether {
         TetherDamping::Constant(_) => (0.0, DampingRule::TrimTension),
         TetherDamping::Ratio { zeta, rule } => (zeta, rule),
     };
-    Tether::from_spec(&TetherSpec {
+    let constant_damping = match m.damping {
+        TetherDamping::Constant(b) => Some(b),
+        TetherDamping::Ratio { .. } => None,
+    };
+    let tether = Tether::from_spec(&TetherSpec {
         length,
         elements,
         diameter: m.diameter,
@@ -175,7 +179,11 @@ fn rope(m: &TetherMaterial, length: f64, elements: usize) -> Tether {
         // No MBL given (sets A, B): no finite safety factor.
         break_strength: m.break_strength.unwrap_or(f64::INFINITY),
         strain_limit: STRAIN_LIMIT,
-    })
+    });
+    Tether {
+        constant_damping,
+        ..tether
+    }
 }
 
 impl Network {
@@ -357,10 +365,7 @@ impl Network {
                 .lines()
                 .iter()
                 .zip(tensions)
-                .flat_map(|(line, t)| match self.spec.tether.damping {
-                    TetherDamping::Constant(b) => vec![b; line.elements()],
-                    TetherDamping::Ratio { .. } => ElementDamping::at_trim(&line.tether, g, t).0,
-                })
+                .flat_map(|(line, t)| ElementDamping::at_trim(&line.tether, g, t).0)
                 .collect(),
         )
     }
