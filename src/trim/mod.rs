@@ -13,6 +13,11 @@
 //!    state residual `‖f(X*)‖∞` over all 6n + 6 states is reported, with its lateral part
 //!    separately (zero by symmetry); a node below the anchor means no equilibrium.
 //!
+//! Any other topology (NETWORK.md section 8): [`network_stage`], the same cone program in
+//! 3-D over every element of every line with the loads re-evaluated on each shape, then
+//! Newton on the layout's trim unknowns (every mirror-even position and angle; all of them
+//! without a mirror plane) and the full residual.
+//!
 //! A continuation trim ([`trim_from`]) starts Newton from a neighbouring trim and falls
 //! back to the full path if that fails.
 
@@ -69,46 +74,27 @@ fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
         .map_err(|e| TrimError::InvalidWindSpeed(e.value))
 }
 
-/// Trim from scratch: convex stage, then Newton.
+/// Trim from scratch: convex stage, then Newton. The single tether has the plane stage
+/// with its pitch alternation ([`convex_stage`]); any other topology the 3-D network stage
+/// ([`network_stage`]).
 pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<Trim, TrimError> {
     check_wind(wind_speed)?;
     let layout = model.layout();
-    if !model.is_single_tether() {
-        return Ok(
-            match network_stage::network_stage(model, wind_speed, settings, &ClarabelBackend) {
-                Ok(stage) => polish(
-                    model,
-                    wind_speed,
-                    settings,
-                    unknowns_from_state(layout, &stage.state),
-                    Some(stage.record),
-                    None,
-                ),
-                Err(failure) => {
-                    let u = vec![0.0; residual::trim_unknowns(layout).len()];
-                    let mut t = finish(model, wind_speed, u, failure.status, 0, None);
-                    t.message = Some(outcome::brief(failure.message));
-                    t
-                }
-            },
-        );
-    }
-    match convex_stage::convex_stage(model, wind_speed, settings, &ClarabelBackend) {
-        Ok(stage) => Ok(polish(
-            model,
-            wind_speed,
-            settings,
-            stage.unknowns,
-            Some(stage.record),
-            None,
-        )),
+    let stage = if model.is_single_tether() {
+        convex_stage::convex_stage(model, wind_speed, settings, &ClarabelBackend).map(|s| (s.unknowns, s.record))
+    } else {
+        network_stage::network_stage(model, wind_speed, settings, &ClarabelBackend)
+            .map(|s| (unknowns_from_state(layout, &s.state), s.record))
+    };
+    Ok(match stage {
+        Ok((unknowns, record)) => polish(model, wind_speed, settings, unknowns, Some(record), None),
         Err(failure) => {
             let u = vec![0.0; residual::trim_unknowns(layout).len()];
             let mut t = finish(model, wind_speed, u, failure.status, 0, None);
             t.message = Some(outcome::brief(failure.message));
-            Ok(t)
+            t
         }
-    }
+    })
 }
 
 /// Continuation: Newton from a neighbouring trim `seed`; the full path if that fails.
@@ -133,8 +119,8 @@ pub fn trim_from(model: &Model, wind_speed: f64, settings: &TrimSettings, seed: 
 
 /// Newton on the static residual from a given state (its unknowns, [`residual::trim_unknowns`]),
 /// without the convex stage: the trim of any topology from a guess, for instance straight
-/// lines from the anchors to a guessed body position. The convex stage (which detects "no
-/// equilibrium" and needs no guess) is written for the single tether; see [`trim`].
+/// lines from the anchors to a guessed body position. The convex stages of [`trim`] detect
+/// "no equilibrium" and need no guess.
 pub fn trim_from_state(
     model: &Model,
     wind_speed: f64,
