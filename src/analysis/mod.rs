@@ -2,6 +2,7 @@
 //! → long/lat split → eigen-analysis and classification of each block → references.
 //! [`probe`] is the cheap version for one mode (the bisection of a stability crossing).
 
+pub mod compliance;
 pub mod probe;
 
 use nalgebra::Complex;
