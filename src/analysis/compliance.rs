@@ -13,7 +13,8 @@
 //! **Singular A_vq** (a rigid body's neutral yaw at zero wind): the minimum-norm solution
 //! (SVD of the row-equilibrated `A_vq`, singular values below [`RANK_TOLERANCE`] × σ_max
 //! dropped), refused when a dropped
-//! direction moves the body (more than [`NULL_MOTION_LIMIT`] of its unit norm).
+//! direction moves the body (more than [`NULL_MOTION_LIMIT`] of its unit norm) or when the
+//! solution leaves a residual (above [`BALANCE_LIMIT`]: the force drives a neutral direction).
 //!
 //! **Frame and units**: inertial axes (x, y, z of the state); C in m/N, `K = C⁻¹` in N/m.
 //! At zero wind the loads are conservative and C is symmetric; in wind drag is not, and
@@ -37,6 +38,10 @@ pub const RANK_TOLERANCE: f64 = 1e-12;
 
 /// The largest component in the body's position rows a dropped (unit) null vector may have.
 pub const NULL_MOTION_LIMIT: f64 = 1e-6;
+
+/// The largest relative residual `‖A_vq δq + B F‖/‖B F‖` (row-equilibrated) of an
+/// equilibrium: the least-squares solution's round-off is ≲ 1e-12.
+pub const BALANCE_LIMIT: f64 = 1e-8;
 
 /// C and what is derived from it.
 #[derive(Debug, Clone)]
@@ -85,6 +90,8 @@ pub enum ComplianceError {
     Linearize(#[from] LinearizeError),
     #[error("the null space of A_vq moves `{name}` by {motion} per unit vector (limit {limit})")]
     NullSpaceMovesBody { name: String, motion: f64, limit: f64 },
+    #[error("a static force on `{name}` has no equilibrium: relative residual {residual} (limit {limit})")]
+    Unbalanced { name: String, residual: f64, limit: f64 },
     #[error("C[{row}][{column}] = {value} is not finite")]
     NonFinite { row: usize, column: usize, value: f64 },
     #[error("C is singular (singular values {singular_values:?} m/N): no stiffness")]
@@ -141,7 +148,7 @@ pub fn payload_compliance(
             rhs.row_mut(r).scale_mut(1.0 / scale);
         }
     }
-    let svd = a_vq.svd(true, true);
+    let svd = a_vq.clone().svd(true, true);
     let sigma_max = svd.singular_values.max();
     let eps = RANK_TOLERANCE * sigma_max;
     let v_t = svd.v_t.as_ref().expect("V requested");
@@ -162,6 +169,16 @@ pub fn payload_compliance(
         });
     }
     let dq = svd.solve(&rhs, eps).expect("U and V requested");
+    // A dropped direction the force drives (a left null vector with a component in B F)
+    // has no static balance: the least-squares δq would not be an equilibrium.
+    let residual = (&a_vq * &dq - &rhs).norm() / rhs.norm();
+    if residual.is_nan() || residual > BALANCE_LIMIT {
+        return Err(ComplianceError::Unbalanced {
+            name,
+            residual,
+            limit: BALANCE_LIMIT,
+        });
+    }
     let c = Matrix3::from_fn(|r, k| dq[(position_columns[r], k)]);
     if let Some(i) = c.iter().position(|x| !x.is_finite()) {
         return Err(ComplianceError::NonFinite {
