@@ -32,7 +32,7 @@ use crate::trim::Trim;
 
 /// Singular values of the row-equilibrated `A_vq` below this fraction of the largest are its
 /// null space. The physical spread (the softest static direction over the stiffest element)
-/// is many decades above it (see the measured `smallest_singular_value` in
+/// is many decades above it (set B's sphere network: 2.1e-5 with sag, 3.3e-5 weightless,
 /// tests/network_compliance.rs); a neutral direction's finite-difference column is round-off.
 pub const RANK_TOLERANCE: f64 = 1e-12;
 
