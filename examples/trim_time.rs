@@ -23,7 +23,7 @@ fn main() -> Result<(), String> {
     println!("    n     U  pitch [ms]  convex stage [ms]  trim [s]  continuation [s]  alternations  qp its  newton  reused  residual");
     for n in counts {
         let mut case = load_case(std::path::Path::new(path), &[]).map_err(|e| e.to_string())?;
-        case.tether.elements = n;
+        case.tether.as_mut().expect("the baseline is a single tether").elements = n;
         let model = Model::from_case(&case).map_err(|e| e.to_string())?;
         let s = &case.settings.trim;
         for u in [0.0, 10.0] {

@@ -51,7 +51,7 @@ fn a_mode_named_otherwise_is_compared_by_its_branch() {
 #[test]
 fn tied_configurations_are_not_ranked() {
     let (case, _) = common::baseline(&[]);
-    let same = format!("tether.length={}", case.tether.length);
+    let same = format!("tether.length={}", case.tether.as_ref().unwrap().length);
     let r = compare(&[same.as_str()]);
     for m in &r.modes {
         if m.ranking.top.is_empty() {

@@ -35,7 +35,12 @@ const COS_SQUARED_SPREAD: f64 = 0.03;
 #[test]
 fn harmonics_converge_at_order_two_to_the_continuum() {
     let (case, model) = common::baseline(&["aerostat.freeze_rotation=true"]);
-    let c = converge(&case, 0.0, &[10, 20, 40, 80], &[case.tether.drag_lumping]);
+    let c = converge(
+        &case,
+        0.0,
+        &[10, 20, 40, 80],
+        &[case.tether.as_ref().unwrap().drag_lumping],
+    );
     let c = &c.studies[0];
     assert!(c.failures.is_empty(), "{:?}", c.failures);
     let a = aerostab::analysis::analyze(&model, 0.0, &case.settings).unwrap();

@@ -1,5 +1,5 @@
 //! Golden outputs (issue 12, "Done when", first bullet): the `analyze --json` output of every
-//! shipped case (`cases/*.json`) at U = 0, 1, 5, 10, 20 m/s, frozen in `tests/golden/` by
+//! shipped single-tether case (`cases/*.json` without `network`) at U = 0, 1, 5, 10, 20 m/s, frozen in `tests/golden/` by
 //! `tests/golden/regenerate.sh` before the layout redesign, compared field by field with what
 //! the binary writes today.
 //!
@@ -225,6 +225,14 @@ fn shipped_cases() -> Vec<String> {
         .expect("cases/ lists")
         .map(|e| e.expect("entry").path())
         .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        // The single-tether cases: this file guards their results through the layout
+        // redesign; network cases (with a `network` section) have their own tests
+        // (tests/network_*.rs).
+        .filter(|p| {
+            let text = std::fs::read_to_string(p).expect("case reads");
+            let case: serde_json::Value = serde_json::from_str(&text).expect("case is JSON");
+            case.get("network").is_none()
+        })
         .map(|p| p.file_stem().expect("stem").to_string_lossy().into_owned())
         .collect();
     names.sort();

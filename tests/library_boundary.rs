@@ -34,15 +34,15 @@ fn problems(result: Result<Model, CaseError>) -> Vec<Problem> {
 fn a_valid_case_builds_the_model_the_loader_gives() {
     let case = baseline();
     let model = Model::from_case(&case).expect("the baseline is valid");
-    assert_eq!(model.tether().elements, case.tether.elements);
-    assert_eq!(model.tether().length, case.tether.length);
+    assert_eq!(model.tether().elements, case.tether.as_ref().unwrap().elements);
+    assert_eq!(model.tether().length, case.tether.as_ref().unwrap().length);
     assert!(model.aerostat().inertia_inverse.iter().all(|v| v.is_finite()));
 }
 
 #[test]
 fn negative_tether_length_is_an_error_naming_the_field() {
     let mut case = baseline();
-    case.tether.length = -5.0;
+    case.tether.as_mut().unwrap().length = -5.0;
     let p = problems(Model::from_case(&case));
     assert!(
         p.iter()
@@ -54,8 +54,8 @@ fn negative_tether_length_is_an_error_naming_the_field() {
 #[test]
 fn neither_attachment_x_nor_pitch_is_an_error_naming_the_field() {
     let mut case = baseline();
-    case.aerostat.attachment.x = None;
-    case.aerostat.attachment.pitch_deg = None;
+    case.aerostat.as_mut().unwrap().attachment.x = None;
+    case.aerostat.as_mut().unwrap().attachment.pitch_deg = None;
     let p = problems(Model::from_case(&case));
     assert_eq!(p.len(), 1, "{p:?}");
     assert_eq!(p[0].field, "aerostat.attachment");
@@ -65,7 +65,8 @@ fn neither_attachment_x_nor_pitch_is_an_error_naming_the_field() {
 #[test]
 fn a_singular_inertia_tensor_is_an_error_not_a_panic() {
     let mut case = baseline();
-    case.aerostat.inertia.ixz = (case.aerostat.inertia.ixx * case.aerostat.inertia.izz).sqrt();
+    let i = case.aerostat.as_ref().unwrap().inertia.clone();
+    case.aerostat.as_mut().unwrap().inertia.ixz = (i.ixx * i.izz).sqrt();
     let p = problems(Model::from_case(&case));
     assert!(p.iter().any(|p| p.field == "aerostat.inertia.ixz"), "{p:?}");
 }
@@ -83,7 +84,7 @@ fn model_from_case_gives_the_problems_a_case_file_gets() {
         other => panic!("expected CaseError::Invalid, got {other:?}"),
     };
     let mut case = baseline();
-    case.tether.length = -5.0;
+    case.tether.as_mut().unwrap().length = -5.0;
     case.settings.trim.max_newton_iterations = 0;
     assert_eq!(problems(Model::from_case(&case)), from_file);
 }
@@ -146,7 +147,7 @@ fn case_validation_reports_the_settings_problems() {
 #[test]
 fn compare_refuses_an_invalid_configuration_before_any_sweep() {
     let mut c = aerostab::compare::configuration(&baseline_path(), "bad".into(), vec![]).unwrap();
-    c.case.tether.length = -5.0;
+    c.case.tether.as_mut().unwrap().length = -5.0;
     match aerostab::compare::sweep_all(vec![c], &[0.0]) {
         Err(CaseError::Invalid { problems, .. }) => {
             assert!(problems.iter().any(|p| p.field == "tether.length"), "{problems:?}")
@@ -159,7 +160,7 @@ fn compare_refuses_an_invalid_configuration_before_any_sweep() {
 #[test]
 fn run_checks_reports_an_invalid_case_as_one_invalid_result() {
     let mut case = baseline();
-    case.tether.length = -5.0;
+    case.tether.as_mut().unwrap().length = -5.0;
     let results = aerostab::check::run_checks(&case, true);
     assert_eq!(results.len(), 1);
     assert_eq!(results[0].kind, "invalid");
@@ -171,7 +172,7 @@ fn run_checks_reports_an_invalid_case_as_one_invalid_result() {
 #[test]
 fn converge_lists_an_invalid_case_as_a_failure_per_count() {
     let mut case = baseline();
-    case.tether.length = -5.0;
+    case.tether.as_mut().unwrap().length = -5.0;
     let c = aerostab::converge::converge(&case, 5.0, &[5, 10], &[DragLumping::Node]);
     let failures = &c.studies[0].failures;
     assert_eq!(failures.len(), 2, "{failures:?}");
@@ -189,7 +190,7 @@ fn converge_lists_an_invalid_case_as_a_failure_per_count() {
 #[test]
 fn bench_refuses_an_invalid_case() {
     let mut case = baseline();
-    case.tether.length = -5.0;
+    case.tether.as_mut().unwrap().length = -5.0;
     match aerostab::bench::bench(&case, &[5], 0) {
         Err(aerostab::bench::BenchError::Case { elements: 5, source }) => {
             assert!(source.to_string().contains("tether.length"), "{source}")

@@ -29,7 +29,7 @@ fn sweep_report(speeds: &[f64]) -> SweepReport {
 fn differences_below_the_resolution_are_ties_in_compare() {
     let path = common::case_path("baseline.json");
     let (case, _) = common::baseline(&[]);
-    let nudged = format!("aerostat.mass={}", case.aerostat.mass * 1.0001);
+    let nudged = format!("aerostat.mass={}", case.aerostat.as_ref().unwrap().mass * 1.0001);
     let configs = vec![
         configuration(&path, "baseline".into(), vec![]).unwrap(),
         configuration(&path, "nudged".into(), vec![nudged.clone()]).unwrap(),
@@ -127,7 +127,7 @@ fn a_scan_without_a_difference_has_no_single_best_design() {
 #[test]
 fn unresolved_modes_are_marked_in_json_and_csv_and_never_least_damped() {
     let r = sweep_report(&[1.0, 5.0]);
-    let n = r.case.tether.elements as f64;
+    let n = r.case.tether.as_ref().unwrap().elements as f64;
     let max_error = r.settings.modes.max_discretization_error;
     let harmonic = |name: &str| name.strip_prefix("tether_harmonic_").map(|k| k.parse::<f64>().unwrap());
     let mut unresolved = 0;

@@ -58,7 +58,7 @@ struct Toy {
 fn toy(elements: usize, density_factor: f64) -> Toy {
     let (case, base) = common::baseline(&[]);
     let l = HALF_SPAN.hypot(HEIGHT);
-    let mut spec = case.tether.clone();
+    let mut spec = case.tether.as_ref().unwrap().clone();
     spec.density *= density_factor;
     spec.damping_ratio = 0.0;
     let ea = Tether::from_spec(&spec).axial_stiffness;

@@ -82,7 +82,9 @@ pub fn bench(case: &Case, elements: &[usize], sweep_up_to: usize) -> Result<Vec<
             }
         };
         let mut c = case.clone();
-        c.tether.elements = n;
+        if let Some(t) = c.tether.as_mut() {
+            t.elements = n;
+        }
         let model = Model::from_case(&c).map_err(|e| BenchError::Case {
             elements: n,
             source: Arc::new(e),

@@ -16,4 +16,10 @@ pub enum CheckError {
         rotation_frozen: bool,
         source: AnalysisError,
     },
+    /// The case's model could not be built (a network without passive lengths, …).
+    #[error("{source}")]
+    System {
+        case: String,
+        source: crate::trim::system::SystemError,
+    },
 }

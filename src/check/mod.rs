@@ -23,7 +23,7 @@ use crate::analysis::{analyze, Analysis};
 use crate::format::fmt_num;
 use crate::model::check_spec::{grid, Check, Demand};
 use crate::model::state::BlockKind::{Lateral, Longitudinal};
-use crate::model::{Case, Model};
+use crate::model::Case;
 use crate::sweep::{default_speeds, run_sweep};
 pub use error::CheckError;
 pub use reference::POINT_MASS_TOLERANCE_PCT;
@@ -33,11 +33,14 @@ use stability::StabilityCheck;
 
 /// The analysis of a case [`run_checks`] has validated.
 fn run(case: &Case, u: f64) -> Result<Analysis, CheckError> {
-    let model = Model::from_validated(case);
+    let model = crate::trim::system::model_of(case).map_err(|source| CheckError::System {
+        case: case.name.clone(),
+        source,
+    })?;
     analyze(&model, u, &case.settings).map_err(|source| CheckError::Analysis {
         case: case.name.clone(),
         wind_speed: u,
-        rotation_frozen: case.aerostat.freeze_rotation,
+        rotation_frozen: case.aerostat.as_ref().is_some_and(|a| a.freeze_rotation),
         source,
     })
 }
@@ -134,18 +137,18 @@ pub fn sweep_speeds(checks: &[StabilityCheck]) -> Vec<f64> {
 /// A case that is not valid ([`Model::from_case`]) is one failed `invalid` result naming
 /// every problem, and nothing is analysed.
 pub fn run_checks(case: &Case, fail_on_unstable: bool) -> Vec<CheckResult> {
-    if let Err(e) = Model::from_case(case) {
-        let mut r = CheckResult::new(&case.name, "case".into(), "invalid", String::new(), String::new());
-        r.reason = Some(e.to_string());
-        return vec![r];
-    }
+    let model = match crate::trim::system::model_of(case) {
+        Ok(model) => model,
+        Err(e) => {
+            let mut r = CheckResult::new(&case.name, "case".into(), "invalid", String::new(), String::new());
+            r.reason = Some(e.to_string());
+            return vec![r];
+        }
+    };
     let mut cache: Vec<(f64, Result<Analysis, CheckError>)> =
         reference_speeds(case).into_iter().map(|u| (u, run(case, u))).collect();
     let stability = stability_checks(case, fail_on_unstable);
-    let sweep = (!stability.is_empty()).then(|| {
-        let model = Model::from_validated(case);
-        run_sweep(&model, &sweep_speeds(&stability), &case.settings)
-    });
+    let sweep = (!stability.is_empty()).then(|| run_sweep(&model, &sweep_speeds(&stability), &case.settings));
     let mut pending = stability.iter();
     let mut results = vec![];
     for (i, c) in case.checks.iter().enumerate() {
@@ -203,9 +206,21 @@ pub fn run_checks(case: &Case, fail_on_unstable: bool) -> Vec<CheckResult> {
             results.push(stability::evaluate(&case.name, sweep, s));
         }
     }
+    // The analytic references of MODEL.md section 12 are the single tether's.
+    let Some((aerostat, _)) = case.single_tether() else {
+        cache.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (u, a) in &cache {
+            if let Some(r) = undetermined(&case.name, *u, a, "") {
+                results.push(r);
+            }
+        }
+        return results;
+    };
     let mut frozen = case.clone();
-    frozen.aerostat.freeze_rotation = true;
-    let free = if case.aerostat.freeze_rotation {
+    if let Some(a) = frozen.aerostat.as_mut() {
+        a.freeze_rotation = true;
+    }
+    let free = if aerostat.freeze_rotation {
         None
     } else {
         Some(run(case, 0.0))

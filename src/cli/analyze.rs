@@ -5,7 +5,7 @@ use super::error::CliError;
 use super::out;
 use crate::analysis::analyze;
 use crate::budget::Estimate;
-use crate::model::{load_case_recorded, Model};
+use crate::model::load_case_recorded;
 use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
 
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
@@ -16,8 +16,8 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     } else {
         1.0
     };
-    Estimate::sequential(case.tether.elements, count).check("analyze", args.case.allow_long)?;
-    let model = Model::from_validated(&case);
+    Estimate::sequential(case.budget_elements(), count).check("analyze", args.case.allow_long)?;
+    let model = crate::trim::system::model_of(&case)?;
     let a = analyze(&model, args.wind, &case.settings)?;
     out(&text::render_analysis(&provenance.title(&case.name), &a))?;
     if let Some(path) = &args.json {

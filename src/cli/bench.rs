@@ -20,6 +20,7 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             &args.overrides,
         )?,
     };
+    super::error::single_tether(&case, "bench")?;
     let counts: Vec<usize> = args
         .elements
         .split(',')

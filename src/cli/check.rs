@@ -79,7 +79,7 @@ pub fn run(args: &CheckArgs) -> Result<(), CliError> {
         .map(|c| {
             // The reference checks' speeds, the two analytic analyses at zero wind, and
             // the one sweep of the stability checks.
-            let n = c.tether.elements;
+            let n = c.budget_elements();
             let single = Estimate::sequential(n, reference_speeds(c).len() as f64 + 2.0);
             let speeds = sweep_speeds(&stability_checks(c, args.fail_on_unstable));
             if speeds.is_empty() {

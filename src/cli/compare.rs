@@ -15,6 +15,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     let mut configs = vec![];
     for path in &args.cases {
         let c = configuration(path, String::new(), args.overrides.clone())?;
+        super::error::single_tether(&c.case, "compare")?;
         let label = if configs
             .iter()
             .any(|x: &crate::compare::Configuration| x.case.name == c.case.name)
@@ -67,7 +68,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     }
     configs
         .iter()
-        .map(|c| Estimate::sweep(c.case.tether.elements, &speeds, threads(args.jobs)))
+        .map(|c| Estimate::sweep(c.case.budget_elements(), &speeds, threads(args.jobs)))
         .reduce(Estimate::then)
         .expect("at least two configurations")
         .check("compare", args.allow_long)?;

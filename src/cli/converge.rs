@@ -61,8 +61,9 @@ pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
     super::speeds::single("--wind", args.wind)?;
     let counts = parse_counts(&args.elements).map_err(CliError::BadArgument)?;
     let lumpings = parse_lumpings(&args.drag_lumping).map_err(CliError::BadArgument)?;
+    let (_, tether) = super::error::single_tether(&case, "converge")?;
     let mut all = counts.clone();
-    all.push(case.tether.elements);
+    all.push(tether.elements);
     all.sort_unstable();
     all.dedup();
     all.iter()

@@ -34,6 +34,7 @@ fn parse_parameter(text: &str) -> Result<ScanParameter, String> {
 
 pub fn run(args: &ScanArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
+    super::error::single_tether(&case, "scan")?;
     if args.params.is_empty() || args.params.len() > 2 {
         return Err(CliError::BadArgument(
             "scan takes one or two --param PATH=START:STOP:STEP".into(),
@@ -62,7 +63,7 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
             .iter()
             .map(|v| (v.max(1.0) as usize).min(crate::model::validate::MAX_ELEMENTS))
             .collect(),
-        None => vec![case.tether.elements],
+        None => vec![case.budget_elements()],
     };
     Estimate::scan(&ns, cells / ns.len() as f64, &speeds, threads(args.jobs)).check("scan", args.case.allow_long)?;
     let total = cells as u64;

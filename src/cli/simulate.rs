@@ -97,7 +97,9 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     };
     // The analysis, then the run at its own work limit; its samples, linear and nonlinear.
     let samples = (args.duration / args.interval + 1.0).min(crate::simulate::MAX_OUTPUT_SAMPLES as f64);
-    Estimate::sequential(case.tether.elements, 1.0)
+    let (_, tether) = super::error::single_tether(&case, "simulate")?;
+    let tether_length = tether.length;
+    Estimate::sequential(tether.elements, 1.0)
         .plus(crate::budget::SIMULATE_SECONDS, samples * 2.0 * 7.0 * 8.0)
         .check("simulate", args.case.allow_long)?;
     let model = Model::from_validated(&case);
@@ -135,7 +137,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             }
         ));
     }
-    if let Some(why) = large_perturbation(&perturbation, case.tether.length) {
+    if let Some(why) = large_perturbation(&perturbation, tether_length) {
         text.push_str(&format!(
             "WARNING the perturbation is large ({why}): far outside the linear range, the linear response is no reference\n"
         ));

@@ -103,8 +103,10 @@ impl Convergence {
 
 fn with_elements(case: &Case, n: usize, lumping: DragLumping) -> Case {
     let mut c = case.clone();
-    c.tether.elements = n;
-    c.tether.drag_lumping = lumping;
+    if let Some(t) = c.tether.as_mut() {
+        t.elements = n;
+        t.drag_lumping = lumping;
+    }
     c
 }
 
@@ -123,16 +125,21 @@ fn richardson(n1: usize, v1: f64, n2: usize, v2: f64, p: f64) -> f64 {
 
 /// The study at `elements` (and the case's own n) for each lumping of `lumpings`.
 pub fn converge(case: &Case, wind_speed: f64, elements: &[usize], lumpings: &[DragLumping]) -> Convergence {
+    // A network case has no single tether: every count then fails with the case's error.
+    let (own_elements, own_lumping) = case
+        .tether
+        .as_ref()
+        .map_or((0, DragLumping::default()), |t| (t.elements, t.drag_lumping));
     let mut counts: Vec<usize> = elements.to_vec();
-    if !counts.contains(&case.tether.elements) {
-        counts.push(case.tether.elements);
+    if own_elements > 0 && !counts.contains(&own_elements) {
+        counts.push(own_elements);
     }
     counts.sort_unstable();
     counts.dedup();
     Convergence {
         wind_speed,
-        case_elements: case.tether.elements,
-        case_drag_lumping: case.tether.drag_lumping,
+        case_elements: own_elements,
+        case_drag_lumping: own_lumping,
         studies: lumpings.iter().map(|&l| study(case, wind_speed, &counts, l)).collect(),
     }
 }
@@ -169,7 +176,8 @@ fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -
         }
     }
     // The case's own element count, with this lumping: what its harmonics are assessed at.
-    let case_groups = Model::from_case(&with_elements(case, case.tether.elements, lumping))
+    let own = case.tether.as_ref().map_or(0, |t| t.elements);
+    let case_groups = Model::from_case(&with_elements(case, own, lumping))
         .ok()
         .map(|m| Groups::of(&m));
     let rows = STUDIED
@@ -204,7 +212,7 @@ fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -
                 ),
                 _ => (None, None),
             };
-            let case_point = known.iter().find(|k| k.0 == case.tether.elements);
+            let case_point = known.iter().find(|k| k.0 == own);
             let case_period_error = case_point.zip(period_limit).map(|(k, l)| (k.1 - l).abs() / l);
             let case_zeta_error = case_point.and_then(|k| k.2).zip(zeta_limit).map(|(z, l)| (z - l) / l);
             let (expected_error, resolved) = case_groups.as_ref().map_or((None, false), |groups| {

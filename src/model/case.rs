@@ -22,8 +22,17 @@ pub struct Case {
     #[serde(default)]
     pub description: String,
     pub environment: Environment,
-    pub aerostat: AerostatSpec,
-    pub tether: TetherSpec,
+    /// The streamlined aerostat: required for the single tether; for a network, present
+    /// when the leash carries the streamlined aerostat (else `network.sphere`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aerostat: Option<AerostatSpec>,
+    /// The single tether (absent in a network case, whose ropes are in `network`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tether: Option<TetherSpec>,
+    /// The tri-tethered system (NETWORK.md): ground tethers, payload, leash
+    /// ([`super::network_case::NetworkCaseSpec`]). Absent for the single tether.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub network: Option<super::network_case::NetworkCaseSpec>,
     /// Reference values `aerostab check` verifies (with their sources and tolerances).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub checks: Vec<CheckSpec>,
@@ -37,6 +46,26 @@ pub struct Case {
 
 /// One entry of `checks`: its schema and rules are in [`super::check_spec`].
 pub use super::check_spec::CheckSpec;
+
+impl Case {
+    /// The single tether's aerostat and tether, when this is a single-tether case.
+    pub fn single_tether(&self) -> Option<(&AerostatSpec, &TetherSpec)> {
+        match (&self.network, &self.aerostat, &self.tether) {
+            (None, Some(a), Some(t)) => Some((a, t)),
+            _ => None,
+        }
+    }
+
+    /// The lumped-mass element count the run-time budget is estimated with
+    /// ([`crate::budget`]): the single tether's n, or the network's state count over 6.
+    pub fn budget_elements(&self) -> usize {
+        match (&self.network, &self.tether) {
+            (Some(n), _) => n.state_count(self.aerostat.is_some()).div_ceil(6).saturating_sub(1),
+            (None, Some(t)) => t.elements,
+            (None, None) => 1,
+        }
+    }
+}
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -60,7 +89,12 @@ pub struct Environment {
 #[serde(tag = "profile", rename_all = "snake_case", deny_unknown_fields)]
 pub enum WindSpec {
     /// U(z) = U for every height. (A struct variant, so that stray keys are rejected.)
-    Uniform {},
+    Uniform {
+        /// θ_w, the azimuth the wind blows toward [deg] (NETWORK.md section 1): network
+        /// cases only (default 0); the single tether flies in MODEL.md's frame (toward −x).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        direction_deg: Option<f64>,
+    },
     /// U(z) = U_ref (z / z_ref)^p for z > 0, 0 at and below the ground. The wind speed a
     /// command is given is U_ref.
     PowerLaw {
@@ -68,7 +102,19 @@ pub enum WindSpec {
         reference_height: f64,
         /// p [-], e.g. 1/7 over open country.
         exponent: f64,
+        /// θ_w [deg], as for `uniform`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        direction_deg: Option<f64>,
     },
+}
+
+impl WindSpec {
+    /// θ_w [deg] as given.
+    pub fn direction_deg(&self) -> Option<f64> {
+        match self {
+            Self::Uniform { direction_deg } | Self::PowerLaw { direction_deg, .. } => *direction_deg,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

@@ -58,6 +58,7 @@ pub fn magnitude_problems(case: &Case) -> Vec<Problem> {
     section("environment", &case.environment, &mut out);
     section("aerostat", &case.aerostat, &mut out);
     section("tether", &case.tether, &mut out);
+    section("network", &case.network, &mut out);
     out
 }
 

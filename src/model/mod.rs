@@ -20,6 +20,7 @@ pub mod loads;
 pub mod magnitude;
 pub mod mode_names;
 pub mod network;
+pub mod network_case;
 pub mod overrides;
 pub mod params;
 pub mod point_drag;

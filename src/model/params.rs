@@ -192,9 +192,14 @@ impl Model {
         let env = &case.environment;
         let rho = env.air_density;
         let g = env.gravity;
-        let tether = Tether::from_spec(&case.tether);
+        let Some((a, tether_spec)) = case.single_tether() else {
+            return Err(Problem {
+                field: "network".into(),
+                rule: "a network case's model needs its nominal tether lengths from a trim: build it with `trim::system::model_of`".into(),
+            });
+        };
+        let tether = Tether::from_spec(tether_spec);
 
-        let a = &case.aerostat;
         let buoyancy = a.buoyancy.unwrap_or(rho * g * a.volume);
         let lumped_mass = a.mass + tether.node_mass / 2.0;
         let added_mass = Vector3::new(a.added_mass.k1, a.added_mass.k3, a.added_mass.k3) * rho * a.volume;

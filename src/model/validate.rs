@@ -94,6 +94,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     if let WindSpec::PowerLaw {
         reference_height,
         exponent,
+        ..
     } = env.wind
     {
         let z_ref = "environment.wind.reference_height";
@@ -115,7 +116,71 @@ pub fn problems(case: &Case) -> Vec<Problem> {
         }
     }
 
-    let a = &case.aerostat;
+    match (&case.network, &case.aerostat, &case.tether) {
+        (None, Some(a), Some(t)) => {
+            aerostat_rules(a, &mut c);
+            tether_rules(t, &mut c);
+        }
+        (None, a, t) => {
+            if a.is_none() {
+                c.fail(
+                    "aerostat",
+                    "required: a single-tether case gives its aerostat (a network case gives a `network` section)",
+                );
+            }
+            if t.is_none() {
+                c.fail("tether", "required: a single-tether case gives its tether");
+            }
+        }
+        (Some(n), a, t) => {
+            if t.is_some() {
+                c.fail(
+                    "tether",
+                    "a network case gives its rope in `network.rope` and its lines in `network`: remove `tether`",
+                );
+            }
+            if let Some(a) = a {
+                aerostat_rules(a, &mut c);
+            }
+            super::network_case::problems(n, a.is_some(), &mut c);
+            if let Some(theta) = case.environment.wind.direction_deg() {
+                c.finite("environment.wind.direction_deg", theta);
+            }
+        }
+    }
+    if case.network.is_none() && case.environment.wind.direction_deg().is_some() {
+        c.fail(
+            "environment.wind.direction_deg",
+            "a single-tether case flies in MODEL.md's frame, the wind toward -x: remove `direction_deg` (network cases only)",
+        );
+    }
+
+    c.problems.extend(super::check_spec::problems(&case.checks));
+    if let Some(sweep) = &case.sweep {
+        use super::wind_speeds::{WindSpeeds, WindSpeedsError};
+        for problem in WindSpeeds::problems(&sweep.wind_speeds) {
+            match &problem {
+                WindSpeedsError::Speed { index, .. } => {
+                    c.fail(&format!("sweep.wind_speeds.{index}"), problem.to_string())
+                }
+                _ => c.fail("sweep.wind_speeds", problem.to_string()),
+            }
+        }
+    }
+    c.problems.extend(case.settings.problems().into_iter().map(|p| Problem {
+        field: p.field,
+        rule: p.rule,
+    }));
+    c.problems.extend(super::magnitude::magnitude_problems(case));
+
+    if c.problems.is_empty() {
+        lift_rules(case, &mut c);
+    }
+    c.problems
+}
+
+/// The streamlined aerostat's rules (MODEL.md section 2).
+fn aerostat_rules(a: &super::case::AerostatSpec, c: &mut Checker) {
     c.positive("aerostat.mass", a.mass);
     c.positive("aerostat.volume", a.volume);
     if let Some(b) = a.buoyancy {
@@ -184,7 +249,7 @@ pub fn problems(case: &Case) -> Vec<Problem> {
             "aerostat.fins.list",
             format!("holds {} fins; at most {MAX_FINS}", f.list.len()),
         );
-        return c.problems;
+        return;
     }
     for (i, fin) in f.list.iter().enumerate() {
         let at = |k: &str| format!("aerostat.fins.list.{i}.{k}");
@@ -221,8 +286,10 @@ pub fn problems(case: &Case) -> Vec<Problem> {
             "give exactly one of `x` (metres) and `pitch_deg` (zero-wind trim pitch)",
         ),
     }
+}
 
-    let t = &case.tether;
+/// The single tether's rules (MODEL.md section 4).
+fn tether_rules(t: &super::case::TetherSpec, c: &mut Checker) {
     c.positive("tether.length", t.length);
     if t.elements == 0 || t.elements > MAX_ELEMENTS {
         c.fail(
@@ -241,35 +308,16 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     c.non_negative("tether.tangential_drag", t.tangential_drag);
     c.positive("tether.break_strength", t.break_strength);
     c.positive("tether.strain_limit", t.strain_limit);
-
-    c.problems.extend(super::check_spec::problems(&case.checks));
-    if let Some(sweep) = &case.sweep {
-        use super::wind_speeds::{WindSpeeds, WindSpeedsError};
-        for problem in WindSpeeds::problems(&sweep.wind_speeds) {
-            match &problem {
-                WindSpeedsError::Speed { index, .. } => {
-                    c.fail(&format!("sweep.wind_speeds.{index}"), problem.to_string())
-                }
-                _ => c.fail("sweep.wind_speeds", problem.to_string()),
-            }
-        }
-    }
-    c.problems.extend(case.settings.problems().into_iter().map(|p| Problem {
-        field: p.field,
-        rule: p.rule,
-    }));
-    c.problems.extend(super::magnitude::magnitude_problems(case));
-
-    if c.problems.is_empty() {
-        lift_rules(case, &mut c);
-    }
-    c.problems
 }
 
 /// Cross-field rules that need the derived quantities: the aerostat must be lighter than
 /// air and its net lift must carry the tether.
 fn lift_rules(case: &Case, c: &mut Checker) {
-    let a = &case.aerostat;
+    // Network cases: their lift rules need the nominal lengths (the trim's network stage
+    // reports "no equilibrium" with its numbers).
+    let Some((a, t)) = case.single_tether() else {
+        return;
+    };
     let env = &case.environment;
     let g = env.gravity;
     let buoyancy = a.buoyancy.unwrap_or(env.air_density * g * a.volume);
@@ -288,7 +336,6 @@ fn lift_rules(case: &Case, c: &mut Checker) {
     }
     // The lumped chain's exact zero-wind limit: the aerostat carries its own mass plus half
     // the top element (m_a) and must hold up the n − 1 free nodes.
-    let t = &case.tether;
     let mu_l0 = t.density * std::f64::consts::PI * t.diameter * t.diameter / 4.0 * t.length / t.elements as f64;
     let pull = net_lift - 0.5 * mu_l0 * g;
     let hanging = (t.elements - 1) as f64 * mu_l0 * g;

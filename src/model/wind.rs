@@ -31,10 +31,11 @@ pub enum WindProfile {
 impl From<&WindSpec> for WindProfile {
     fn from(spec: &WindSpec) -> Self {
         match *spec {
-            WindSpec::Uniform {} => Self::Uniform,
+            WindSpec::Uniform { .. } => Self::Uniform,
             WindSpec::PowerLaw {
                 reference_height,
                 exponent,
+                ..
             } => Self::PowerLaw {
                 reference_height,
                 exponent,

@@ -34,6 +34,7 @@ pub mod pitch;
 pub mod residual;
 pub mod static_network;
 pub mod summary;
+pub mod system;
 pub mod warning;
 
 pub use error::TrimError;

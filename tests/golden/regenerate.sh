@@ -17,6 +17,8 @@ cargo build --release --quiet
 speeds="0 1 5 10 20"
 rm -f tests/golden/*.json
 for case in cases/*.json; do
+    # Single-tether cases only (tests/golden.rs): network cases have their own tests.
+    if grep -q '"network"' "$case"; then continue; fi
     name=$(basename "$case" .json)
     for u in $speeds; do
         ./target/release/aerostab analyze "$case" --wind "$u" \

@@ -43,9 +43,11 @@ pub struct LinePanel {
 const PLOT_W: u32 = 540;
 const LABEL_FONT: f64 = 15.0;
 
+/// The padded range of the finite values (a non-finite one, such as the safety factor ∞
+/// of a rope without a break strength, is not drawn: an infinite axis has no ticks).
 fn range(values: impl Iterator<Item = f64>, include: Option<f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in values.chain(include) {
+    for v in values.chain(include).filter(|v| v.is_finite()) {
         lo = lo.min(v);
         hi = hi.max(v);
     }
@@ -54,6 +56,11 @@ fn range(values: impl Iterator<Item = f64>, include: Option<f64>) -> (f64, f64) 
     }
     let pad = ((hi - lo) * 0.08).max(1e-3 * hi.abs().max(1.0));
     (lo - pad, hi + pad)
+}
+
+/// The points with both coordinates finite: the ones a panel draws.
+fn finite(points: &[(f64, f64)]) -> impl Iterator<Item = (f64, f64)> + '_ {
+    points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite())
 }
 
 /// Draw the panels in `columns` columns; every panel shares the x axis label.
@@ -77,7 +84,7 @@ pub fn draw(title: &str, x_label: &str, panels: &[LinePanel], columns: usize) ->
         let areas = root.split_evenly((rows, columns));
         for (panel, area) in panels.iter().zip(areas.iter()) {
             let (area, legend_area) = area.split_horizontally(PLOT_W);
-            let all = || panel.lines.iter().flat_map(|l| l.points.iter().copied());
+            let all = || panel.lines.iter().flat_map(|l| finite(&l.points));
             let (x0, x1) = range(all().map(|p| p.0), None);
             let (y0, y1) = range(all().map(|p| p.1), panel.floor.as_ref().map(|f| f.value));
             let mut chart = ChartBuilder::on(&area)
@@ -128,8 +135,9 @@ pub fn draw(title: &str, x_label: &str, panels: &[LinePanel], columns: usize) ->
                 });
             }
             for l in &panel.lines {
-                draw_line(&mut chart, l.points.clone(), l.dash, l.color)?;
-                draw_markers(&mut chart, &l.points, 3, l.dash, l.color)?;
+                let points: Vec<(f64, f64)> = finite(&l.points).collect();
+                draw_line(&mut chart, points.clone(), l.dash, l.color)?;
+                draw_markers(&mut chart, &points, 3, l.dash, l.color)?;
                 entries.push(Entry {
                     label: &l.label,
                     color: l.color,
