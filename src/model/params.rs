@@ -14,7 +14,7 @@ use nalgebra::{Matrix3, Vector3};
 use super::added_inertia::lamb_added_inertia;
 use super::attachment::attachment_x_for_pitch;
 use super::auxiliary::{AuxiliaryError, LinearAuxiliary, ResolvedAuxiliary};
-use super::case::{AddedInertiaSpec, AddedMassForm, Case, DampingRule, DragLumping, TetherSpec};
+use super::case::{AddedInertiaSpec, AddedMassForm, AerostatSpec, Case, DampingRule, DragLumping, TetherSpec};
 use super::error::{clip, CaseError, Problem};
 use super::state::StateLayout;
 use super::topology::{check_topology, Body, BodyDynamics, End, Line, TopologyError};
@@ -61,6 +61,107 @@ pub struct Aerostat {
     /// Attachment (confluence) point r₁ = (x_l, 0, z_l), body [m].
     pub attachment: Vector3<f64>,
     pub freeze_rotation: bool,
+}
+
+impl Aerostat {
+    /// The derived aerostat of a case's `aerostat` section (MODEL.md sections 2 and 5) with
+    /// `top_half_element` [kg], the mass of the top half of the element it holds, lumped at
+    /// its c.m. (m_a = m + that): its buoyancy, added mass and inertia, and the attachment
+    /// point, x_l from `pitch_deg` by eq. 2.9 with the pull F_b − m_a g when not given.
+    /// The single-tether model ([`Model::from_case`]) and the network's streamlined aerostat
+    /// (`network::builder`) both derive theirs here.
+    ///
+    /// A rule this derivation needs that does not hold (singular inertia, no attachment x)
+    /// is a [`Problem`] naming the field; the other rules are [`super::validate`]'s.
+    pub fn from_spec(a: &AerostatSpec, rho: f64, g: f64, top_half_element: f64) -> Result<Self, Problem> {
+        let buoyancy = a.buoyancy.unwrap_or(rho * g * a.volume);
+        let lumped_mass = a.mass + top_half_element;
+        let added_mass = Vector3::new(a.added_mass.k1, a.added_mass.k3, a.added_mass.k3) * rho * a.volume;
+        let added_inertia = match &a.added_mass.inertia {
+            None => [0.0; 3],
+            Some(AddedInertiaSpec::Explicit(d)) => *d,
+            Some(AddedInertiaSpec::Lamb { fineness_ratio }) => lamb_added_inertia(a.volume, rho, *fineness_ratio),
+        };
+        let i = &a.inertia;
+        let inertia = Matrix3::new(
+            i.ixx + added_inertia[0],
+            0.0,
+            -i.ixz,
+            0.0,
+            i.iyy + added_inertia[1],
+            0.0,
+            -i.ixz,
+            0.0,
+            i.izz + added_inertia[2],
+        );
+        let inertia_inverse = inertia.try_inverse().ok_or_else(|| Problem {
+            field: "aerostat.inertia".into(),
+            rule: "the inertia tensor (added inertia included) must be positive definite; it is singular".into(),
+        })?;
+        let centre_of_buoyancy = Vector3::from(a.centre_of_buoyancy);
+        let pull = buoyancy - lumped_mass * g;
+        let x_l = match (a.attachment.x, a.attachment.pitch_deg) {
+            (Some(x), _) => x,
+            (None, Some(p)) => attachment_x_for_pitch(
+                p.to_radians(),
+                a.attachment.z,
+                buoyancy,
+                centre_of_buoyancy.x,
+                centre_of_buoyancy.z,
+                pull,
+            ),
+            (None, None) => {
+                return Err(Problem {
+                    field: "aerostat.attachment".into(),
+                    rule: "give exactly one of `x` (metres) and `pitch_deg` (zero-wind trim pitch)".into(),
+                })
+            }
+        };
+        let h = &a.hull;
+        let f = &a.fins;
+        let fins = f
+            .list
+            .iter()
+            .map(|fin| Fin {
+                name: fin.name.clone(),
+                position: Vector3::from(fin.position),
+                roll: fin.roll_deg.to_radians(),
+                area: fin.area.unwrap_or(f.area),
+                aspect_ratio: f.aspect_ratio,
+                lift_slope: fin.lift_slope.unwrap_or(f.lift_slope),
+                parasitic_drag: f.parasitic_drag,
+                stall_angle: f.stall_angle_deg.to_radians(),
+                oswald_efficiency: f.oswald_efficiency,
+            })
+            .collect();
+        Ok(Aerostat {
+            mass: a.mass,
+            lumped_mass,
+            volume: a.volume,
+            buoyancy,
+            centre_of_buoyancy,
+            nose: Vector3::from(a.nose),
+            added_mass,
+            effective_mass: added_mass.add_scalar(lumped_mass),
+            added_mass_form: a.added_mass.form,
+            inertia,
+            inertia_inverse,
+            hull: Hull {
+                delta_k: a.added_mass.k3 - a.added_mass.k1,
+                efficiency: h.efficiency,
+                cross_flow_drag: h.cross_flow_drag,
+                axial_drag: h.axial_drag,
+                reference_area: h.reference_area,
+                i1: h.i1,
+                i3: h.i3,
+                j1: h.j1,
+                j2: h.j2,
+            },
+            fins,
+            attachment: Vector3::new(x_l, 0.0, a.attachment.z),
+            freeze_rotation: a.freeze_rotation,
+        })
+    }
 }
 
 /// Jones & DeLaurier hull coefficients (MODEL.md 5.3).
@@ -194,94 +295,7 @@ impl Model {
         let g = env.gravity;
         let tether = Tether::from_spec(&case.tether);
 
-        let a = &case.aerostat;
-        let buoyancy = a.buoyancy.unwrap_or(rho * g * a.volume);
-        let lumped_mass = a.mass + tether.node_mass / 2.0;
-        let added_mass = Vector3::new(a.added_mass.k1, a.added_mass.k3, a.added_mass.k3) * rho * a.volume;
-        let added_inertia = match &a.added_mass.inertia {
-            None => [0.0; 3],
-            Some(AddedInertiaSpec::Explicit(d)) => *d,
-            Some(AddedInertiaSpec::Lamb { fineness_ratio }) => lamb_added_inertia(a.volume, rho, *fineness_ratio),
-        };
-        let i = &a.inertia;
-        let inertia = Matrix3::new(
-            i.ixx + added_inertia[0],
-            0.0,
-            -i.ixz,
-            0.0,
-            i.iyy + added_inertia[1],
-            0.0,
-            -i.ixz,
-            0.0,
-            i.izz + added_inertia[2],
-        );
-        let inertia_inverse = inertia.try_inverse().ok_or_else(|| Problem {
-            field: "aerostat.inertia".into(),
-            rule: "the inertia tensor (added inertia included) must be positive definite; it is singular".into(),
-        })?;
-        let centre_of_buoyancy = Vector3::from(a.centre_of_buoyancy);
-        let pull = buoyancy - lumped_mass * g;
-        let x_l = match (a.attachment.x, a.attachment.pitch_deg) {
-            (Some(x), _) => x,
-            (None, Some(p)) => attachment_x_for_pitch(
-                p.to_radians(),
-                a.attachment.z,
-                buoyancy,
-                centre_of_buoyancy.x,
-                centre_of_buoyancy.z,
-                pull,
-            ),
-            (None, None) => {
-                return Err(Problem {
-                    field: "aerostat.attachment".into(),
-                    rule: "give exactly one of `x` (metres) and `pitch_deg` (zero-wind trim pitch)".into(),
-                })
-            }
-        };
-        let h = &a.hull;
-        let f = &a.fins;
-        let fins = f
-            .list
-            .iter()
-            .map(|fin| Fin {
-                name: fin.name.clone(),
-                position: Vector3::from(fin.position),
-                roll: fin.roll_deg.to_radians(),
-                area: fin.area.unwrap_or(f.area),
-                aspect_ratio: f.aspect_ratio,
-                lift_slope: fin.lift_slope.unwrap_or(f.lift_slope),
-                parasitic_drag: f.parasitic_drag,
-                stall_angle: f.stall_angle_deg.to_radians(),
-                oswald_efficiency: f.oswald_efficiency,
-            })
-            .collect();
-        let aerostat = Aerostat {
-            mass: a.mass,
-            lumped_mass,
-            volume: a.volume,
-            buoyancy,
-            centre_of_buoyancy,
-            nose: Vector3::from(a.nose),
-            added_mass,
-            effective_mass: added_mass.add_scalar(lumped_mass),
-            added_mass_form: a.added_mass.form,
-            inertia,
-            inertia_inverse,
-            hull: Hull {
-                delta_k: a.added_mass.k3 - a.added_mass.k1,
-                efficiency: h.efficiency,
-                cross_flow_drag: h.cross_flow_drag,
-                axial_drag: h.axial_drag,
-                reference_area: h.reference_area,
-                i1: h.i1,
-                i3: h.i3,
-                j1: h.j1,
-                j2: h.j2,
-            },
-            fins,
-            attachment: Vector3::new(x_l, 0.0, a.attachment.z),
-            freeze_rotation: a.freeze_rotation,
-        };
+        let aerostat = Aerostat::from_spec(&case.aerostat, rho, g, tether.node_mass / 2.0)?;
         let attachment = aerostat.attachment;
         let bodies = vec![Body {
             name: "aerostat".into(),
