@@ -69,7 +69,9 @@ fn a_network_without_enough_lift_has_no_equilibrium_and_says_why() {
     let p_d = set.geometry.desired_position(&pointing);
     let chords = set.geometry.chords(&p_d).map(|c| c.length);
     let mut spec = NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere");
-    let aerostab::model::network::builder::AerostatSpec::Sphere { params, .. } = &mut spec.aerostat;
+    let aerostab::model::network::builder::AerostatSpec::Sphere { params, .. } = &mut spec.aerostat else {
+        panic!("set B has a sphere")
+    };
     params.buoyancy = 0.5 * params.mass * 9.81;
     let network = Network::build(&spec).expect("builds");
     let t = trim(&network.model, 0.0, &Settings::default().trim).expect("starts");

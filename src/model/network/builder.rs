@@ -1,32 +1,36 @@
 //! The tri-tethered system as a [`Model`] (NETWORK.md section 2): three ground tethers,
-//! the payload P at their confluence, a leash from P to a spherical aerostat.
+//! the payload P at their confluence, a leash from P to the aerostat: a sphere (sets A, B)
+//! or MODEL.md's streamlined aerostat (set C).
 //!
 //! - Lines, in state order (NETWORK.md section 9): `tether1`, `tether2`, `tether3` (each from
 //!   its winch anchor p_wj, bottom, to P, top; `n_t` elements), `leash` (P, bottom, to the
 //!   aerostat, top; `n_l` elements). All are the same rope.
-//! - Bodies: `payload` (P) and `aerostat`, point masses (6 states each; names
-//!   `tether2.node7.y`, `payload.x`, `aerostat.vz`).
+//! - Bodies: `payload` (P), a point mass, and `aerostat`: a point mass (the sphere) or a
+//!   rigid body (the streamlined aerostat, 12 states; names `tether2.node7.y`, `payload.x`,
+//!   `aerostat.vz`, `aerostat.theta`).
 //! - Lumped masses (MODEL.md section 4): P carries m_p plus half of each of the four
-//!   elements meeting there; the sphere m plus the leash's top half-element.
+//!   elements meeting there; the aerostat (either kind) m plus the leash's top half-element.
 //! - P: weight, drag `C_D,p` on `π D_p²/4` (constant, or Morrison's law), optional added mass
 //!   0.5ρV_p and buoyancy ρgV_p (off by default, §5.2). The sphere: weight, lift B (net of
 //!   helium), drag on `π D²/4`, inertia `m_e = m + 0.5ρV` plus its lumped half-element
-//!   (§5.3, §6.2).
+//!   (§5.3, §6.2). The streamlined aerostat: MODEL.md section 5 ([`super::streamlined`]),
+//!   the leash's top at its r₁ = (x_l, 0, z_l), heading θ_w + π in [`Network::straight_state`].
 //! - Wind: the profile blowing toward θ_w, `w̄(z) = U(z)(cos θ_w, sin θ_w, 0)`.
 //! - Damping: set B's constant b or set C's ζ rule, per element ([`Network::element_damping`]).
-//!
-//! The streamlined aerostat (set C, leash at r₁) is not built here yet.
 
 use nalgebra::Vector3;
 
 use super::error::NetworkError;
 use super::geometry::{Geometry, Pointing};
 use super::sets::{Environment, ParameterSet, PayloadParams, SphereParams, TetherDamping, TetherMaterial};
-use crate::model::case::{DampingRule, DragLumping, TetherSpec};
+use super::streamlined;
+use crate::model::attachment::zero_wind_pitch;
+use crate::model::case::{self, DampingRule, DragLumping, TetherSpec};
+use crate::model::frames::body_to_inertial;
 use crate::model::loads::loads;
 use crate::model::params::{Model, Tether};
 use crate::model::point_drag::{DragLaw, PointDrag};
-use crate::model::state::POSITION;
+use crate::model::state::{EULER, POSITION};
 use crate::model::topology::{Body, BodyDynamics, End, Line, PointMass};
 use crate::model::wind::{Wind, WindProfile};
 use crate::model::ElementDamping;
@@ -74,6 +78,9 @@ pub enum AerostatSpec {
     /// A point mass (§2.1, §5.3), with its drag law (`Constant(params.drag_coefficient)`
     /// by default).
     Sphere { params: SphereParams, drag: DragLaw },
+    /// MODEL.md's streamlined aerostat (a case's `aerostat` section; set C's is
+    /// [`streamlined::set_c_aerostat`]), a rigid body with the leash at its attachment r₁.
+    Streamlined(Box<case::AerostatSpec>),
 }
 
 /// Everything the builder needs, in SI units and radians.
@@ -124,6 +131,38 @@ impl NetworkSpec {
             },
             environment: set.environment,
         })
+    }
+
+    /// A parameter set's geometry, rope and payload with the streamlined aerostat `aerostat`
+    /// (set C: [`streamlined::set_c_aerostat`]); uniform wind, the default element counts
+    /// and drag laws.
+    pub fn streamlined(
+        set: &ParameterSet,
+        aerostat: case::AerostatSpec,
+        pointing: Pointing,
+        wind_azimuth: f64,
+        tether_lengths: [f64; 3],
+    ) -> Self {
+        Self {
+            geometry: set.geometry,
+            pointing,
+            wind_azimuth,
+            wind_profile: WindProfile::Uniform,
+            tether_lengths,
+            leash_length: set.leash_length,
+            tether_elements: TETHER_ELEMENTS,
+            leash_elements: LEASH_ELEMENTS,
+            tether: set.tether.clone(),
+            payload: PayloadSpec::of(&set.payload),
+            aerostat: AerostatSpec::Streamlined(Box::new(aerostat)),
+            environment: set.environment,
+        }
+    }
+
+    /// The heading of a streamlined aerostat's trim, ψ₀ = θ_w + π: the nose into the wind
+    /// (NETWORK.md section 1; at U = 0 the heading the trim starts from, §8) [rad].
+    pub fn trim_heading(&self) -> f64 {
+        self.wind_azimuth + std::f64::consts::PI
     }
 
     /// p_d of the spec's pointing [m].
@@ -257,15 +296,24 @@ impl Network {
             added_mass: if p.added_mass { 0.5 * rho * v_p } else { 0.0 },
             drag: Some(drag("payload.drag", d_p, p.drag)?),
         };
-        let AerostatSpec::Sphere { params: s, drag: law } = &spec.aerostat;
-        let d_s = positive("aerostat.diameter", s.diameter)?;
-        let m_s = positive("aerostat.mass", s.mass)?;
-        let sphere = PointMass {
-            mass: m_s,
-            lumped_mass: m_s + leash.node_mass / 2.0,
-            buoyancy: positive("aerostat.buoyancy", s.buoyancy)?,
-            added_mass: s.added_mass(rho),
-            drag: Some(drag("aerostat.drag", d_s, *law)?),
+        let (aerostat, attachment) = match &spec.aerostat {
+            AerostatSpec::Sphere { params: s, drag: law } => {
+                let d_s = positive("aerostat.diameter", s.diameter)?;
+                let m_s = positive("aerostat.mass", s.mass)?;
+                let sphere = PointMass {
+                    mass: m_s,
+                    lumped_mass: m_s + leash.node_mass / 2.0,
+                    buoyancy: positive("aerostat.buoyancy", s.buoyancy)?,
+                    added_mass: s.added_mass(rho),
+                    drag: Some(drag("aerostat.drag", d_s, *law)?),
+                };
+                (BodyDynamics::Point(sphere), Vector3::zeros())
+            }
+            AerostatSpec::Streamlined(a) => {
+                let body = streamlined::derive(a, rho, g, leash.node_mass / 2.0)?;
+                let r1 = body.attachment;
+                (BodyDynamics::Rigid(Box::new(body)), r1)
+            }
         };
         let bodies = vec![
             Body {
@@ -274,12 +322,12 @@ impl Network {
             },
             Body {
                 name: "aerostat".into(),
-                dynamics: BodyDynamics::Point(sphere),
+                dynamics: aerostat,
             },
         ];
         let at = |body: usize| End::Body {
             body,
-            point: Vector3::zeros(),
+            point: if body == AEROSTAT { attachment } else { Vector3::zeros() },
         };
         let mut lines: Vec<Line> = tethers
             .into_iter()
@@ -317,11 +365,25 @@ impl Network {
     }
 
     /// A state at rest with every line straight: the tethers from their winches to
-    /// `payload`, the leash vertical up to the aerostat at its unstretched length above.
+    /// `payload`, the leash vertical up to the aerostat (its attachment point) at its
+    /// unstretched length above. A streamlined aerostat heads θ_w + π at its eq. 2.9 pitch
+    /// (exact at zero wind: the vertical leash pulls F_b − m_a g).
     pub fn straight_state(&self, payload: &Vector3<f64>) -> Vec<f64> {
         let layout = self.model.layout();
         let mut x = vec![0.0; layout.len()];
         let aerostat = payload + Vector3::new(0.0, 0.0, self.spec.leash_length);
+        if let BodyDynamics::Rigid(a) = &self.model.bodies()[AEROSTAT].dynamics {
+            let pull = a.buoyancy - a.lumped_mass * self.model.gravity;
+            let r1 = a.attachment;
+            let c = a.centre_of_buoyancy;
+            let theta = zero_wind_pitch(r1.x, r1.z, a.buoyancy, c.x, c.z, pull);
+            let psi = self.spec.trim_heading();
+            let k = layout.body(AEROSTAT);
+            x[k + EULER + 1] = theta;
+            x[k + EULER + 2] = psi;
+            let centre = aerostat - body_to_inertial(0.0, theta, psi) * r1;
+            x[k + POSITION..k + POSITION + 3].copy_from_slice(centre.as_slice());
+        }
         for (l, line) in self.model.lines().iter().enumerate() {
             let (bottom, top) = match line.bottom {
                 End::Anchor(w) => (w, *payload),
@@ -334,9 +396,11 @@ impl Network {
                 x[k..k + 3].copy_from_slice(p.as_slice());
             }
         }
-        for (b, p) in [(PAYLOAD, *payload), (AEROSTAT, aerostat)] {
-            let k = layout.body(b) + POSITION;
-            x[k..k + 3].copy_from_slice(p.as_slice());
+        let k = layout.body(PAYLOAD) + POSITION;
+        x[k..k + 3].copy_from_slice(payload.as_slice());
+        if !self.model.bodies()[AEROSTAT].is_rigid() {
+            let k = layout.body(AEROSTAT) + POSITION;
+            x[k..k + 3].copy_from_slice(aerostat.as_slice());
         }
         x
     }

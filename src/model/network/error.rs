@@ -1,5 +1,6 @@
 //! Why a network specification does not build a model.
 
+use crate::model::error::Problem;
 use crate::model::point_drag::PointDragError;
 use crate::model::topology::TopologyError;
 
@@ -17,8 +18,11 @@ pub enum NetworkError {
         field: &'static str,
         source: PointDragError,
     },
-    #[error("network: parameter set {set} has no spherical aerostat (its aerostat is the streamlined one, not built here yet)")]
+    #[error("network: parameter set {set} has no spherical aerostat (its aerostat is the streamlined one: NetworkSpec::streamlined)")]
     NoSphere { set: &'static str },
+    /// The streamlined aerostat's derivation refused its spec (MODEL.md's rules).
+    #[error("network: {0}")]
+    Aerostat(Problem),
     #[error("network: {0}")]
     Topology(#[from] TopologyError),
 }

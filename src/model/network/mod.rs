@@ -6,6 +6,7 @@
 //! - [`wind_frame`]: the wind frame W (section 1);
 //! - [`symmetry`]: the mirror planes a configuration lies on (section 3.2);
 //! - [`sets`]: the parameter sets A, B, C (section 5);
+//! - [`streamlined`]: set C's streamlined aerostat (sections 2, 5.4);
 //! - [`builder`]: the model of a [`builder::NetworkSpec`] (sections 2, 6);
 //! - [`error`]: why a spec does not build.
 //!
@@ -16,6 +17,7 @@ pub mod builder;
 pub mod error;
 pub mod geometry;
 pub mod sets;
+pub mod streamlined;
 pub mod symmetry;
 pub mod wind_frame;
 
