@@ -17,7 +17,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::{trim_from_state, Trim, TrimError, TrimStatus};
+use super::{trim, trim_from_state, Trim, TrimError, TrimStatus};
 use crate::model::network::builder::{LEASH, TETHERS};
 use crate::model::network::{Network, NetworkError, NetworkSpec};
 use crate::settings::TrimSettings;
@@ -112,15 +112,10 @@ fn trim_at(
 ) -> Result<(Trim, Vector3<f64>), NominalLengthsError> {
     let network = Network::build(&with_lengths(spec, lengths))?;
     let p_d = spec.desired_position();
-    let straight;
-    let guess = match guess {
-        Some(g) => g,
-        None => {
-            straight = network.straight_state(&p_d);
-            &straight
-        }
+    let trim = match guess {
+        Some(g) => trim_from_state(&network.model, 0.0, settings, g)?,
+        None => trim(&network.model, 0.0, settings)?,
     };
-    let trim = trim_from_state(&network.model, 0.0, settings, guess)?;
     if !trim.converged() {
         return Err(NominalLengthsError::TrimFailed {
             lengths,

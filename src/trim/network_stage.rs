@@ -5,11 +5,18 @@
 //!    mass's c.m., a rigid body's attachment point (all of its lines must end there).
 //! 2. Loads, fixed for one cone program: node weights `μℓ₀ g`; each element's drag
 //!    halves (the current shape, zero velocity); each body's own load (gravity, buoyancy,
-//!    drag; a rigid body's hull and fins at the stage's attitude: heading into the wind,
-//!    level). The first program has no drag (no shape yet).
+//!    drag; a rigid body's hull and fins at its attitude of step 3). The first program has
+//!    no drag (no shape yet) and a rigid body's net static lift at its attachment point.
 //! 3. Solve the tension-only network of every element as one cone program
-//!    ([`super::static_network`], three dimensions); re-evaluate the loads on the new
-//!    shape; repeat until no point moves more than `alternation_tolerance`.
+//!    ([`super::static_network`], three dimensions). Then each rigid body's attitude
+//!    ([`body_attitude`]): with its attachment point where the program put it, the line's
+//!    force on it is minus its own loads, so its moment balance about the attachment,
+//!    `R [M(e) + r₁ × (−F(e))] = 0` (inertial), is a small system in the Euler angles e
+//!    alone — MODEL.md section 7's pitch alternation in 3-D: pitch and roll for a fixed
+//!    heading, and the heading too in wind (at U = 0 the yaw is neutral: the heading stays
+//!    θ_w + π, into the wind's azimuth). Re-evaluate the loads on the new shape and
+//!    attitudes; repeat until no point moves more than `alternation_tolerance` (an angle
+//!    counts as its arc at the attachment's arm).
 //!
 //! A slack element, a node or body below the ground (z < 0; the anchors are at z ≥ 0) or a
 //! program that does not solve means no equilibrium: the stage says which, with numbers.
@@ -23,9 +30,10 @@ use super::outcome::{ConvexStageRecord, TrimStatus};
 use super::static_network::{solve_network, NetworkElement, NetworkEnd};
 use crate::format::fmt_num;
 use crate::model::frames::body_to_inertial;
-use crate::model::loads::loads;
+use crate::model::loads::{aerostat_loads_into, loads, AerostatLoads, Pose};
+use crate::model::params::Aerostat;
 use crate::model::state::{EULER, POSITION};
-use crate::model::topology::End;
+use crate::model::topology::{BodyDynamics, End};
 use crate::model::{ElementDamping, Model};
 use crate::settings::TrimSettings;
 
@@ -69,6 +77,92 @@ fn heading(model: &Model) -> f64 {
     (-d.y).atan2(-d.x)
 }
 
+/// Newton iterations of the attitude balance at most (it converges quadratically from the
+/// previous alternation's attitude in 3–6).
+const ATTITUDE_ITERATIONS: usize = 50;
+
+/// The attitude balance has converged when the Euler step is below this [rad]: the
+/// alternation's own tolerance (1e-6 m) at an arm of 10 m is 1e-7 rad; 1e-12 leaves it
+/// at round-off so the alternation's change measures the shape, not this solve.
+const ATTITUDE_STEP: f64 = 1e-12;
+
+/// Largest Euler step of one iteration [rad] (0.2, ~11°): a damped start far from the
+/// balance, say at the level attitude of the first alternation, cannot jump to the
+/// unstable (tail-into-wind or inverted) roots.
+const ATTITUDE_MAX_STEP: f64 = 0.2;
+
+/// Forward-difference step of the attitude Jacobian [rad]: the moment is smooth in the
+/// angles (fin stall aside) and of size F_b |r| ~ 1e4 N·m, so 1e-7 rad keeps both the
+/// truncation and the cancellation near 1e-7 relative, ample for a Newton seed.
+const ATTITUDE_FD: f64 = 1e-7;
+
+/// The moment of body `a`'s own loads about its attachment point `r_att` (inertial) at
+/// Euler angles `e`, in the inertial frame [N·m]: the c.m. at `r_att − R(e) r₁`, at rest.
+fn moment_about_attachment(
+    model: &Model,
+    a: &Aerostat,
+    wind_speed: f64,
+    r_att: &Vector3<f64>,
+    e: &Vector3<f64>,
+    scratch: &mut AerostatLoads,
+) -> Vector3<f64> {
+    let rotation = body_to_inertial(e.x, e.y, e.z);
+    let pose = Pose {
+        position: r_att - rotation * a.attachment,
+        velocity: Vector3::zeros(),
+        euler: *e,
+        omega: Vector3::zeros(),
+        rotation,
+    };
+    aerostat_loads_into(model, a, wind_speed, &pose, scratch);
+    rotation * (scratch.moment + a.attachment.cross(&(-scratch.force)))
+}
+
+/// The attitude `e` (φ, θ, ψ) of rigid body `a`, its attachment point at `r_att`, whose
+/// own loads have no moment about the attachment (MODEL.md section 7 in 3-D): damped
+/// Newton from `start` on the inertial moment's x, y components in (φ, θ), and with
+/// `yaw` also its z component in ψ. `None` when the Newton system is singular, a value
+/// is not finite or it does not converge in [`ATTITUDE_ITERATIONS`]: the caller keeps
+/// `start` and Newton on the full residual takes over.
+pub fn body_attitude(
+    model: &Model,
+    a: &Aerostat,
+    wind_speed: f64,
+    r_att: &Vector3<f64>,
+    start: &Vector3<f64>,
+    yaw: bool,
+) -> Option<Vector3<f64>> {
+    let mut scratch = AerostatLoads::default();
+    let m = if yaw { 3 } else { 2 };
+    let mut e = *start;
+    for _ in 0..ATTITUDE_ITERATIONS {
+        let g0 = moment_about_attachment(model, a, wind_speed, r_att, &e, &mut scratch);
+        let mut j = nalgebra::DMatrix::zeros(m, m);
+        for c in 0..m {
+            let mut e1 = e;
+            e1[c] += ATTITUDE_FD;
+            let g1 = moment_about_attachment(model, a, wind_speed, r_att, &e1, &mut scratch);
+            for r in 0..m {
+                j[(r, c)] = (g1[r] - g0[r]) / ATTITUDE_FD;
+            }
+        }
+        let rhs = nalgebra::DVector::from_fn(m, |r, _| -g0[r]);
+        let step = j.lu().solve(&rhs)?;
+        let size = step.amax();
+        if !size.is_finite() {
+            return None;
+        }
+        let damp = (ATTITUDE_MAX_STEP / size).min(1.0);
+        for c in 0..m {
+            e[c] += damp * step[c];
+        }
+        if size < ATTITUDE_STEP {
+            return Some(e);
+        }
+    }
+    None
+}
+
 pub fn network_stage(
     model: &Model,
     wind_speed: f64,
@@ -79,7 +173,10 @@ pub fn network_stage(
     let g = model.gravity;
     let attach = attachment_points(model)?;
     let psi = heading(model);
-    let rotation = body_to_inertial(0.0, 0.0, psi);
+    // Each body's Euler angles: level, heading into the wind, until step 3 balances them.
+    let mut attitude = vec![Vector3::new(0.0, 0.0, psi); model.bodies().len()];
+    let yaw = wind_speed > 0.0;
+    let arm = attach.iter().map(|p| p.norm()).fold(0.0, f64::max);
     // Points: free nodes of every line, then the bodies.
     let mut node_point = vec![];
     let mut count = 0;
@@ -111,7 +208,7 @@ pub fn network_stage(
         }
     }
     // The state of a set of points, at rest.
-    let state_of = |r: &[Vector3<f64>]| {
+    let state_of = |r: &[Vector3<f64>], attitude: &[Vector3<f64>]| {
         let mut x = vec![0.0; layout.len()];
         for (l, line) in model.lines().iter().enumerate() {
             for i in 1..line.elements() {
@@ -121,15 +218,16 @@ pub fn network_stage(
         }
         for (b, body) in model.bodies().iter().enumerate() {
             let k = layout.body(b);
+            let e = attitude[b];
             let centre = r[body_point[b]]
                 - if body.is_rigid() {
-                    rotation * attach[b]
+                    body_to_inertial(e.x, e.y, e.z) * attach[b]
                 } else {
                     Vector3::zeros()
                 };
             x[k + POSITION..k + POSITION + 3].copy_from_slice(centre.as_slice());
             if body.is_rigid() {
-                x[k + EULER + 2] = psi;
+                x[k + EULER..k + EULER + 3].copy_from_slice(e.as_slice());
             }
         }
         x
@@ -170,8 +268,19 @@ pub fn network_stage(
             ));
         }
         let r: Vec<Vector3<f64>> = solution.points.iter().map(|p| Vector3::new(p[0], p[1], p[2])).collect();
+        let mut turned: f64 = 0.0;
+        for (b, body) in model.bodies().iter().enumerate() {
+            if let BodyDynamics::Rigid(a) = &body.dynamics {
+                if let Some(e) = body_attitude(model, a, wind_speed, &r[body_point[b]], &attitude[b], yaw) {
+                    turned = turned.max((e - attitude[b]).amax());
+                    attitude[b] = e;
+                }
+            }
+        }
         record.last_change = match &shape {
-            Some((old, _)) => crate::numeric::max_abs(old.iter().zip(&r).map(|(a, b)| (a - b).norm())),
+            Some((old, _)) => {
+                crate::numeric::max_abs(old.iter().zip(&r).map(|(a, b)| (a - b).norm())).max(turned * arm)
+            }
             None => f64::INFINITY,
         };
         let converged = record.last_change < settings.alternation_tolerance;
@@ -181,7 +290,7 @@ pub fn network_stage(
         }
         // Loads on the new shape: weights, drag halves, the bodies' own loads.
         let (r, _) = shape.as_ref().expect("just set");
-        let l = loads(model, &damping, wind_speed, &state_of(r));
+        let l = loads(model, &damping, wind_speed, &state_of(r, &attitude));
         point_loads = vec![Vector3::zeros(); points];
         for (li, (line, line_loads)) in model.lines().iter().zip(&l.lines).enumerate() {
             let n = line.elements();
@@ -218,7 +327,7 @@ pub fn network_stage(
     let (r, stretch) = shape.expect("at least one alternation");
     check_shape(model, wind_speed, &elements, &stretch, &r, &node_point, &body_point)?;
     Ok(NetworkStage {
-        state: state_of(&r),
+        state: state_of(&r, &attitude),
         record,
     })
 }
