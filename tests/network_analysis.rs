@@ -6,6 +6,7 @@
 //! exactly degenerate pairs.
 
 use aerostab::analysis::analyze;
+use aerostab::linearize::BlockKind;
 use aerostab::model::network::sets::set_b;
 use aerostab::model::network::{Network, NetworkSpec, Pointing};
 use aerostab::settings::Settings;
@@ -83,11 +84,12 @@ fn modes_are_named_per_group_and_d3_pairs_are_degenerate_at_zero_wind() {
     let network = set_b_network();
     let a = analyze(&network.model, 0.0, &Settings::default()).expect("analyses");
     assert_eq!(
-        a.blocks.len(),
-        1,
-        "winches 2 and 3 are off the x-z plane: one full block"
+        a.blocks.iter().map(|b| b.kind).collect::<Vec<_>>(),
+        vec![BlockKind::Symmetric, BlockKind::Antisymmetric],
+        "θ_ze = 0, U = 0: the plane φ = 0 (tethers 2 and 3 swapped) splits A"
     );
-    let modes = &a.blocks[0].modes;
+    // A D3 pair has one member in each block: pool them.
+    let modes: Vec<&aerostab::modes::Mode> = a.modes().collect();
     let names: Vec<&str> = modes.iter().map(|m| m.name.as_str()).collect();
     // The lowest modes: the sphere swinging on the leash, then P on its three tethers.
     assert!(
@@ -96,7 +98,7 @@ fn modes_are_named_per_group_and_d3_pairs_are_degenerate_at_zero_wind() {
         &names[..6]
     );
     assert!(names.iter().all(|n| !n.is_empty()));
-    for m in modes {
+    for m in &modes {
         assert!(
             [
                 "tether1.",

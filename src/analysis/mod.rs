@@ -1,5 +1,5 @@
 //! The whole chain at one wind speed: trim → element damping at the trim → state matrix
-//! → long/lat split → eigen-analysis and classification of each block → references.
+//! → block split by mirror symmetry → eigen-analysis and classification of each block → references.
 //! [`probe`] is the cheap version for one mode (the bisection of a stability crossing).
 
 pub mod compliance;
@@ -7,7 +7,7 @@ pub mod probe;
 
 use nalgebra::Complex;
 
-use crate::linearize::{self, split::split, BlockKind, Coupling, LinearizeError, StateMatrix};
+use crate::linearize::{self, split::split_at, Basis, BlockKind, Coupling, LinearizeError, StateMatrix, Symmetry};
 use crate::model::{ElementDamping, Model};
 use crate::modes::{self, geometry::TrimGeometry, groups::Groups, reference, Mode, ModesError};
 use crate::settings::Settings;
@@ -17,10 +17,14 @@ use crate::trim::{self, Trim, TrimError, TrimSummary};
 #[derive(Debug, Clone)]
 pub struct BlockAnalysis {
     pub kind: BlockKind,
-    /// Names of the block's states, in block order.
+    /// Names of the block's coordinates, in block order (the states' names for a
+    /// selection, `….sym` / `….anti` for a network on a mirror plane).
     pub states: Vec<String>,
-    /// Full-state indices of the block's states.
+    /// Full-state indices of the block's states; empty for combined coordinates (map a
+    /// block vector v to the full state with `basis`: Qv).
     pub indices: Vec<usize>,
+    /// The block's coordinates in the full state.
+    pub basis: Basis,
     /// Every eigenvalue of the block (both members of each conjugate pair).
     pub eigenvalues: Vec<Complex<f64>>,
     /// One mode per eigenvalue with Im λ ≥ 0, by increasing ω_n.
@@ -57,8 +61,11 @@ pub struct Analysis {
     pub damping: ElementDamping,
     pub state_matrix: StateMatrix,
     pub coupling: Coupling,
-    /// The blocks of the layout's symmetry: longitudinal, then lateral, for the single
-    /// tether.
+    /// The symmetry of the split: the layout's y = 0 plane, a network's mirror plane, or
+    /// none and why.
+    pub symmetry: Symmetry,
+    /// The blocks of the trim's symmetry: longitudinal, then lateral, for the single
+    /// tether; symmetric, then antisymmetric, for a network on a mirror plane.
     pub blocks: Vec<BlockAnalysis>,
     pub references: Vec<reference::Reference>,
 }
@@ -123,13 +130,12 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
         return Err(AnalysisError::NoTrim { trim: Box::new(trim) });
     }
     let u = trim.wind_speed;
-    let layout = model.layout();
     let summary = TrimSummary::of(model, &trim);
     let damping = ElementDamping::at_trim_of_lines(model.lines(), model.gravity, &summary.element_tensions);
     let sm = linearize::state_matrix(model, &damping, &trim, &settings.linearize)?;
     let frozen = model.frozen_rotation();
-    let (blocks, coupling) = split(layout, &sm.a, frozen);
-    let (half_blocks, _) = split(layout, &sm.a_half_step, frozen);
+    let (blocks, coupling, symmetry) = split_at(model, &trim.state, u, &sm.a, frozen);
+    let half_blocks: Vec<linearize::Block> = blocks.iter().map(|b| b.of(&sm.a_half_step)).collect();
     let geometry = TrimGeometry::of(model, &trim);
     let groups = Groups::of(model);
     let references = reference::references(model, summary.top_tension, &geometry);
@@ -147,8 +153,9 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
         .map_err(modes_error)?;
         Ok(BlockAnalysis {
             kind: block.kind,
-            states: block.states.iter().map(|&i| sm.names[i].clone()).collect(),
-            indices: block.states.clone(),
+            states: block.basis.names(&sm.names),
+            indices: block.basis.selection().map(<[usize]>::to_vec).unwrap_or_default(),
+            basis: block.basis.clone(),
             eigenvalues,
             modes,
         })
@@ -165,6 +172,7 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
         damping,
         state_matrix: sm,
         coupling,
+        symmetry,
         blocks: analysed,
         references,
     })

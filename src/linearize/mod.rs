@@ -1,12 +1,17 @@
 //! Linearization at a trim: the state matrix by central differences ([`fd`]), its error
-//! estimate, and the longitudinal/lateral split ([`split`]). MODEL.md sections 8–9.
+//! estimate, and the block split by mirror symmetry ([`split`]: the plane of the trim,
+//! [`plane`]; the block coordinates, [`basis`]). MODEL.md sections 8–9, NETWORK.md
+//! section 10.
 
+pub mod basis;
 pub mod error;
 pub mod fd;
+pub mod plane;
 pub mod split;
 
+pub use basis::Basis;
 pub use error::LinearizeError;
-pub use split::{Block, BlockKind, Coupling};
+pub use split::{Block, BlockKind, Coupling, Symmetry};
 
 use nalgebra::DMatrix;
 use serde::Serialize;

@@ -19,10 +19,20 @@
 //! the single tether), the odd block the lateral one (2n + 4). Without the symmetry the
 //! layout has one block of every state.
 //!
+//! **General mirror planes** (NETWORK.md section 10, [`mirror`]): a vertical plane at any
+//! azimuth φ that maps the topology onto itself, swapping lines (the network's tethers 2
+//! and 3 at φ = 0); its map Π is block-diagonal orthogonal, and its blocks are over
+//! combined (symmetric, antisymmetric) coordinates, not over subsets of states. Which plane
+//! a trim lies on (wind, trim symmetry) is decided by `crate::linearize::split`.
+//!
 //! **Sparsity**: every node and body is a *point*; an element joins the points at its two
 //! ends (an anchor is no point). The derivative of a state of point P depends only on the
 //! states of P and of the points that share an element with P (the element law is local,
 //! MODEL.md section 4; a rigid body's 12 derivatives depend on all of its 12 states).
+
+mod mirror;
+
+pub use mirror::{MirrorMap, TopologyMirror, ANCHOR_TOLERANCE, ROPE_TOLERANCE};
 
 use super::auxiliary::LinearAuxiliary;
 use super::topology::{Body, End, Line};
@@ -68,10 +78,14 @@ pub enum Parity {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum BlockKind {
-    /// The mirror-even states.
+    /// The mirror-even states (plane y = 0, every point its own image).
     Longitudinal,
-    /// The mirror-odd states.
+    /// The mirror-odd states (plane y = 0, every point its own image).
     Lateral,
+    /// The symmetric coordinates of a network on a mirror plane ([`MirrorMap`]).
+    Symmetric,
+    /// The antisymmetric coordinates of a network on a mirror plane ([`MirrorMap`]).
+    Antisymmetric,
     /// Every state (no mirror symmetry).
     Full,
 }
@@ -81,6 +95,8 @@ impl BlockKind {
         match self {
             Self::Longitudinal => "longitudinal",
             Self::Lateral => "lateral",
+            Self::Symmetric => "symmetric",
+            Self::Antisymmetric => "antisymmetric",
             Self::Full => "full",
         }
     }
@@ -151,7 +167,11 @@ pub struct StateLayout {
     line_points: Vec<usize>,
     body_points: Vec<usize>,
     points: Vec<Point>,
+    line_names: Vec<String>,
+    body_names: Vec<String>,
     mirror_symmetric: bool,
+    /// The planes through the vertical axis that map the topology onto itself.
+    mirror_planes: Vec<TopologyMirror>,
     /// Per auxiliary group: its first state and its rows' dependencies on its own states.
     auxiliary: Vec<AuxiliaryBlock>,
     /// (mechanical column, auxiliary row) pairs: the auxiliary rows reading a mechanical state.
@@ -260,7 +280,10 @@ impl StateLayout {
             line_points,
             body_points,
             points,
+            line_names: lines.iter().map(|l| l.name.clone()).collect(),
+            body_names: bodies.iter().map(|b| b.name.clone()).collect(),
             mirror_symmetric,
+            mirror_planes: mirror::topology_mirrors(bodies, lines),
             auxiliary: vec![],
             auxiliary_reads: vec![],
             colouring: Colouring::plain(0, 0),
@@ -380,6 +403,15 @@ impl StateLayout {
 
     pub fn lateral_indices(&self) -> Vec<usize> {
         (0..self.len()).filter(|&i| !self.is_longitudinal(i)).collect()
+    }
+
+    /// The prefix of line `line`'s state names: empty with one line, else `{name}.`.
+    fn prefix(&self, line: usize) -> String {
+        if self.lines() == 1 {
+            String::new()
+        } else {
+            format!("{}.", self.line_names[line])
+        }
     }
 
     /// The point (node or body) of a state.

@@ -319,7 +319,7 @@ pub fn resolve_duplicates(classes: &mut [Classification], block: BlockKind) {
             && match block {
                 BlockKind::Lateral => true,
                 BlockKind::Longitudinal => false,
-                BlockKind::Full => c.out_of_plane,
+                BlockKind::Full | BlockKind::Symmetric | BlockKind::Antisymmetric => c.out_of_plane,
             }
     };
     // Claimants of different names never interact, so the order is by name first; within

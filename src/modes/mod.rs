@@ -82,10 +82,7 @@ pub fn analyze_block(
     let evidence: Vec<_> = pairs
         .into_iter()
         .map(|p| -> Result<_, ModesError> {
-            let mut full = DVector::from_element(full_len, Complex::new(0.0, 0.0));
-            for (k, &i) in block.states.iter().enumerate() {
-                full[i] = p.vector[k];
-            }
+            let full = block.basis.to_full(&p.vector, full_len);
             let d = energy::modal_displacement(model, groups, geometry, &full);
             let energy = energy::modal_energy(model, groups, geometry, &d);
             let (shares, total) = (energy::shares_of(groups, &energy), energy.total);

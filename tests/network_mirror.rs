@@ -1,0 +1,244 @@
+//! Mirror-plane blocks of the tri-tethered sphere system (NETWORK.md section 10; section 13,
+//! checks 2 and 3): set B in the symmetric configuration (θ_ze = 0), wind toward θ_w = 0,
+//! so the plane φ = 0 (the x–z plane, swapping tethers 2 and 3) holds the system at U = 0
+//! and U = 6 m/s. The mirror map commutes with f, the symmetric and antisymmetric blocks
+//! carry every eigenvalue of A, the coupling between them is finite-difference noise, and a
+//! load normal to the plane moves no symmetric output.
+
+use aerostab::analysis::{analyze, Analysis};
+use aerostab::linearize::{BlockKind, Symmetry};
+use aerostab::model::network::builder::{AEROSTAT, LEASH};
+use aerostab::model::network::sets::set_b;
+use aerostab::model::network::{Network, NetworkSpec, Pointing};
+use aerostab::model::state::VELOCITY;
+use aerostab::model::state_derivative;
+use aerostab::modes::eigen::eigenvalues;
+use aerostab::settings::Settings;
+use aerostab::trim::network_lengths::passive_lengths;
+use nalgebra::{Complex, DMatrix, DVector};
+
+/// Π is orthogonal and Q_s, Q_a orthonormal, complementary and invariant (±1) to
+/// round-off: entries are 0, ±1, ±1/√2 and S's cos/sin of 0. Measured: exact (0).
+const ORTHOGONALITY: f64 = 1e-14;
+
+/// f(ΠX) against Πf(X) at a perturbed state, relative to max |f|: the same arithmetic on
+/// mirrored operands, so round-off of the force sums. Measured 1e-13 at U = 6 m/s.
+const COMMUTES: f64 = 1e-11;
+
+/// The trim's antisymmetric coordinates (relative, as the split measures them): Newton
+/// converges to a symmetric equilibrium. Measured ≤ 5e-16 (U = 0 and 6 m/s).
+const TRIM_ASYMMETRY: f64 = 1e-12;
+
+/// Coupling blocks Q_aᵀAQ_s and Q_sᵀAQ_a against max |A|: A is a central difference of a
+/// mirror-equivariant f at a symmetric trim, but the steps are along x, y, z, not along
+/// the plane's combined coordinates, so the coupling is finite-difference noise (MODEL.md
+/// section 9: ≈ 1e-8 relative, from the h-versus-h/2 change of A). Measured 7e-12 (U = 0)
+/// and 5e-12 (U = 6 m/s).
+const COUPLING: f64 = 1e-9;
+
+/// Each block eigenvalue matched to the nearest unused eigenvalue of the full A, relative
+/// to max |λ|: the blocks are an orthogonal similarity of A with the coupling (noise)
+/// dropped; D3 pairs at U = 0 are split by FD noise in A but not in the blocks (one member
+/// per block), so they match to the FD error. Measured 8e-14 (U = 0) and 2e-15 (U = 6 m/s).
+const SAME_EIGENVALUES: f64 = 1e-10;
+
+/// A force normal to the plane at the aerostat: the symmetric outputs' first-order change
+/// against the antisymmetric ones'. Measured 3e-11 for the coordinates and 0 for the
+/// tensions (FD noise of A and of the tension differences).
+const NO_SYMMETRIC_RESPONSE: f64 = 1e-8;
+
+fn set_b_network() -> Network {
+    let set = set_b();
+    let pointing = Pointing::zenith();
+    let p_d = set.geometry.desired_position(&pointing);
+    let chords = set.geometry.chords(&p_d).map(|c| c.length);
+    let mut spec = NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere");
+    let settings = Settings::default();
+    spec.tether_lengths = passive_lengths(&spec, &settings.trim, 1e-8).expect("lengths").lengths;
+    Network::build(&spec).expect("builds")
+}
+
+fn max_abs(m: &DMatrix<f64>) -> f64 {
+    m.iter().fold(0.0, |a, v| a.max(v.abs()))
+}
+
+/// The largest distance from a block eigenvalue to the nearest unused full one.
+fn unmatched(blocks: &[Complex<f64>], full: &[Complex<f64>]) -> f64 {
+    assert_eq!(blocks.len(), full.len(), "the blocks carry every eigenvalue");
+    let mut used = vec![false; full.len()];
+    let mut worst: f64 = 0.0;
+    for b in blocks {
+        let (k, d) = full
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| !used[*k])
+            .map(|(k, f)| (k, (f - b).norm()))
+            .min_by(|x, y| x.1.total_cmp(&y.1).then(x.0.cmp(&y.0)))
+            .expect("one unused");
+        used[k] = true;
+        worst = worst.max(d);
+    }
+    worst
+}
+
+#[test]
+fn the_layout_finds_the_three_planes_and_the_map_is_orthogonal() {
+    let network = set_b_network();
+    let layout = network.model.layout();
+    let planes = layout.mirror_planes();
+    let azimuths: Vec<f64> = planes.iter().map(|p| p.azimuth.to_degrees().round()).collect();
+    assert_eq!(azimuths, vec![0.0, 60.0, 120.0]);
+    // σ: tethers (2, 3), (1, 2), (1, 3) swap; the leash is its own image.
+    assert_eq!(planes[0].line_image, vec![0, 2, 1, LEASH]);
+    assert_eq!(planes[1].line_image, vec![1, 0, 2, LEASH]);
+    assert_eq!(planes[2].line_image, vec![2, 1, 0, LEASH]);
+    let n = layout.len();
+    for plane in planes {
+        let map = layout.mirror_map(plane).expect("no auxiliary states");
+        let (pi, qs, qa) = (&map.matrix, &map.symmetric, &map.antisymmetric);
+        assert_eq!(qs.ncols() + qa.ncols(), n);
+        let identity = |k: usize| DMatrix::<f64>::identity(k, k);
+        let worst = [
+            max_abs(&(pi * pi - identity(n))),
+            max_abs(&(qs.transpose() * qs - identity(qs.ncols()))),
+            max_abs(&(qa.transpose() * qa - identity(qa.ncols()))),
+            max_abs(&(qs.transpose() * qa)),
+            max_abs(&(pi * qs - qs)),
+            max_abs(&(pi * qa + qa)),
+        ]
+        .into_iter()
+        .fold(0.0, f64::max);
+        assert!(worst <= ORTHOGONALITY, "plane {}: {worst}", plane.azimuth);
+    }
+    // Names: swapped pairs by inertial component, self-mapped points along l̂, z, m̂.
+    let map = layout.mirror_map(&planes[0]).unwrap();
+    for name in [
+        "tethers2+3.node7.y.sym",
+        "tethers2+3.node7.vz.sym",
+        "tether1.node3.l.sym",
+        "payload.vz.sym",
+    ] {
+        assert!(map.symmetric_names.iter().any(|s| s == name), "{name}");
+    }
+    for name in [
+        "tethers2+3.node7.y.anti",
+        "tether1.node3.m.anti",
+        "aerostat.vm.anti",
+        "leash.node2.m.anti",
+    ] {
+        assert!(map.antisymmetric_names.iter().any(|s| s == name), "{name}");
+    }
+}
+
+#[test]
+fn the_mirror_map_commutes_with_the_state_derivative() {
+    let network = set_b_network();
+    let model = &network.model;
+    let settings = Settings::default();
+    let u = 6.0;
+    let t = aerostab::trim::trim(model, u, &settings.trim).expect("starts");
+    assert!(t.converged());
+    let map = model.layout().mirror_map(&model.layout().mirror_planes()[0]).unwrap();
+    let damping = network.element_damping(&network.element_tensions(&t.state));
+    // A perturbation of every state (positions by centimetres, velocities by cm/s).
+    let x = DVector::from_iterator(
+        t.state.len(),
+        t.state
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v + 0.01 * ((i * 7919 % 13) as f64 - 6.0) / 6.0),
+    );
+    let mirrored = &map.matrix * &x;
+    let f = DVector::from_vec(state_derivative(model, &damping, u, x.as_slice()));
+    let f_mirrored = DVector::from_vec(state_derivative(model, &damping, u, mirrored.as_slice()));
+    let scale = f.amax();
+    let worst = (&f_mirrored - &map.matrix * &f).amax() / scale;
+    println!("f(ΠX) − Πf(X): {worst:e} of max |f| = {scale:e}");
+    assert!(worst <= COMMUTES, "{worst}");
+}
+
+fn check_blocks(a: &Analysis, label: &str) {
+    let Symmetry::Plane { azimuth, asymmetry } = a.symmetry else {
+        panic!("{label}: not split: {:?}", a.symmetry);
+    };
+    assert_eq!(azimuth, 0.0, "{label}");
+    assert!(asymmetry <= TRIM_ASYMMETRY, "{label}: trim asymmetry {asymmetry}");
+    let kinds: Vec<BlockKind> = a.blocks.iter().map(|b| b.kind).collect();
+    assert_eq!(kinds, vec![BlockKind::Symmetric, BlockKind::Antisymmetric], "{label}");
+    assert_eq!(BlockKind::Symmetric.as_str(), "symmetric");
+    assert_eq!(BlockKind::Antisymmetric.as_str(), "antisymmetric");
+    let (sym, anti) = (&a.blocks[0], &a.blocks[1]);
+    assert!(sym.states.iter().all(|s| s.ends_with(".sym")), "{label}");
+    assert!(anti.states.iter().all(|s| s.ends_with(".anti")), "{label}");
+    assert!(sym.states.iter().any(|s| s == "tethers2+3.node7.y.sym"));
+    assert!(anti.states.iter().any(|s| s == "tethers2+3.node7.y.anti"));
+    // 3 tethers × 19 nodes + 4 leash nodes + P + sphere = 63 points, 378 states: per
+    // self-mapped point 4 sym and 2 anti, per swapped pair of points 6 and 6.
+    assert_eq!(
+        (sym.states.len(), anti.states.len()),
+        (19 * 6 + 25 * 4, 19 * 6 + 25 * 2)
+    );
+    assert!(sym.indices.is_empty() && anti.indices.is_empty());
+    let relative = a.coupling.relative;
+    println!("{label}: coupling {relative:e}, trim asymmetry {asymmetry:e}");
+    assert!(relative <= COUPLING, "{label}: coupling {relative}");
+    let full = eigenvalues(&a.state_matrix.a).expect("eigenvalues");
+    let blocks: Vec<Complex<f64>> = a.blocks.iter().flat_map(|b| b.eigenvalues.iter().copied()).collect();
+    let scale = full.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    let worst = unmatched(&blocks, &full) / scale;
+    println!("{label}: eigenvalues matched to {worst:e} of max |λ| = {scale:e}");
+    assert!(worst <= SAME_EIGENVALUES, "{label}: {worst}");
+    // The modes' full-state vectors are Qv: the swing of the sphere across the plane is
+    // antisymmetric, so it is named in the antisymmetric block.
+    assert!(
+        anti.modes.iter().any(|m| m.name.starts_with("leash.pendulum")),
+        "{label}: {:?}",
+        anti.modes.iter().take(4).map(|m| &m.name).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn symmetric_and_antisymmetric_blocks_carry_every_eigenvalue_at_zero_and_six_metres_per_second() {
+    let network = set_b_network();
+    for u in [0.0, 6.0] {
+        let a = analyze(&network.model, u, &Settings::default()).expect("analyses");
+        check_blocks(&a, &format!("U = {u}"));
+    }
+}
+
+/// NETWORK.md check 3: a static force along v̂ = ŷ (θ_w = 0) at the aerostat, first order:
+/// `A δx = −b`. No symmetric coordinate moves, tether 1's and the leash's tensions do not
+/// change, and tethers 2 and 3 change by equal and opposite amounts.
+#[test]
+fn a_load_normal_to_the_plane_moves_no_symmetric_output() {
+    let network = set_b_network();
+    let model = &network.model;
+    let a = analyze(model, 6.0, &Settings::default()).expect("analyses");
+    let layout = model.layout();
+    let n = layout.len();
+    let mut b = DVector::zeros(n);
+    b[layout.body(AEROSTAT) + VELOCITY + 1] = 1.0;
+    let dx = a.state_matrix.a.clone().lu().solve(&(-b)).expect("A is invertible");
+    let map = layout.mirror_map(&layout.mirror_planes()[0]).unwrap();
+    let (qs, qa) = (map.symmetric.transpose() * &dx, map.antisymmetric.transpose() * &dx);
+    let symmetric = qs.amax() / qa.amax();
+    println!("symmetric response {symmetric:e} of the antisymmetric {:e}", qa.amax());
+    assert!(symmetric <= NO_SYMMETRIC_RESPONSE, "{symmetric}");
+    // Tensions at P to first order, by a central difference along δx.
+    let h = 1e-3 / dx.amax();
+    let at = |s: f64| {
+        let x: Vec<f64> = a.trim.state.iter().zip(dx.iter()).map(|(x, d)| x + s * h * d).collect();
+        let t = network.element_tensions(&x);
+        [0, 1, 2, LEASH].map(|l| *t[l].last().unwrap())
+    };
+    let (plus, minus) = (at(1.0), at(-1.0));
+    let dt: Vec<f64> = (0..4).map(|k| (plus[k] - minus[k]) / (2.0 * h)).collect();
+    let scale = dt[1].abs();
+    assert!(scale > 0.0, "tethers 2 and 3 take the load");
+    let worst = [dt[0].abs(), dt[3].abs(), (dt[1] + dt[2]).abs()]
+        .into_iter()
+        .fold(0.0, f64::max)
+        / scale;
+    println!("dT/dF: {dt:?}, symmetric part {worst:e}");
+    assert!(worst <= NO_SYMMETRIC_RESPONSE, "{dt:?}");
+}
