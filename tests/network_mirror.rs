@@ -6,9 +6,11 @@
 //! load normal to the plane moves no symmetric output.
 
 use aerostab::analysis::{analyze, Analysis};
+use aerostab::linearize::plane::{choose, PlaneChoice, Whole};
 use aerostab::linearize::{BlockKind, Symmetry};
-use aerostab::model::network::builder::{AEROSTAT, LEASH};
+use aerostab::model::network::builder::{AEROSTAT, LEASH, PAYLOAD};
 use aerostab::model::network::sets::set_b;
+use aerostab::model::network::symmetry::mirror_planes;
 use aerostab::model::network::{Network, NetworkSpec, Pointing};
 use aerostab::model::state::VELOCITY;
 use aerostab::model::state_derivative;
@@ -241,4 +243,71 @@ fn a_load_normal_to_the_plane_moves_no_symmetric_output() {
         / scale;
     println!("dT/dF: {dt:?}, symmetric part {worst:e}");
     assert!(worst <= NO_SYMMETRIC_RESPONSE, "{dt:?}");
+}
+
+/// A network of set B pointing at (θ_ze, θ_az) [deg] with the wind toward θ_w [deg], its
+/// tethers cut to the chords (the topology only: no trim).
+fn pointed(zenith: f64, azimuth: f64, wind: f64) -> Network {
+    let set = set_b();
+    let pointing = Pointing::from_degrees(zenith, azimuth);
+    let p_d = set.geometry.desired_position(&pointing);
+    let chords = set.geometry.chords(&p_d).map(|c| c.length);
+    let spec = NetworkSpec::of_set(&set, pointing, wind.to_radians(), chords).expect("set B has a sphere");
+    Network::build(&spec).expect("builds")
+}
+
+/// The planes the layout derives from its anchors and rope lengths are those NETWORK.md
+/// section 3.2 gives from the pointing alone (U = 0: the wind plays no part).
+#[test]
+fn the_layout_planes_are_the_spec_planes_of_the_pointing() {
+    for (zenith, azimuth) in [
+        (0.0, 0.0),
+        (60.0, 0.0),
+        (60.0, 30.0),
+        (60.0, 60.0),
+        (60.0, 300.0),
+        (30.0, 180.0),
+    ] {
+        let network = pointed(zenith, azimuth, 0.0);
+        let derived: Vec<f64> = network
+            .model
+            .layout()
+            .mirror_planes()
+            .iter()
+            .map(|p| p.azimuth.to_degrees().round())
+            .collect();
+        let spec: Vec<f64> = mirror_planes(&network.spec.pointing, 0.0, 0.0)
+            .iter()
+            .map(|p| p.azimuth.to_degrees().round())
+            .collect();
+        assert_eq!(derived, spec, "θ_ze = {zenith}°, θ_az = {azimuth}°");
+    }
+}
+
+/// Off the planes A is kept whole, with the reason: wind across every plane, or a trim
+/// that is not symmetric.
+#[test]
+fn a_configuration_off_the_planes_is_kept_whole_and_says_why() {
+    let network = pointed(0.0, 0.0, 30.0);
+    let x = network.straight_state(&network.spec.desired_position());
+    match choose(&network.model, &x, 6.0) {
+        PlaneChoice::Whole(Whole::WindOffPlanes { wind_azimuth, planes }) => {
+            assert!((wind_azimuth.to_degrees() - 30.0).abs() < 1e-9);
+            assert_eq!(planes.len(), 3);
+        }
+        other => panic!("{other:?}"),
+    }
+    // At U = 0 the same state is symmetric about φ = 0 (straight tethers, P on the axis).
+    assert!(matches!(choose(&network.model, &x, 0.0), PlaneChoice::Plane { .. }));
+    // Push P across every plane: no plane holds the state.
+    let mut pushed = x.clone();
+    let k = network.model.layout().body(PAYLOAD);
+    pushed[k] += 0.3;
+    pushed[k + 1] += 0.2;
+    match choose(&network.model, &pushed, 0.0) {
+        PlaneChoice::Whole(Whole::AsymmetricTrim {
+            asymmetry, tolerance, ..
+        }) => assert!(asymmetry > 1e3 * tolerance, "{asymmetry}"),
+        other => panic!("{other:?}"),
+    }
 }
