@@ -283,7 +283,7 @@ impl StateLayout {
             line_names: lines.iter().map(|l| l.name.clone()).collect(),
             body_names: bodies.iter().map(|b| b.name.clone()).collect(),
             mirror_symmetric,
-            mirror_planes: mirror::topology_mirrors(bodies, lines),
+            mirror_planes: mirror::topology_mirrors(lines),
             auxiliary: vec![],
             auxiliary_reads: vec![],
             colouring: Colouring::plain(0, 0),

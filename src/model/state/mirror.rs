@@ -28,7 +28,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 
 use super::{StateKind, StateLayout};
 use crate::model::params::Tether;
-use crate::model::topology::{Body, End, Line};
+use crate::model::topology::{End, Line};
 
 /// Reflected anchors match within this fraction of the largest anchor radius (1 for
 /// anchors at the origin): far above the rounding of `R(cos β, sin β, 0)` (~1e-16), far
@@ -139,8 +139,8 @@ fn line_images(lines: &[Line], phi: f64, tolerance: f64) -> Option<Vec<usize>> {
 }
 
 /// The planes through the vertical axis that map the topology onto itself, by increasing
-/// azimuth (see the module doc). Bodies must not be swapped: they are their own images.
-pub(super) fn topology_mirrors(_bodies: &[Body], lines: &[Line]) -> Vec<TopologyMirror> {
+/// azimuth (see the module doc). Bodies are their own images.
+pub(super) fn topology_mirrors(lines: &[Line]) -> Vec<TopologyMirror> {
     let anchors: Vec<Vector3<f64>> = lines
         .iter()
         .flat_map(|l| l.ends())
