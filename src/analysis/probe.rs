@@ -18,7 +18,7 @@
 use nalgebra::{Complex, DVector};
 
 use super::AnalysisError;
-use crate::linearize::{self, split::split, BlockKind};
+use crate::linearize::{self, split::split_at, BlockKind};
 use crate::model::{ElementDamping, Model};
 use crate::modes::track::{mac, Trackable};
 use crate::modes::{eigen, Mode, ModeMetrics, StabilityRule};
@@ -79,18 +79,18 @@ pub fn probe_mode(
         wind_speed: trim.wind_speed,
         source,
     };
-    let layout = model.layout();
     let summary = TrimSummary::of(model, trim);
     let damping = ElementDamping::at_trim_of_lines(model.lines(), model.gravity, &summary.element_tensions);
     let sm = linearize::state_matrix(model, &damping, trim, &settings.linearize)?;
     let frozen = model.frozen_rotation();
-    let of_kind = |blocks: Vec<linearize::Block>| blocks.into_iter().find(|b| b.kind == kind);
-    let (Some(block), Some(half)) = (
-        of_kind(split(layout, &sm.a, frozen).0),
-        of_kind(split(layout, &sm.a_half_step, frozen).0),
-    ) else {
+    let Some(block) = split_at(model, &trim.state, trim.wind_speed, &sm.a, frozen)
+        .0
+        .into_iter()
+        .find(|b| b.kind == kind)
+    else {
         return Ok(None);
     };
+    let half = block.of(&sm.a_half_step);
     let (block, half) = (&block, &half);
     if previous.len() != block.matrix.nrows() {
         return Ok(None);

@@ -78,11 +78,21 @@ pub fn evaluate(case: &str, analysis: &Result<Analysis, CheckError>, e: Expectat
             return r;
         }
     };
-    let found: Vec<_> = a.block(e.block).named(e.mode).collect();
+    let Some(block) = a.find_block(e.block) else {
+        let kinds: Vec<&str> = a.blocks.iter().map(|b| b.kind.as_str()).collect();
+        r.reason = Some(format!(
+            "no {} block at U = {} m/s (the analysis has: {})",
+            e.block.as_str(),
+            fmt_num(e.wind_speed),
+            kinds.join(", ")
+        ));
+        return r;
+    };
+    let found: Vec<_> = block.named(e.mode).collect();
     let m = match found.as_slice() {
         [m] => *m,
         [] => {
-            let names: Vec<&str> = a.block(e.block).modes.iter().take(8).map(|m| m.name.as_str()).collect();
+            let names: Vec<&str> = block.modes.iter().take(8).map(|m| m.name.as_str()).collect();
             r.reason = Some(format!(
                 "no {} mode named `{}` at U = {} m/s (lowest modes: {})",
                 e.block.as_str(),

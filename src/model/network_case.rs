@@ -263,12 +263,6 @@ pub fn spec_of(case: &super::case::Case, lengths: [f64; 3]) -> Result<super::net
             ))
         }
     };
-    let sphere = n.sphere.as_ref().ok_or_else(|| {
-        missing(
-            "network.sphere",
-            "the streamlined aerostat on the leash is not built yet: give `network.sphere`",
-        )
-    })?;
     let payload = PayloadParams {
         diameter: n.payload.diameter,
         mass: n.payload.mass,
@@ -303,15 +297,24 @@ pub fn spec_of(case: &super::case::Case, lengths: [f64; 3]) -> Result<super::net
             buoyancy: n.payload.buoyancy,
             ..PayloadSpec::of(&payload)
         },
-        aerostat: Aerostat::Sphere {
-            drag: DragLaw::Constant(sphere.drag_coefficient),
-            params: SphereParams {
-                diameter: sphere.diameter,
-                mass: sphere.mass,
-                buoyancy: sphere.buoyancy,
-                drag_coefficient: sphere.drag_coefficient,
-                source: "case file",
+        aerostat: match (&n.sphere, &case.aerostat) {
+            (Some(sphere), None) => Aerostat::Sphere {
+                drag: DragLaw::Constant(sphere.drag_coefficient),
+                params: SphereParams {
+                    diameter: sphere.diameter,
+                    mass: sphere.mass,
+                    buoyancy: sphere.buoyancy,
+                    drag_coefficient: sphere.drag_coefficient,
+                    source: "case file",
+                },
             },
+            (None, Some(streamlined)) => Aerostat::Streamlined(Box::new(streamlined.clone())),
+            _ => {
+                return Err(missing(
+                    "network.sphere",
+                    "give exactly one aerostat: `network.sphere` or a streamlined `aerostat` section",
+                ))
+            }
         },
         environment: Environment {
             air_density: case.environment.air_density,

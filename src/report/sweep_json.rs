@@ -147,11 +147,21 @@ impl SweepReport {
     /// The blocks the analyses carry, in their order: the keys of the first analysed
     /// point's eigenvalues; [`CASE_BLOCKS`] when no point was analysed.
     pub fn blocks(&self) -> Vec<BlockKind> {
-        self.points
-            .iter()
-            .find_map(|p| p.eigenvalues.as_ref())
-            .map(|e| e.kinds().collect())
-            .unwrap_or_else(|| CASE_BLOCKS.to_vec())
+        // Every point's blocks, in order of first appearance (a network's split can differ
+        // between speeds: whole at a zero-wind yaw drift, symmetric/antisymmetric in wind).
+        let mut kinds = vec![];
+        for e in self.points.iter().filter_map(|p| p.eigenvalues.as_ref()) {
+            for k in e.kinds() {
+                if !kinds.contains(&k) {
+                    kinds.push(k);
+                }
+            }
+        }
+        if kinds.is_empty() {
+            CASE_BLOCKS.to_vec()
+        } else {
+            kinds
+        }
     }
 }
 

@@ -151,7 +151,7 @@ fn trial(
     }
     let a = analyze_trim(model, trim, settings).ok()?;
     let best = a
-        .block(kind)
+        .find_block(kind)?
         .modes
         .iter()
         .map(|m| (match_score(&lo.mode, m, &settings.tracking), m))

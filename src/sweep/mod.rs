@@ -200,7 +200,11 @@ fn analyze_speeds(model: &Model, speeds: &[f64], settings: &Settings) -> Vec<Swe
 pub fn run_sweep(model: &Model, speeds: &[f64], settings: &Settings) -> Sweep {
     let points = analyze_speeds(model, speeds, settings);
     let mut tracks = vec![];
-    for (kind, _) in model.layout().blocks() {
+    let mut kinds = queries::block_kinds(&points);
+    if kinds.is_empty() {
+        kinds = model.layout().blocks().into_iter().map(|(kind, _)| kind).collect();
+    }
+    for kind in kinds {
         tracks.extend(track_block(&points, kind, settings, tracks.len()));
     }
     let instability_ranges = instability_ranges(model, &points, &tracks, settings);

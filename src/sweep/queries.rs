@@ -111,11 +111,7 @@ impl Sweep {
     /// The blocks the analyses carry, in their order (those of the first analysed point;
     /// every point of one model has the same); none when no point was analysed.
     pub fn blocks(&self) -> Vec<BlockKind> {
-        self.points
-            .iter()
-            .find_map(|p| p.analysis())
-            .map(|a| a.blocks.iter().map(|b| b.kind).collect())
-            .unwrap_or_default()
+        block_kinds(&self.points)
     }
 
     /// The sweep's wind speeds, in point order [m/s].
@@ -238,4 +234,18 @@ impl Sweep {
     pub fn unstable_ranges(&self) -> Vec<InstabilityRange> {
         self.instability_ranges.clone()
     }
+}
+
+/// Every analysis' blocks, in order of first appearance (a network's split can differ
+/// between speeds: whole at a zero-wind yaw drift, symmetric/antisymmetric in wind).
+pub(crate) fn block_kinds(points: &[super::SweepPoint]) -> Vec<BlockKind> {
+    let mut kinds = vec![];
+    for a in points.iter().filter_map(|p| p.analysis()) {
+        for b in &a.blocks {
+            if !kinds.contains(&b.kind) {
+                kinds.push(b.kind);
+            }
+        }
+    }
+    kinds
 }

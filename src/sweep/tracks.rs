@@ -39,7 +39,9 @@ pub(super) fn track_block(
     let analyzed: Vec<(usize, &Analysis)> = points
         .iter()
         .enumerate()
-        .filter_map(|(i, p)| p.analysis().map(|a| (i, a)))
+        // The points whose analysis has this block (a network's split can depend on the
+        // trim: a zero-wind yaw drift keeps the matrix whole).
+        .filter_map(|(i, p)| p.analysis().filter(|a| a.find_block(kind).is_some()).map(|a| (i, a)))
         .collect();
     let steps: Vec<&[crate::modes::Mode]> = analyzed.iter().map(|(_, a)| a.block(kind).modes.as_slice()).collect();
     let branches = track(&steps, &settings.tracking);

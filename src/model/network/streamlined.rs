@@ -35,7 +35,9 @@ pub fn set_c_aerostat() -> AerostatSpec {
             pitch_deg: Some(ZERO_WIND_PITCH_DEG),
             z: ATTACHMENT_Z,
         },
-        ..case.aerostat.expect("the baseline case is a single tether with an aerostat")
+        ..case
+            .aerostat
+            .expect("the baseline case is a single tether with an aerostat")
     }
 }
 

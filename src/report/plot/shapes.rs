@@ -133,10 +133,7 @@ impl SweepShapes {
                     };
                     let b = a.block(block);
                     let mode = &b.modes[tp.mode];
-                    let mut full = DVector::from_element(layout.len(), Complex::new(0.0, 0.0));
-                    for (k, &i) in b.indices.iter().enumerate() {
-                        full[i] = mode.vector[k];
-                    }
+                    let full = b.basis.to_full(&mode.vector, layout.len());
                     if let Some(shape) = mode_shape(model, layout, a, &full) {
                         modes.push(ModeShape {
                             block,
