@@ -722,6 +722,12 @@ def generate(idx: int, rng: random.Random, cases) -> Input:
     elif kind == "args":
         data = case_bytes(doc)
     else:
+        # The special attacks edit single-tether sections (fins, tether elements).
+        if "network" in doc:
+            singles = [c for c in cases if "network" not in c[1]]
+            cname, doc = singles[rng.randrange(len(singles))]
+            doc = copy.deepcopy(doc)
+            inp.desc = f"{cname}: "
         sp = rng.choice(["deepfile", "hugefile", "empty", "traversal", "manyfins", "manysets",
                          "notjson", "dirascase", "missing", "nonutf8arg", "limits"])
         inp.desc += f"special:{sp}; "

@@ -5,12 +5,13 @@
 //! section 13, check 2): the modes that are not invariant under the 120° rotation form
 //! exactly degenerate pairs.
 
+mod common;
+
 use aerostab::analysis::analyze;
 use aerostab::linearize::BlockKind;
 use aerostab::model::network::sets::set_b;
 use aerostab::model::network::{Network, NetworkSpec, Pointing};
 use aerostab::settings::Settings;
-use aerostab::trim::network_lengths::passive_lengths;
 use aerostab::trim::{trim, trim_from_state};
 
 /// Two trims of one equilibrium by two routes, each to the Newton tolerance on forces
@@ -22,20 +23,9 @@ const SAME_EQUILIBRIUM: f64 = 1e-6;
 /// the FD error (NETWORK.md check 2: about 1e-7 relative).
 const DEGENERATE_PAIR: f64 = 1e-6;
 
-fn set_b_network() -> Network {
-    let set = set_b();
-    let pointing = Pointing::zenith();
-    let p_d = set.geometry.desired_position(&pointing);
-    let chords = set.geometry.chords(&p_d).map(|c| c.length);
-    let mut spec = NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere");
-    let settings = Settings::default();
-    spec.tether_lengths = passive_lengths(&spec, &settings.trim, 1e-8).expect("lengths").lengths;
-    Network::build(&spec).expect("builds")
-}
-
 #[test]
 fn the_network_stage_and_newton_trim_the_system_from_scratch() {
-    let network = set_b_network();
+    let network = common::network::set_b_network();
     let settings = Settings::default();
     let p_d = network.spec.desired_position();
     for u in [0.0, 3.0, 6.0] {
@@ -83,7 +73,7 @@ fn a_network_without_enough_lift_has_no_equilibrium_and_says_why() {
 
 #[test]
 fn modes_are_named_per_group_and_d3_pairs_are_degenerate_at_zero_wind() {
-    let network = set_b_network();
+    let network = common::network::set_b_network();
     let a = analyze(&network.model, 0.0, &Settings::default()).expect("analyses");
     assert_eq!(
         a.blocks.iter().map(|b| b.kind).collect::<Vec<_>>(),

@@ -2,14 +2,16 @@
 //! sphere network, symmetric configuration, zero wind, and check 6 of section 13: `K_P =
 //! C_P⁻¹` against the sum of the tethers' chord stiffnesses.
 
+mod common;
+
 use aerostab::analysis::compliance::{payload_compliance, Compliance, ComplianceError};
-use aerostab::model::network::builder::{PAYLOAD, TETHERS};
+use aerostab::model::network::builder::PAYLOAD;
 use aerostab::model::network::sets::set_b;
 use aerostab::model::network::{Network, NetworkSpec, Pointing};
 use aerostab::settings::Settings;
 use aerostab::trim::network_lengths::{passive_lengths, weightless_lengths};
 use aerostab::trim::{trim_from_state, Trim};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Matrix3;
 
 /// Set B, sphere at the zenith, wind toward θ_w = 0, tether lengths the chords.
 fn spec_b() -> NetworkSpec {
@@ -32,33 +34,6 @@ fn compliance_of(spec: &NetworkSpec) -> (Network, Trim, Compliance) {
     (network, trim, c)
 }
 
-/// NETWORK.md check 6: `Σ_j [(T_j/l_j)(I − ê ê ᵀ) + (E_j A/L_j) ê êᵀ]`, T_j the tension at
-/// P, l_j the stretched chord, L_j the unstretched length; with `ernst`, E_j is Ernst's
-/// equivalent modulus `E/(1 + (μ g l_h)² EA/(12 T³))`, else plain E.
-fn chord_stiffness(network: &Network, trim: &Trim, ernst: bool) -> Matrix3<f64> {
-    let p = network.payload_position(&trim.state);
-    let tensions = network.element_tensions(&trim.state);
-    let g = network.model.gravity;
-    let mut k = Matrix3::zeros();
-    for j in TETHERS {
-        let tether = &network.model.lines()[j].tether;
-        let chord = p - network.spec.geometry.winch(j);
-        let l = chord.norm();
-        let e = chord / l;
-        let t = network.tension_at_payload(&tensions, j);
-        let ea = tether.axial_stiffness;
-        let span = Vector3::new(chord.x, chord.y, 0.0).norm();
-        let factor = if ernst {
-            1.0 / (1.0 + (tether.linear_density * g * span).powi(2) * ea / (12.0 * t.powi(3)))
-        } else {
-            1.0
-        };
-        let axial = e * e.transpose();
-        k += (t / l) * (Matrix3::identity() - axial) + (factor * ea / network.spec.tether_lengths[j]) * axial;
-    }
-    k
-}
-
 fn relative(a: &Matrix3<f64>, b: &Matrix3<f64>) -> f64 {
     (a - b).norm() / b.norm()
 }
@@ -77,8 +52,8 @@ fn zero_wind_stiffness_matches_the_chords_with_ernst_modulus() {
         .expect("lengths")
         .lengths;
     let (network, trim, c) = compliance_of(&spec);
-    let ernst = chord_stiffness(&network, &trim, true);
-    let plain = chord_stiffness(&network, &trim, false);
+    let ernst = common::network::chord_stiffness(&network, &trim, true);
+    let plain = common::network::chord_stiffness(&network, &trim, false);
     let (with_ernst, with_e) = (relative(&c.stiffness, &ernst), relative(&c.stiffness, &plain));
     println!(
         "K_P = {:.6e}\nErnst formula = {:.6e}\nrelative error: Ernst {with_ernst:.3e}, plain E {with_e:.3e}",
@@ -114,7 +89,7 @@ fn weightless_stiffness_is_the_chord_formula_exactly() {
     spec.tether.density *= 1e-6;
     spec.tether_lengths = weightless_lengths(&spec).expect("an equilibrium exists");
     let (network, trim, c) = compliance_of(&spec);
-    let formula = chord_stiffness(&network, &trim, false);
+    let formula = common::network::chord_stiffness(&network, &trim, false);
     let err = relative(&c.stiffness, &formula);
     println!(
         "weightless: K_P = {:.9e}\nformula = {:.9e}\nrelative error {err:.3e}, smallest singular value {:.3e}",

@@ -5,6 +5,8 @@
 //! carry every eigenvalue of A, the coupling between them is finite-difference noise, and a
 //! load normal to the plane moves no symmetric output.
 
+mod common;
+
 use aerostab::analysis::{analyze, Analysis};
 use aerostab::linearize::plane::{choose, PlaneChoice, Whole};
 use aerostab::linearize::{BlockKind, Symmetry};
@@ -16,7 +18,6 @@ use aerostab::model::state::VELOCITY;
 use aerostab::model::state_derivative;
 use aerostab::modes::eigen::eigenvalues;
 use aerostab::settings::Settings;
-use aerostab::trim::network_lengths::passive_lengths;
 use nalgebra::{Complex, DMatrix, DVector};
 
 /// Π is orthogonal and Q_s, Q_a orthonormal, complementary and invariant (±1) to
@@ -49,17 +50,6 @@ const SAME_EIGENVALUES: f64 = 1e-10;
 /// tensions (FD noise of A and of the tension differences).
 const NO_SYMMETRIC_RESPONSE: f64 = 1e-8;
 
-fn set_b_network() -> Network {
-    let set = set_b();
-    let pointing = Pointing::zenith();
-    let p_d = set.geometry.desired_position(&pointing);
-    let chords = set.geometry.chords(&p_d).map(|c| c.length);
-    let mut spec = NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere");
-    let settings = Settings::default();
-    spec.tether_lengths = passive_lengths(&spec, &settings.trim, 1e-8).expect("lengths").lengths;
-    Network::build(&spec).expect("builds")
-}
-
 fn max_abs(m: &DMatrix<f64>) -> f64 {
     m.iter().fold(0.0, |a, v| a.max(v.abs()))
 }
@@ -85,7 +75,7 @@ fn unmatched(blocks: &[Complex<f64>], full: &[Complex<f64>]) -> f64 {
 
 #[test]
 fn the_layout_finds_the_three_planes_and_the_map_is_orthogonal() {
-    let network = set_b_network();
+    let network = common::network::set_b_network();
     let layout = network.model.layout();
     let planes = layout.mirror_planes();
     let azimuths: Vec<f64> = planes.iter().map(|p| p.azimuth.to_degrees().round()).collect();
@@ -134,7 +124,7 @@ fn the_layout_finds_the_three_planes_and_the_map_is_orthogonal() {
 
 #[test]
 fn the_mirror_map_commutes_with_the_state_derivative() {
-    let network = set_b_network();
+    let network = common::network::set_b_network();
     let model = &network.model;
     let settings = Settings::default();
     let u = 6.0;
@@ -201,7 +191,7 @@ fn check_blocks(a: &Analysis, label: &str) {
 
 #[test]
 fn symmetric_and_antisymmetric_blocks_carry_every_eigenvalue_at_zero_and_six_metres_per_second() {
-    let network = set_b_network();
+    let network = common::network::set_b_network();
     for u in [0.0, 6.0] {
         let a = analyze(&network.model, u, &Settings::default()).expect("analyses");
         check_blocks(&a, &format!("U = {u}"));
@@ -213,7 +203,7 @@ fn symmetric_and_antisymmetric_blocks_carry_every_eigenvalue_at_zero_and_six_met
 /// change, and tethers 2 and 3 change by equal and opposite amounts.
 #[test]
 fn a_load_normal_to_the_plane_moves_no_symmetric_output() {
-    let network = set_b_network();
+    let network = common::network::set_b_network();
     let model = &network.model;
     let a = analyze(model, 6.0, &Settings::default()).expect("analyses");
     let layout = model.layout();

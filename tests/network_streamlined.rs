@@ -6,9 +6,11 @@
 //! neutral yaw is reported, not failed (check 9), and the payload compliance takes its
 //! singular, min-norm path.
 
+mod common;
+
 use aerostab::analysis::compliance::payload_compliance;
 use aerostab::analysis::{analyze, Analysis};
-use aerostab::model::network::builder::{AEROSTAT, PAYLOAD, TETHERS};
+use aerostab::model::network::builder::{AEROSTAT, PAYLOAD};
 use aerostab::model::network::sets::set_c;
 use aerostab::model::network::streamlined::{set_c_aerostat, ZERO_WIND_PITCH_DEG};
 use aerostab::model::network::{Network, NetworkSpec, Pointing};
@@ -17,7 +19,7 @@ use aerostab::modes::metrics::Stability;
 use aerostab::settings::Settings;
 use aerostab::trim::network_lengths::passive_lengths;
 use aerostab::trim::{trim, Trim};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 /// Passive lengths to this offset ‖p* − p_d‖ [m] (the solver's tolerance; measured 4e-9 m).
 const OFFSET_TOLERANCE: f64 = 1e-8;
@@ -154,27 +156,6 @@ fn modes_are_named_and_the_zero_wind_yaw_is_neutral() {
     assert!(yaw.metrics.omega_n > 100.0 * NEUTRAL_YAW);
 }
 
-/// NETWORK.md check 6's `Σ_j [(T_j/l_j)(I − ê êᵀ) + (E_j A/L_j) ê êᵀ]`, E_j Ernst's modulus.
-fn ernst_stiffness(network: &Network, trim: &Trim) -> Matrix3<f64> {
-    let p = network.payload_position(&trim.state);
-    let tensions = network.element_tensions(&trim.state);
-    let g = network.model.gravity;
-    let mut k = Matrix3::zeros();
-    for j in TETHERS {
-        let tether = &network.model.lines()[j].tether;
-        let chord = p - network.spec.geometry.winch(j);
-        let l = chord.norm();
-        let e = chord / l;
-        let t = network.tension_at_payload(&tensions, j);
-        let ea = tether.axial_stiffness;
-        let span = Vector3::new(chord.x, chord.y, 0.0).norm();
-        let factor = 1.0 / (1.0 + (tether.linear_density * g * span).powi(2) * ea / (12.0 * t.powi(3)));
-        let axial = e * e.transpose();
-        k += (t / l) * (Matrix3::identity() - axial) + (factor * ea / network.spec.tether_lengths[j]) * axial;
-    }
-    k
-}
-
 /// At zero wind A's static rows are singular (the neutral yaw): the compliance drops the one
 /// null direction, which does not move P, and the leash adds nothing (check 6).
 #[test]
@@ -192,7 +173,7 @@ fn zero_wind_payload_compliance_takes_the_neutral_yaw_path() {
     assert_eq!(c.null_directions, 1, "the yaw is the one neutral direction");
     let k = &c.stiffness;
     assert!((k[(0, 0)] - k[(1, 1)]).abs() <= D3_STIFFNESS * k[(0, 0)], "K = {k}");
-    let formula = ernst_stiffness(&network, &t);
+    let formula = common::network::chord_stiffness(&network, &t, true);
     let miss = (k - formula).norm() / formula.norm();
     println!("K_P against Ernst's chords: {miss}");
     assert!(

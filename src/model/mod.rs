@@ -33,6 +33,7 @@ pub mod statics;
 pub mod tether;
 pub mod topology;
 pub mod validate;
+pub mod vertical_plane;
 pub mod wind;
 pub mod wind_speeds;
 

@@ -7,7 +7,7 @@
 //!   "zenith_deg": 0.0, "azimuth_deg": 0.0,              θ_ze ∈ [0, 90), θ_az [deg]
 //!   "rope": { "diameter", "density", "elastic_modulus",  the tethers' and the leash's rope
 //!             "damping_ratio" + "damping_rule" | "damping_coefficient" (b [kg/s]),
-//!             "normal_drag", "tangential_drag", "break_strength" (optional, N) },
+//!             "normal_drag", "tangential_drag", "break_strength" (N) },
 //!   "tether_elements": 20,                              n_t (default 20, §2)
 //!   "tether_lengths": "passive" | [L1, L2, L3],         unstretched [m]; "passive" (default):
 //!                                                       P at p_d in zero wind (§4)
@@ -118,9 +118,10 @@ pub struct RopeSpec {
     /// C_dt on π d l [-].
     #[serde(default)]
     pub tangential_drag: f64,
-    /// Minimum break strength [N]; no safety factor without it.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub break_strength: Option<f64>,
+    /// Minimum break strength [N]: every line's safety factor is this over its largest
+    /// tension (where the thesis gives none, derive it from the fibre's strength, e.g.
+    /// Table 4.2's GPa on A_t).
+    pub break_strength: f64,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -193,9 +194,7 @@ pub fn problems(n: &NetworkCaseSpec, streamlined: bool, c: &mut Rules<Problem>) 
     }
     c.non_negative(&at("rope.normal_drag"), r.normal_drag);
     c.non_negative(&at("rope.tangential_drag"), r.tangential_drag);
-    if let Some(s) = r.break_strength {
-        c.positive(&at("rope.break_strength"), s);
-    }
+    c.positive(&at("rope.break_strength"), r.break_strength);
     for (field, elements) in [
         ("tether_elements", n.tether_elements),
         ("leash.elements", n.leash.elements),
@@ -287,7 +286,7 @@ pub fn spec_of(case: &super::case::Case, lengths: [f64; 3]) -> Result<super::net
             density: r.density,
             elastic_modulus: r.elastic_modulus,
             damping,
-            break_strength: r.break_strength,
+            break_strength: Some(r.break_strength),
             normal_drag: r.normal_drag,
             tangential_drag: r.tangential_drag,
             source: "case file",

@@ -1,6 +1,7 @@
 //! Shared helpers for the integration tests.
 #![allow(dead_code)]
 
+pub mod network;
 pub mod svg;
 pub mod tolerance;
 

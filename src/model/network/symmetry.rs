@@ -49,18 +49,17 @@ impl MirrorPlane {
 
     /// m̂, the plane's unit normal.
     pub fn normal(&self) -> Vector3<f64> {
-        Vector3::new(-self.azimuth.sin(), self.azimuth.cos(), 0.0)
+        crate::model::vertical_plane::normal(self.azimuth)
     }
 
     /// l̂, the horizontal unit vector in the plane.
     pub fn in_plane(&self) -> Vector3<f64> {
-        Vector3::new(self.azimuth.cos(), self.azimuth.sin(), 0.0)
+        crate::model::vertical_plane::in_plane(self.azimuth)
     }
 
     /// S = I − 2 m̂ m̂ᵀ.
     pub fn reflection(&self) -> Matrix3<f64> {
-        let m = self.normal();
-        Matrix3::identity() - 2.0 * m * m.transpose()
+        crate::model::vertical_plane::reflection(self.azimuth)
     }
 
     /// The swapped pair of tethers (winch indices, ascending).

@@ -53,18 +53,17 @@ pub struct TopologyMirror {
 impl TopologyMirror {
     /// m̂ = (−sin φ, cos φ, 0).
     pub fn normal(&self) -> Vector3<f64> {
-        Vector3::new(-self.azimuth.sin(), self.azimuth.cos(), 0.0)
+        crate::model::vertical_plane::normal(self.azimuth)
     }
 
     /// l̂ = (cos φ, sin φ, 0).
     pub fn in_plane(&self) -> Vector3<f64> {
-        Vector3::new(self.azimuth.cos(), self.azimuth.sin(), 0.0)
+        crate::model::vertical_plane::in_plane(self.azimuth)
     }
 
     /// S = I − 2m̂m̂ᵀ.
     pub fn reflection(&self) -> Matrix3<f64> {
-        let m = self.normal();
-        Matrix3::identity() - 2.0 * m * m.transpose()
+        crate::model::vertical_plane::reflection(self.azimuth)
     }
 }
 
