@@ -57,11 +57,29 @@ pub fn render_analysis(case_name: &str, a: &Analysis) -> String {
         m.pitch_deg,
         if m.pitch_deg < 0.0 { "nose up" } else { "nose down" }
     );
-    let _ = writeln!(
-        s,
-        "  tether            top tension {:.1} N, max {:.1} N, safety factor {:.2}",
-        m.top_tension, m.max_tension, m.safety_factor
-    );
+    if m.lines.len() > 1 {
+        // A network: every line's tensions and safety factor, every body's position.
+        for l in &m.lines {
+            let _ = writeln!(
+                s,
+                "  line {:<12} top {:.1} N, bottom {:.1} N, max {:.1} N, safety factor {:.2}, lowest point z = {:.2} m",
+                l.name, l.top_tension, l.bottom_tension, l.max_tension, l.safety_factor, l.lowest_z
+            );
+        }
+        for b in &m.bodies {
+            let _ = writeln!(
+                s,
+                "  body {:<12} at ({:.4}, {:.4}, {:.4}) m",
+                b.name, b.position[0], b.position[1], b.position[2]
+            );
+        }
+    } else {
+        let _ = writeln!(
+            s,
+            "  tether            top tension {:.1} N, max {:.1} N, safety factor {:.2}",
+            m.top_tension, m.max_tension, m.safety_factor
+        );
+    }
     let _ = writeln!(
         s,
         "  blow-down         {:.2}° (elevation at top {:.2}°, at anchor {:.2}°), airspeed {:.2} m/s",
