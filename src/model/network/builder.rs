@@ -105,40 +105,11 @@ pub struct NetworkSpec {
 }
 
 impl NetworkSpec {
-    /// A parameter set with a sphere, pointing, wind direction and tether lengths; uniform
-    /// wind, the default element counts and drag laws.
-    pub fn of_set(
+    /// A parameter set's geometry, rope and payload with `aerostat`; uniform wind, the
+    /// default element counts and drag laws.
+    fn with_aerostat(
         set: &ParameterSet,
-        pointing: Pointing,
-        wind_azimuth: f64,
-        tether_lengths: [f64; 3],
-    ) -> Result<Self, NetworkError> {
-        let sphere = set.sphere.clone().ok_or(NetworkError::NoSphere { set: set.name })?;
-        Ok(Self {
-            geometry: set.geometry,
-            pointing,
-            wind_azimuth,
-            wind_profile: WindProfile::Uniform,
-            tether_lengths,
-            leash_length: set.leash_length,
-            tether_elements: TETHER_ELEMENTS,
-            leash_elements: LEASH_ELEMENTS,
-            tether: set.tether.clone(),
-            payload: PayloadSpec::of(&set.payload),
-            aerostat: AerostatSpec::Sphere {
-                drag: DragLaw::Constant(sphere.drag_coefficient),
-                params: sphere,
-            },
-            environment: set.environment,
-        })
-    }
-
-    /// A parameter set's geometry, rope and payload with the streamlined aerostat `aerostat`
-    /// (set C: [`streamlined::set_c_aerostat`]); uniform wind, the default element counts
-    /// and drag laws.
-    pub fn streamlined(
-        set: &ParameterSet,
-        aerostat: case::AerostatSpec,
+        aerostat: AerostatSpec,
         pointing: Pointing,
         wind_azimuth: f64,
         tether_lengths: [f64; 3],
@@ -154,9 +125,45 @@ impl NetworkSpec {
             leash_elements: LEASH_ELEMENTS,
             tether: set.tether.clone(),
             payload: PayloadSpec::of(&set.payload),
-            aerostat: AerostatSpec::Streamlined(Box::new(aerostat)),
+            aerostat,
             environment: set.environment,
         }
+    }
+
+    /// A parameter set with a sphere, pointing, wind direction and tether lengths; uniform
+    /// wind, the default element counts and drag laws.
+    pub fn of_set(
+        set: &ParameterSet,
+        pointing: Pointing,
+        wind_azimuth: f64,
+        tether_lengths: [f64; 3],
+    ) -> Result<Self, NetworkError> {
+        let sphere = set.sphere.clone().ok_or(NetworkError::NoSphere { set: set.name })?;
+        let aerostat = AerostatSpec::Sphere {
+            drag: DragLaw::Constant(sphere.drag_coefficient),
+            params: sphere,
+        };
+        Ok(Self::with_aerostat(
+            set,
+            aerostat,
+            pointing,
+            wind_azimuth,
+            tether_lengths,
+        ))
+    }
+
+    /// A parameter set's geometry, rope and payload with the streamlined aerostat `aerostat`
+    /// (set C: [`streamlined::set_c_aerostat`]); uniform wind, the default element counts
+    /// and drag laws.
+    pub fn streamlined(
+        set: &ParameterSet,
+        aerostat: case::AerostatSpec,
+        pointing: Pointing,
+        wind_azimuth: f64,
+        tether_lengths: [f64; 3],
+    ) -> Self {
+        let aerostat = AerostatSpec::Streamlined(Box::new(aerostat));
+        Self::with_aerostat(set, aerostat, pointing, wind_azimuth, tether_lengths)
     }
 
     /// The heading of a streamlined aerostat's trim, ψ₀ = θ_w + π: the nose into the wind
