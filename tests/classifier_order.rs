@@ -141,6 +141,7 @@ fn random_eigenvector_sets_classify_and_resolve_without_panic() {
                     energy: &energy,
                     displacement: &d,
                     groups: &groups,
+                    block: BlockKind::Full,
                 },
                 0.5,
             ));

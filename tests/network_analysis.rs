@@ -96,6 +96,8 @@ fn modes_are_named_per_group_and_d3_pairs_are_degenerate_at_zero_wind() {
                 "tether1.",
                 "tether2.",
                 "tether3.",
+                // the mirror pair of the split on φ = 0 (NETWORK.md section 11)
+                "tethers2+3.",
                 "leash.",
                 "payload.",
                 "aerostat.",

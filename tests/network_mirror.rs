@@ -198,6 +198,44 @@ fn symmetric_and_antisymmetric_blocks_carry_every_eigenvalue_at_zero_and_six_met
     }
 }
 
+/// NETWORK.md section 11: on the plane φ = 0 tethers 2 and 3 are swapped, so a mode of
+/// either block moves them with exactly equal energy; they are one group, named
+/// `tethers2+3.<dir>.h<k>` with the block's parity, and neither tether is named alone
+/// (which of two equal shares is larger is round-off).
+#[test]
+fn swapped_tethers_are_named_as_a_pair_with_the_blocks_parity() {
+    let network = common::network::set_b_network();
+    let a = analyze(&network.model, 6.0, &Settings::default()).expect("analyses");
+    for block in &a.blocks {
+        let parity = match block.kind {
+            BlockKind::Symmetric => ".sym",
+            BlockKind::Antisymmetric => ".anti",
+            other => panic!("unexpected block {other:?}"),
+        };
+        let mut pairs = 0;
+        for m in &block.modes {
+            for part in aerostab::modes::groups::split_mixed(m.name.trim_start_matches("mixed:")) {
+                assert!(
+                    !part.starts_with("tether2.") && !part.starts_with("tether3."),
+                    "{}",
+                    m.name
+                );
+                if part.starts_with("tethers2+3.") {
+                    pairs += 1;
+                    let base = part.trim_end_matches(" (unresolved)");
+                    assert!(
+                        base.ends_with(parity) || !base.contains(".h"),
+                        "{}: {part}",
+                        block.kind.as_str()
+                    );
+                }
+            }
+        }
+        // Both parities of each transverse and axial harmonic exist: a pair in each block.
+        assert!(pairs >= 10, "{}: {pairs} pair names", block.kind.as_str());
+    }
+}
+
 /// NETWORK.md check 3: a static force along v̂ = ŷ (θ_w = 0) at the aerostat, first order:
 /// `A δx = −b`. No symmetric coordinate moves, tether 1's and the leash's tensions do not
 /// change, and tethers 2 and 3 change by equal and opposite amounts.

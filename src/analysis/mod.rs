@@ -137,7 +137,17 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
     let (blocks, coupling, symmetry) = split_at(model, &trim.state, u, &sm.a, frozen);
     let half_blocks: Vec<linearize::Block> = blocks.iter().map(|b| b.of(&sm.a_half_step)).collect();
     let geometry = TrimGeometry::of(model, &trim);
-    let groups = Groups::of(model);
+    let groups = match &symmetry {
+        linearize::split::Symmetry::Plane { azimuth, .. } => {
+            let plane = model.layout().mirror_planes().iter().find(|p| p.azimuth == *azimuth);
+            let groups = Groups::of(model);
+            match plane {
+                Some(p) => groups.with_mirror(&p.line_image),
+                None => groups,
+            }
+        }
+        _ => Groups::of(model),
+    };
     let references = reference::references(model, summary.top_tension, &geometry);
     let modes_error = |source| AnalysisError::Modes { wind_speed: u, source };
     let analyse = |block: &linearize::Block, half: &linearize::Block| -> Result<BlockAnalysis, AnalysisError> {

@@ -19,6 +19,12 @@
 //! Without a dominant family the mode is `mixed:<a>+<b>`, the names of the two largest
 //! families.
 //!
+//! A mirror pair of lines (tethers 2 and 3 when A is split on the plane φ = 0; groups.rs)
+//! is one family per direction, its share the sum of both lines' (they are exactly equal
+//! in a symmetric or antisymmetric mode), its shape that of the lower line, and its
+//! harmonics `tethers2+3.<inplane|outofplane|axial>.h<k>.sym` in the symmetric block,
+//! `.anti` in the antisymmetric one (NETWORK.md section 11).
+//!
 //! Confidence: the family's share × the shape's clarity (line fraction, or the dominant
 //! sine's share of the sine power); for a mixed mode, the two families' combined share;
 //! either divided by 1 + the shares' `split_excess` (energy.rs: how far a rigid body's
@@ -95,16 +101,22 @@ pub fn heading_participation(groups: &Groups, d: &ModalDisplacement, line: usize
 }
 
 /// Every family of the topology with its share, in a fixed order: per line (in-plane,
-/// out-of-plane, axial), then per body (translation of a body no line carries, then a
-/// rigid body's roll, pitch, yaw). For the single tether: MODEL.md's six.
+/// out-of-plane, axial; a mirror pair once, at its lower line, with both lines' shares),
+/// then per body (translation of a body no line carries, then a rigid body's roll, pitch,
+/// yaw). For the single tether: MODEL.md's six.
 fn families(groups: &Groups, e: &ModalEnergy) -> Vec<(Family, f64)> {
     let mut out = vec![];
     for (l, line) in groups.lines.iter().enumerate() {
+        let partner = groups.partner(l);
+        if partner.is_some_and(|p| p < l) {
+            continue;
+        }
         for component in [1, 2, 0] {
             let carried = line.carries.map_or(0.0, |(b, _)| e.body_share(b, component));
+            let mirrored = partner.map_or(0.0, |p| e.line_share(p, component));
             out.push((
                 Family::Line { line: l, component },
-                e.line_share(l, component) + carried,
+                e.line_share(l, component) + mirrored + carried,
             ));
         }
     }
@@ -185,10 +197,17 @@ fn family_name(groups: &Groups, family: Family, e: &ModeEvidence) -> FamilyName 
     let shape = analyze_shape(&u, g.node_mass, carried_energy, &g.basis);
     let fraction = shape.line_fraction();
     if let Some((k, clarity)) = shape.dominant_harmonic().filter(|_| fraction < 0.5) {
+        let direction = super::energy::LINE_DIRECTIONS[component];
         let name = if groups.single_tether {
             format!("{}_{k}", HARMONIC_PREFIXES[usize::from(component == 0)])
+        } else if groups.partner(line).is_some() {
+            let parity = match e.block {
+                BlockKind::Antisymmetric | BlockKind::Lateral => "anti",
+                _ => "sym",
+            };
+            format!("{}.{direction}.h{k}.{parity}", groups.line_group_name(line))
         } else {
-            format!("{}.{}.h{k}", g.name, super::energy::LINE_DIRECTIONS[component])
+            format!("{}.{direction}.h{k}", g.name)
         };
         return FamilyName {
             name,
@@ -207,7 +226,14 @@ fn family_name(groups: &Groups, family: Family, e: &ModeEvidence) -> FamilyName 
         // A straight line without a body of its own follows its moving end.
         (None, c) => match followed_end(groups, e.displacement, line) {
             Some((b, axis)) => (format!("{}.{}", groups.bodies[b].name, WIND_DIRECTIONS[axis]), false),
-            None => (format!("{}.{}.line", g.name, super::energy::LINE_DIRECTIONS[c]), false),
+            None => (
+                format!(
+                    "{}.{}.line",
+                    groups.line_group_name(line),
+                    super::energy::LINE_DIRECTIONS[c]
+                ),
+                false,
+            ),
         },
     };
     FamilyName {
@@ -225,6 +251,8 @@ pub struct ModeEvidence<'a> {
     pub energy: &'a ModalEnergy,
     pub displacement: &'a ModalDisplacement,
     pub groups: &'a Groups,
+    /// The block the mode is in (names a mirror pair's harmonic `.sym` or `.anti`).
+    pub block: BlockKind,
 }
 
 pub fn classify(e: &ModeEvidence, dominance: f64) -> Classification {

@@ -91,7 +91,10 @@ pub fn assess(name: &str, groups: &Groups, max_error: f64) -> (Option<Discretiza
     let Some(parts) = name.strip_prefix("mixed:") else {
         return (None, true);
     };
-    let errors: Vec<Option<DiscretizationError>> = parts.split('+').map(|p| part_error(p, groups)).collect();
+    let errors: Vec<Option<DiscretizationError>> = super::groups::split_mixed(parts)
+        .into_iter()
+        .map(|p| part_error(p, groups))
+        .collect();
     match errors.as_slice() {
         _ if errors.iter().all(Option::is_none) => (None, true),
         [Some(ea), Some(eb)] => {

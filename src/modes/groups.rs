@@ -17,6 +17,12 @@
 //! keeps MODEL.md's names without a prefix (`pendulum`, `tether_harmonic_2`, `pitch`);
 //! every other topology prefixes each name with its group (`leash.pendulum.cross`,
 //! `tether2.inplane.h1`, `payload.along`, `aerostat.pitch`; [`super::classify`]).
+//!
+//! **Mirror pairs** (NETWORK.md sections 10 and 11): when A is split on a mirror plane that
+//! swaps two lines (tethers 2 and 3 on the plane φ = 0), a symmetric or antisymmetric mode
+//! moves both with exactly equal energy, so which of the two "dominates" is round-off. The
+//! pair is then one group, named [`pair_name`] (`tethers2+3`), and its harmonics are
+//! `tethers2+3.inplane.h1.sym` / `.anti` by the block ([`Groups::with_mirror`]).
 
 use nalgebra::Vector3;
 
@@ -63,6 +69,40 @@ pub struct Groups {
     pub bodies: Vec<BodyGroup>,
     /// One line carrying one rigid body at its top: MODEL.md's names, without prefixes.
     pub single_tether: bool,
+    /// Lines swapped by the mirror plane A is split on, as (lower, higher) index; empty
+    /// without a split.
+    pub mirror_pairs: Vec<(usize, usize)>,
+}
+
+/// The name of a mirror pair of lines: `tethers2+3` for `tether2` and `tether3` (the common
+/// prefix pluralised, then both suffixes), else `<a>+<b>`. A part after the `+` starts with
+/// a digit only in a pair name, which is how [`split_mixed`] tells them apart.
+pub fn pair_name(a: &str, b: &str) -> String {
+    let common = a.bytes().zip(b.bytes()).take_while(|(x, y)| x == y).count();
+    let (stem, ra, rb) = (&a[..common], &a[common..], &b[common..]);
+    let digits = |r: &str| !r.is_empty() && r.bytes().all(|c| c.is_ascii_digit());
+    if !stem.is_empty() && stem.is_char_boundary(common) && digits(ra) && digits(rb) {
+        format!("{stem}s{ra}+{rb}")
+    } else {
+        format!("{a}+{b}")
+    }
+}
+
+/// The two names of a `mixed:<a>+<b>` name's parts (without the prefix): split at the
+/// first `+` followed by a letter, since every part starts with a letter and a pair name's
+/// `+` is followed by a digit ([`pair_name`]).
+pub fn split_mixed(parts: &str) -> Vec<&str> {
+    let bytes = parts.as_bytes();
+    let mut out = vec![];
+    let mut start = 0;
+    for i in 0..bytes.len() {
+        if bytes[i] == b'+' && bytes.get(i + 1).is_some_and(|c| !c.is_ascii_digit()) {
+            out.push(&parts[start..i]);
+            start = i + 1;
+        }
+    }
+    out.push(&parts[start..]);
+    out
 }
 
 impl Groups {
@@ -119,7 +159,52 @@ impl Groups {
             lines,
             bodies,
             single_tether,
+            mirror_pairs: vec![],
         }
+    }
+
+    /// These groups for blocks split on a mirror plane with line images `line_image`
+    /// (σ: line → its image): every swapped pair becomes one group.
+    pub fn with_mirror(mut self, line_image: &[usize]) -> Self {
+        self.mirror_pairs = line_image
+            .iter()
+            .enumerate()
+            .filter(|&(l, &image)| l < image && image < self.lines.len())
+            .map(|(l, &image)| (l, image))
+            .collect();
+        self
+    }
+
+    /// Line `l`'s mirror partner, when it has one.
+    pub fn partner(&self, l: usize) -> Option<usize> {
+        self.mirror_pairs.iter().find_map(|&(a, b)| match l {
+            _ if l == a => Some(b),
+            _ if l == b => Some(a),
+            _ => None,
+        })
+    }
+
+    /// The group name of line `l`: its own, or its mirror pair's ([`pair_name`]).
+    pub fn line_group_name(&self, l: usize) -> String {
+        match self.partner(l) {
+            Some(p) => {
+                let (a, b) = (l.min(p), l.max(p));
+                pair_name(&self.lines[a].name, &self.lines[b].name)
+            }
+            None => self.lines[l].name.clone(),
+        }
+    }
+
+    /// The line a group name stands for: a line's own name, or a pair name of any two
+    /// lines (its lower line; both have the same element count and rope by the mirror).
+    fn line_named(&self, group: &str) -> Option<usize> {
+        if let Some(l) = self.lines.iter().position(|g| g.name == group) {
+            return Some(l);
+        }
+        let n = self.lines.len();
+        (0..n)
+            .flat_map(|a| (a + 1..n).map(move |b| (a, b)))
+            .find_map(|(a, b)| (pair_name(&self.lines[a].name, &self.lines[b].name) == group).then_some(a))
     }
 
     /// The line carrying body `b`, if one does.
@@ -129,7 +214,8 @@ impl Groups {
 
     /// A line's harmonic by name part: `(line, transverse?, k)` for the parts the classifier
     /// gives (`tether_harmonic_<k>` / `axial_harmonic_<k>` for the single tether;
-    /// `<line>.<inplane|outofplane|axial>.h<k>` otherwise), k ≥ 1.
+    /// `<line>.<inplane|outofplane|axial>.h<k>` otherwise, `<pair>.<…>.h<k>.sym|anti` for a
+    /// mirror pair), k ≥ 1.
     pub fn harmonic(&self, part: &str) -> Option<(usize, bool, usize)> {
         let number = |rest: &str| rest.parse::<usize>().ok().filter(|&k| k >= 1);
         if self.single_tether {
@@ -142,13 +228,35 @@ impl Groups {
                 .map(|k| (0, false, k));
         }
         let (line, rest) = part.split_once('.')?;
-        let l = self.lines.iter().position(|g| g.name == line)?;
+        let l = self.line_named(line)?;
         let (direction, h) = rest.split_once('.')?;
+        let h = h.strip_suffix(".sym").or_else(|| h.strip_suffix(".anti")).unwrap_or(h);
         let k = h.strip_prefix('h').and_then(number)?;
         match direction {
             "inplane" | "outofplane" => Some((l, true, k)),
             "axial" => Some((l, false, k)),
             _ => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pair_names_and_mixed_names_split_back() {
+        assert_eq!(pair_name("tether2", "tether3"), "tethers2+3");
+        assert_eq!(pair_name("left", "right"), "left+right");
+        assert_eq!(pair_name("line", "line10"), "line+line10");
+        assert_eq!(
+            split_mixed("tethers2+3.inplane.h1.sym+tether1.inplane.h1"),
+            ["tethers2+3.inplane.h1.sym", "tether1.inplane.h1"]
+        );
+        assert_eq!(
+            split_mixed("leash.axial+tethers2+3.axial.h1.anti"),
+            ["leash.axial", "tethers2+3.axial.h1.anti"]
+        );
+        assert_eq!(split_mixed("pitch+tether_harmonic_1"), ["pitch", "tether_harmonic_1"]);
     }
 }

@@ -100,6 +100,7 @@ pub fn analyze_block(
                     energy: &energy,
                     displacement: &d,
                     groups,
+                    block: block.kind,
                 },
                 settings.dominance,
             );
