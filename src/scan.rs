@@ -8,26 +8,106 @@
 //! is no single best design, and the tie is reported ("tied within Δζ = 0.001: …").
 //! Points run in parallel (rayon) and the results are collected in grid order, so they
 //! are identical for any number of jobs.
+//!
+//! A parameter's values are numbers or words ([`ScanValue`]: `network.aerostat` =
+//! `streamlined`, `sphere`); each is applied as a `--set` is, so a word is a JSON string.
+//! Network cases scan as single-tether ones do: each design's model is built by
+//! [`model_of`] (passive tether lengths per design), and the ranking is over the resolved
+//! modes whatever their names (a sphere has no `aerostat.pitch`).
 
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::model::{parse_case, Case, CaseError, Model, Provenance};
+use crate::model::{parse_case, Case, CaseError, Provenance};
 use crate::ranking::rank;
 use crate::sweep::{run_sweep, InstabilityRange};
+use crate::trim::system::{model_of, SystemError};
+
+/// One value of a scanned parameter: a number (in the case file's unit) or a word (a
+/// string field's value, e.g. `sphere`). Serialized as the bare number or string.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum ScanValue {
+    Number(f64),
+    Text(String),
+}
+
+impl std::fmt::Display for ScanValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Number(v) => write!(f, "{v}"),
+            Self::Text(t) => f.write_str(t),
+        }
+    }
+}
+
+impl PartialEq<f64> for ScanValue {
+    fn eq(&self, other: &f64) -> bool {
+        matches!(self, Self::Number(v) if v == other)
+    }
+}
 
 /// One scanned parameter: a dotted case path and its values.
 #[derive(Debug, Clone, Serialize)]
 pub struct ScanParameter {
     pub path: String,
-    pub values: Vec<f64>,
+    pub values: Vec<ScanValue>,
+}
+
+impl ScanParameter {
+    /// A parameter of numeric values.
+    pub fn numbers(path: &str, values: &[f64]) -> Self {
+        Self {
+            path: path.to_string(),
+            values: values.iter().copied().map(ScanValue::Number).collect(),
+        }
+    }
+
+    /// True when every value is a number (a numeric axis); else the axis is categorical.
+    pub fn is_numeric(&self) -> bool {
+        self.values.iter().all(|v| matches!(v, ScanValue::Number(_)))
+    }
+
+    /// Where value `k` sits on a plot's axis: the number itself on a numeric axis, else its
+    /// index (0, 1, …) in the list ([`Self::categories`] says which is which).
+    pub fn position(&self, k: usize) -> f64 {
+        match (&self.values[k], self.is_numeric()) {
+            (ScanValue::Number(v), true) => *v,
+            _ => k as f64,
+        }
+    }
+
+    /// Every value's axis position, in order.
+    pub fn positions(&self) -> Vec<f64> {
+        (0..self.values.len()).map(|k| self.position(k)).collect()
+    }
+
+    /// The axis position of `value` (one of the values).
+    pub fn position_of(&self, value: &ScanValue) -> f64 {
+        self.values
+            .iter()
+            .position(|v| v == value)
+            .map_or(f64::NAN, |k| self.position(k))
+    }
+
+    /// A categorical axis' legend, "0 = streamlined, 1 = sphere" (None on a numeric axis).
+    pub fn categories(&self) -> Option<String> {
+        (!self.is_numeric()).then(|| {
+            self.values
+                .iter()
+                .enumerate()
+                .map(|(k, v)| format!("{k} = {v}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+    }
 }
 
 /// One design point's results.
 #[derive(Debug, Clone, Serialize)]
 pub struct ScanPoint {
     /// The parameter values, in parameter order.
-    pub design: Vec<f64>,
+    pub design: Vec<ScanValue>,
     /// Smallest ζ over the resolved, non-neutral modes at each wind speed (None: no trim).
     pub min_zeta: Vec<Option<f64>>,
     /// The mode holding that minimum at each speed.
@@ -60,7 +140,7 @@ pub struct Scan {
 }
 
 /// The case with the design values applied (validated like any `--set`).
-pub fn design_case(case: &Case, parameters: &[ScanParameter], design: &[f64]) -> Result<Case, CaseError> {
+pub fn design_case(case: &Case, parameters: &[ScanParameter], design: &[ScanValue]) -> Result<Case, CaseError> {
     let text = serde_json::to_string(case).expect("a case serializes");
     let sets: Vec<String> = parameters
         .iter()
@@ -71,10 +151,10 @@ pub fn design_case(case: &Case, parameters: &[ScanParameter], design: &[f64]) ->
 }
 
 /// Every design of the grid, last parameter fastest.
-pub fn grid(parameters: &[ScanParameter]) -> Vec<Vec<f64>> {
+pub fn grid(parameters: &[ScanParameter]) -> Vec<Vec<ScanValue>> {
     parameters.iter().fold(vec![vec![]], |acc, p| {
         acc.iter()
-            .flat_map(|d| p.values.iter().map(move |v| [d.clone(), vec![*v]].concat()))
+            .flat_map(|d| p.values.iter().map(move |v| [d.clone(), vec![v.clone()]].concat()))
             .collect()
     })
 }
@@ -86,52 +166,23 @@ pub fn run_scan(
     parameters: &[ScanParameter],
     speeds: &[f64],
     progress: &(dyn Fn() + Sync),
-) -> Result<Scan, CaseError> {
+) -> Result<Scan, SystemError> {
     let designs = grid(parameters);
     // Validate every design before any work (bad input is an error, not an outcome).
     let cases: Vec<Case> = designs
         .iter()
         .map(|d| design_case(case, parameters, d))
-        .collect::<Result<_, _>>()?;
+        .collect::<Result<_, _>>()
+        .map_err(|e| SystemError::Case(e.into()))?;
     let points: Vec<ScanPoint> = cases
         .par_iter()
         .zip(designs.par_iter())
         .map(|(c, design)| {
-            let sweep = run_sweep(&Model::from_validated(c), speeds, &c.settings);
-            // Indexed by the point's position in the sweep, which is the speed's in `speeds`.
-            let least = sweep.least_damped_per_point();
-            let min_zeta: Vec<Option<f64>> = least.iter().map(|l| l.as_ref().map(|l| l.zeta)).collect();
-            let least: Vec<Option<String>> = least
-                .iter()
-                .map(|l| l.as_ref().map(|l| format!("{} {}", l.block.as_str(), l.mode)))
-                .collect();
-            let failures: Vec<(f64, String)> = sweep
-                .points
-                .iter()
-                .filter_map(|p| p.failure().map(|why| (p.wind_speed, why)))
-                .collect();
-            // Over the speeds above zero: at U = 0 nothing is damped aerodynamically.
-            let worst_zeta = if failures.is_empty() {
-                speeds
-                    .iter()
-                    .zip(&min_zeta)
-                    .filter(|(u, _)| **u > 0.0)
-                    .filter_map(|(_, z)| *z)
-                    .min_by(f64::total_cmp)
-            } else {
-                None
-            };
+            let point = design_point(c, design, speeds);
             progress();
-            ScanPoint {
-                design: design.clone(),
-                min_zeta,
-                least_damped: least,
-                instability_ranges: sweep.unstable_ranges(),
-                worst_zeta,
-                failures,
-            }
+            point
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
     let resolution = case.settings.report.zeta_resolution;
     let ranked: Vec<(String, f64)> = points
         .iter()
@@ -155,6 +206,57 @@ pub fn run_scan(
     })
 }
 
+/// One design's sweep. A network without passive tether lengths (its lift cannot hold it
+/// at zero wind) is an outcome: every speed fails with the reason, the design is not ranked.
+fn design_point(c: &Case, design: &[ScanValue], speeds: &[f64]) -> Result<ScanPoint, SystemError> {
+    let model = match model_of(c) {
+        Ok(model) => model,
+        Err(e @ SystemError::Lengths { .. }) => {
+            return Ok(ScanPoint {
+                design: design.to_vec(),
+                min_zeta: vec![None; speeds.len()],
+                least_damped: vec![None; speeds.len()],
+                instability_ranges: vec![],
+                worst_zeta: None,
+                failures: speeds.iter().map(|u| (*u, e.to_string())).collect(),
+            })
+        }
+        Err(e) => return Err(e),
+    };
+    let sweep = run_sweep(&model, speeds, &c.settings);
+    // Indexed by the point's position in the sweep, which is the speed's in `speeds`.
+    let least = sweep.least_damped_per_point();
+    let min_zeta: Vec<Option<f64>> = least.iter().map(|l| l.as_ref().map(|l| l.zeta)).collect();
+    let least: Vec<Option<String>> = least
+        .iter()
+        .map(|l| l.as_ref().map(|l| format!("{} {}", l.block.as_str(), l.mode)))
+        .collect();
+    let failures: Vec<(f64, String)> = sweep
+        .points
+        .iter()
+        .filter_map(|p| p.failure().map(|why| (p.wind_speed, why)))
+        .collect();
+    // Over the speeds above zero: at U = 0 nothing is damped aerodynamically.
+    let worst_zeta = if failures.is_empty() {
+        speeds
+            .iter()
+            .zip(&min_zeta)
+            .filter(|(u, _)| **u > 0.0)
+            .filter_map(|(_, z)| *z)
+            .min_by(f64::total_cmp)
+    } else {
+        None
+    };
+    Ok(ScanPoint {
+        design: design.to_vec(),
+        min_zeta,
+        least_damped: least,
+        instability_ranges: sweep.unstable_ranges(),
+        worst_zeta,
+        failures,
+    })
+}
+
 impl Scan {
     /// A design's parameter values in words: `path = v, path2 = w`.
     pub fn design_text(&self, k: usize) -> String {
@@ -174,10 +276,9 @@ impl Scan {
             return "no design has a trim at every wind speed".into();
         };
         let on_edge = |k: usize| {
-            self.parameters
-                .iter()
-                .zip(&self.points[k].design)
-                .any(|(par, v)| par.values.len() > 1 && (*v == par.values[0] || Some(v) == par.values.last()))
+            self.parameters.iter().zip(&self.points[k].design).any(|(par, v)| {
+                par.is_numeric() && par.values.len() > 1 && (*v == par.values[0] || Some(v) == par.values.last())
+            })
         };
         let edge = if self.best_tied.iter().any(|&k| on_edge(k)) {
             "; it lies on the edge of the scanned range: widen the range to find the optimum"

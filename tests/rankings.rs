@@ -104,10 +104,10 @@ fn worst_zeta_uses_the_same_speeds_for_every_configuration() {
 #[test]
 fn a_scan_without_a_difference_has_no_single_best_design() {
     let (case, _) = common::baseline(&[]);
-    let parameters = vec![ScanParameter {
-        path: "tether.break_strength".into(),
-        values: vec![30000.0, 35000.0, 40000.0],
-    }];
+    let parameters = vec![ScanParameter::numbers(
+        "tether.break_strength",
+        &[30000.0, 35000.0, 40000.0],
+    )];
     let scan = run_scan(&case, Provenance::in_memory(), &parameters, &[1.0, 4.0], &|| {}).unwrap();
     assert_eq!(scan.best, None);
     assert_eq!(scan.best_tied, [0, 1, 2]);

@@ -8,10 +8,10 @@ use common::tolerance::BISECTED_SPEED;
 
 fn pitch_scan(jobs: usize) -> aerostab::scan::Scan {
     let (case, _) = common::baseline(&[]);
-    let parameters = vec![ScanParameter {
-        path: "aerostat.attachment.pitch_deg".into(),
-        values: vec![-10.0, -7.0, -4.0, -1.0],
-    }];
+    let parameters = vec![ScanParameter::numbers(
+        "aerostat.attachment.pitch_deg",
+        &[-10.0, -7.0, -4.0, -1.0],
+    )];
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build().unwrap();
     pool.install(|| {
         run_scan(

@@ -60,7 +60,10 @@ impl Case {
     /// ([`crate::budget`]): the single tether's n, or the network's state count over 6.
     pub fn budget_elements(&self) -> usize {
         match (&self.network, &self.tether) {
-            (Some(n), _) => n.state_count(self.aerostat.is_some()).div_ceil(6).saturating_sub(1),
+            (Some(n), _) => n
+                .state_count(n.kind(self.aerostat.is_some()) == super::network_case::AerostatKind::Streamlined)
+                .div_ceil(6)
+                .saturating_sub(1),
             (None, Some(t)) => t.elements,
             (None, None) => 1,
         }

@@ -13,12 +13,17 @@
 //!                                                       P at p_d in zero wind (§4)
 //!   "leash": { "length": 33.3, "elements": 5 },         unstretched [m], n_l (default 5)
 //!   "payload": { "mass", "diameter", "drag_coefficient", "added_mass": false, "buoyancy": false },
-//!   "sphere": { "diameter", "mass", "buoyancy", "drag_coefficient" }   the spherical aerostat
+//!   "sphere": { "diameter", "mass", "buoyancy", "drag_coefficient" },  the spherical aerostat
+//!   "aerostat": "streamlined" | "sphere"                which one flies on the leash
 //! }
 //! ```
 //!
-//! The wind blows toward `environment.wind.direction_deg` (θ_w, default 0). The aerostat is
-//! the `sphere` here, or the case's streamlined `aerostat` section. Units: SI, angles in
+//! The wind blows toward `environment.wind.direction_deg` (θ_w, default 0). The aerostat on
+//! the leash is the one `aerostat` names ([`AerostatKind`]): the `sphere` here or the case's
+//! streamlined top-level `aerostat` section. Without `aerostat` it is `sphere` when
+//! `network.sphere` is present, else streamlined. The chosen kind's section must exist; the
+//! other may be present too (validated, unused): a scan over `network.aerostat` flies both
+//! from one case. Units: SI, angles in
 //! degrees in the file and radians in code. Every rule is checked with its dotted field
 //! path ([`problems`]).
 
@@ -62,9 +67,40 @@ pub struct NetworkCaseSpec {
     /// The spherical aerostat; absent when the case's `aerostat` (streamlined) flies on the leash.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sphere: Option<SphereCaseSpec>,
+    /// Which aerostat flies on the leash; None: the one section the case gives.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aerostat: Option<AerostatKind>,
+}
+
+/// The aerostat on the leash: the case's streamlined `aerostat` section, or `network.sphere`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum AerostatKind {
+    Streamlined,
+    Sphere,
+}
+
+impl AerostatKind {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Streamlined => "streamlined",
+            Self::Sphere => "sphere",
+        }
+    }
 }
 
 impl NetworkCaseSpec {
+    /// The aerostat that flies on the leash, `streamlined_section` when the case gives a
+    /// top-level `aerostat`: the chosen `aerostat` kind, else `sphere` when `sphere` is
+    /// present, else streamlined (validation rejects the ambiguous and missing cases).
+    pub fn kind(&self, streamlined_section: bool) -> AerostatKind {
+        match (self.aerostat, &self.sphere, streamlined_section) {
+            (Some(kind), _, _) => kind,
+            (None, Some(_), _) => AerostatKind::Sphere,
+            (None, None, _) => AerostatKind::Streamlined,
+        }
+    }
+
     /// The state count: 6 per free node of every line, 6 for P, 6 (sphere) or 12
     /// (streamlined) for the aerostat (NETWORK.md §2).
     pub fn state_count(&self, streamlined: bool) -> usize {
@@ -213,22 +249,26 @@ pub fn problems(n: &NetworkCaseSpec, streamlined: bool, c: &mut Rules<Problem>) 
     c.positive(&at("payload.mass"), p.mass);
     c.positive(&at("payload.diameter"), p.diameter);
     c.non_negative(&at("payload.drag_coefficient"), p.drag_coefficient);
-    match (&n.sphere, streamlined) {
-        (Some(s), false) => {
-            c.positive(&at("sphere.diameter"), s.diameter);
-            c.positive(&at("sphere.mass"), s.mass);
-            c.positive(&at("sphere.buoyancy"), s.buoyancy);
-            c.non_negative(&at("sphere.drag_coefficient"), s.drag_coefficient);
-        }
-        (Some(_), true) => c.fail(
-            &at("sphere"),
-            "the case gives both a sphere and a streamlined `aerostat`: give one",
+    if let Some(sphere) = &n.sphere {
+        c.positive(&at("sphere.diameter"), sphere.diameter);
+        c.positive(&at("sphere.mass"), sphere.mass);
+        c.positive(&at("sphere.buoyancy"), sphere.buoyancy);
+        c.non_negative(&at("sphere.drag_coefficient"), sphere.drag_coefficient);
+    }
+    match (n.aerostat, n.sphere.is_some(), streamlined) {
+        (Some(AerostatKind::Sphere), false, _) => c.fail(
+            &at("aerostat"),
+            "`sphere` needs the `network.sphere` section (diameter, mass, buoyancy, drag_coefficient)",
         ),
-        (None, false) => c.fail(
+        (Some(AerostatKind::Streamlined), _, false) => c.fail(
+            &at("aerostat"),
+            "`streamlined` needs the case's top-level `aerostat` section (the streamlined aerostat)",
+        ),
+        (None, false, false) => c.fail(
             &at("sphere"),
             "required: the aerostat on the leash (or a streamlined `aerostat` section)",
         ),
-        (None, true) => {}
+        _ => {}
     }
 }
 
@@ -296,8 +336,8 @@ pub fn spec_of(case: &super::case::Case, lengths: [f64; 3]) -> Result<super::net
             buoyancy: n.payload.buoyancy,
             ..PayloadSpec::of(&payload)
         },
-        aerostat: match (&n.sphere, &case.aerostat) {
-            (Some(sphere), None) => Aerostat::Sphere {
+        aerostat: match (n.kind(case.aerostat.is_some()), &n.sphere, &case.aerostat) {
+            (AerostatKind::Sphere, Some(sphere), _) => Aerostat::Sphere {
                 drag: DragLaw::Constant(sphere.drag_coefficient),
                 params: SphereParams {
                     diameter: sphere.diameter,
@@ -307,11 +347,11 @@ pub fn spec_of(case: &super::case::Case, lengths: [f64; 3]) -> Result<super::net
                     source: "case file",
                 },
             },
-            (None, Some(streamlined)) => Aerostat::Streamlined(Box::new(streamlined.clone())),
-            _ => {
+            (AerostatKind::Streamlined, _, Some(streamlined)) => Aerostat::Streamlined(Box::new(streamlined.clone())),
+            (kind, _, _) => {
                 return Err(missing(
-                    "network.sphere",
-                    "give exactly one aerostat: `network.sphere` or a streamlined `aerostat` section",
+                    "network.aerostat",
+                    &format!("`{}`: the case has no such aerostat section", kind.as_str()),
                 ))
             }
         },

@@ -9,7 +9,10 @@
 //! speed of its worst ζ; and `worst-zeta.svg`, the worst-case ζ over U > 0 against the
 //! parameter with the best design marked. Two parameters: parameter × parameter coloured
 //! by the worst-case ζ over the wind range, × on the best design. Axis labels carry the
-//! field's unit from the case reference ([`units::label`]). An instability range that
+//! field's unit from the case reference ([`units::label`]). A parameter of words
+//! (`network.aerostat` = `streamlined`, `sphere`) is a categorical axis: its values sit at
+//! 0, 1, … and the axis label spells them out ("network.aerostat (0 = streamlined,
+//! 1 = sphere)"); the CSV and the table give the words. An instability range that
 //! reaches the end (or the start) of the sweep is open-ended and said so
 //! ([`RangeRecord::describe`](super::sweep_json::RangeRecord::describe)).
 
@@ -24,7 +27,15 @@ use super::plot::style::Dash;
 use super::plot::units;
 use super::ReportError;
 use crate::model::Case;
-use crate::scan::Scan;
+use crate::scan::{Scan, ScanParameter};
+
+/// The axis label of a parameter: its unit, or a categorical axis' legend.
+fn axis_label(par: &ScanParameter) -> String {
+    match par.categories() {
+        Some(legend) => format!("{} ({legend})", par.path),
+        None => units::label(&par.path),
+    }
+}
 
 #[derive(Serialize)]
 struct ScanReport<'a> {
@@ -56,11 +67,15 @@ fn worst_zeta_plot(scan: &Scan) -> Result<String, String> {
     let points: Vec<(f64, f64)> = scan
         .points
         .iter()
-        .filter_map(|p| p.worst_zeta.map(|z| (p.design[0], z)))
+        .filter_map(|p| p.worst_zeta.map(|z| (par.position_of(&p.design[0]), z)))
         .collect();
     let marks = scan
         .best
-        .and_then(|k| scan.points[k].worst_zeta.map(|z| (scan.points[k].design[0], z)))
+        .and_then(|k| {
+            scan.points[k]
+                .worst_zeta
+                .map(|z| (par.position_of(&scan.points[k].design[0]), z))
+        })
         .map(|at| Mark {
             at,
             label: "best design".into(),
@@ -69,7 +84,7 @@ fn worst_zeta_plot(scan: &Scan) -> Result<String, String> {
         .collect();
     lines::draw(
         &format!("{}: worst-case damping ratio over U > 0", scan.title),
-        &units::label(&par.path),
+        &axis_label(par),
         &[LinePanel {
             title: "worst-case ζ per design".into(),
             y_label: "worst-case ζ [–]".into(),
@@ -108,11 +123,14 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
             ));
         }
     }
+    let positions: Vec<Vec<f64>> = scan.parameters.iter().map(ScanParameter::positions).collect();
+    let at = |j: usize, k: usize| scan.parameters[j].position_of(&scan.points[k].design[j]);
     let map = if scan.parameters.len() == 1 {
-        let xs = &scan.parameters[0].values;
+        let xs = &positions[0];
+        let par = &scan.parameters[0];
         Map {
             title: format!("{}: smallest damping ratio", scan.title),
-            x_label: units::label(&scan.parameters[0].path),
+            x_label: axis_label(par),
             y_label: "wind speed U [m/s]".into(),
             colour_label: "smallest ζ [–]".into(),
             xs,
@@ -121,18 +139,19 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
             boundary: scan
                 .points
                 .iter()
-                .flat_map(|p| p.instability_ranges.iter().map(move |r| (p.design[0], r.from, r.to)))
+                .flat_map(|p| {
+                    let x = par.position_of(&p.design[0]);
+                    p.instability_ranges.iter().map(move |r| (x, r.from, r.to))
+                })
                 .collect(),
-            best: scan
-                .best
-                .and_then(|k| worst_speed(scan, k).map(|u| (scan.points[k].design[0], u))),
+            best: scan.best.and_then(|k| worst_speed(scan, k).map(|u| (at(0, k), u))),
         }
     } else {
-        let (xs, ys) = (&scan.parameters[0].values, &scan.parameters[1].values);
+        let (xs, ys) = (&positions[0], &positions[1]);
         Map {
             title: format!("{}: worst-case damping ratio over U > 0", scan.title),
-            x_label: units::label(&scan.parameters[0].path),
-            y_label: units::label(&scan.parameters[1].path),
+            x_label: axis_label(&scan.parameters[0]),
+            y_label: axis_label(&scan.parameters[1]),
             colour_label: "worst-case ζ over U > 0 [–]".into(),
             xs,
             ys,
@@ -144,7 +163,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
                 })
                 .collect(),
             boundary: vec![],
-            best: scan.best.map(|k| (scan.points[k].design[0], scan.points[k].design[1])),
+            best: scan.best.map(|k| (at(0, k), at(1, k))),
         }
     };
     let svg = draw(&map).map_err(|message| ReportError::Plot {
@@ -162,9 +181,9 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
     page.raw("<p class=\"note\">data: <a href=\"report.json\">report.json</a>, <a href=\"scan.csv\">scan.csv</a></p>");
     let one = scan.parameters.len() == 1;
     let map_caption = if one {
-        format!("Smallest damping ratio ζ [–] over the resolved modes, per design ({}) and wind speed U [m/s]; the colour scale is clipped at the 5th and 95th percentiles of the cells (cells beyond marked ≤/≥); black segments: each design's instability ranges (bisected; a segment reaching the top edge is open-ended, unstable to the end of the sweep); ×: the best design, at the speed of its worst ζ; grey: no trim.", units::label(&scan.parameters[0].path))
+        format!("Smallest damping ratio ζ [–] over the resolved modes, per design ({}) and wind speed U [m/s]; the colour scale is clipped at the 5th and 95th percentiles of the cells (cells beyond marked ≤/≥); black segments: each design's instability ranges (bisected; a segment reaching the top edge is open-ended, unstable to the end of the sweep); ×: the best design, at the speed of its worst ζ; grey: no trim.", axis_label(&scan.parameters[0]))
     } else {
-        format!("Worst-case damping ratio ζ [–] over U > 0 per design ({} × {}); the colour scale is clipped at the 5th and 95th percentiles (cells beyond marked ≤/≥); ×: the best design; grey: a speed without a trim.", units::label(&scan.parameters[0].path), units::label(&scan.parameters[1].path))
+        format!("Worst-case damping ratio ζ [–] over U > 0 per design ({} × {}); the colour scale is clipped at the 5th and 95th percentiles (cells beyond marked ≤/≥); ×: the best design; grey: a speed without a trim.", axis_label(&scan.parameters[0]), axis_label(&scan.parameters[1]))
     };
     page.svg("stability-map.svg", &svg, &map_caption);
     let worst = if one {
@@ -175,7 +194,7 @@ pub fn scan_files(case: &Case, scan: &Scan) -> Result<Files, ReportError> {
         page.svg(
             "worst-zeta.svg",
             &w,
-            &format!("Worst-case damping ratio ζ [–] over U > 0 against {}; ζ < 0 (unstable) shaded; ×: the best design (largest worst-case ζ).", units::label(&scan.parameters[0].path)),
+            &format!("Worst-case damping ratio ζ [–] over U > 0 against {}; ζ < 0 (unstable) shaded; ×: the best design (largest worst-case ζ).", axis_label(&scan.parameters[0])),
         );
         Some(w)
     } else {
