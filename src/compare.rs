@@ -15,10 +15,52 @@
 //! swept over the same speed list, so a speed is addressed by its index in it.
 //! Configurations whose worst ζ differ by less than `settings.report.zeta_resolution` are
 //! tied ([`crate::ranking`]).
+//!
+//! Network cases compare as single-tether ones do: each configuration's model is built by
+//! [`model_of`], the blocks are the sweeps' own ([`BlockKind`]: symmetric/antisymmetric on a
+//! mirror plane, else full) and the names as classified (`payload.cross`, `leash.h1`, …).
+//! A network and a single-tether case have no mode in common (different blocks and names):
+//! mixing them is refused ([`CompareError::Mixed`]).
 
 use crate::linearize::BlockKind;
-use crate::model::{parse_case, read_case_file, Case, CaseError, Model, Provenance};
+use crate::model::{parse_case, read_case_file, Case, CaseError, Provenance};
 use crate::sweep::{run_sweep, ModePoint, Sweep};
+use crate::trim::system::{model_of, SystemError};
+
+/// Why the configurations cannot be compared (bad input), before any sweep.
+#[derive(Debug, thiserror::Error)]
+pub enum CompareError {
+    /// A configuration's case is invalid, or its model does not build.
+    #[error(transparent)]
+    System(#[from] SystemError),
+    /// Network and single-tether configurations together: they share no block and no mode.
+    #[error("configuration {network:?} is a network case (it has `network`) and {single:?} a single-tether case: their blocks and mode names differ entirely, so nothing can be compared (compare network cases with network cases, single-tether cases with single-tether cases)")]
+    Mixed { network: String, single: String },
+}
+
+/// Refuse network and single-tether configurations together ([`CompareError::Mixed`]).
+pub fn same_system(configurations: &[Configuration]) -> Result<(), CompareError> {
+    let network = configurations.iter().find(|c| c.case.network.is_some());
+    let single = configurations.iter().find(|c| c.case.network.is_none());
+    match (network, single) {
+        (Some(n), Some(s)) => Err(CompareError::Mixed {
+            network: n.label_or_name(),
+            single: s.label_or_name(),
+        }),
+        _ => Ok(()),
+    }
+}
+
+impl Configuration {
+    /// The label, or the case name while the label is not yet given.
+    fn label_or_name(&self) -> String {
+        if self.label.is_empty() {
+            self.case.name.clone()
+        } else {
+            self.label.clone()
+        }
+    }
+}
 
 /// One configuration to compare.
 #[derive(Debug, Clone)]
@@ -74,12 +116,14 @@ pub struct ConfigurationSweep {
     pub sweep: Sweep,
 }
 
-/// Every configuration's sweep, in order. Every case is validated ([`Model::from_case`])
-/// before any sweep runs: an invalid one is an error (bad input), not an outcome.
-pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Result<Vec<ConfigurationSweep>, CaseError> {
+/// Every configuration's sweep, in order. Every case is validated and its model built
+/// ([`model_of`]: a network's passive lengths too) before any sweep runs: an invalid one is
+/// an error (bad input), not an outcome; so is a mix of network and single-tether cases.
+pub fn sweep_all(configurations: Vec<Configuration>, speeds: &[f64]) -> Result<Vec<ConfigurationSweep>, CompareError> {
+    same_system(&configurations)?;
     let models = configurations
         .iter()
-        .map(|c| Model::from_case(&c.case))
+        .map(|c| model_of(&c.case))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(configurations
         .into_iter()

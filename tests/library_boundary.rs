@@ -148,8 +148,13 @@ fn case_validation_reports_the_settings_problems() {
 fn compare_refuses_an_invalid_configuration_before_any_sweep() {
     let mut c = aerostab::compare::configuration(&baseline_path(), "bad".into(), vec![]).unwrap();
     c.case.tether.as_mut().unwrap().length = -5.0;
+    use aerostab::compare::CompareError;
+    use aerostab::trim::system::SystemError;
     match aerostab::compare::sweep_all(vec![c], &[0.0]) {
-        Err(CaseError::Invalid { problems, .. }) => {
+        Err(CompareError::System(SystemError::Case(e))) if matches!(*e, CaseError::Invalid { .. }) => {
+            let CaseError::Invalid { problems, .. } = &*e else {
+                unreachable!()
+            };
             assert!(problems.iter().any(|p| p.field == "tether.length"), "{problems:?}")
         }
         Err(other) => panic!("expected CaseError::Invalid, got {other}"),

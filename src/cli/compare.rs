@@ -15,7 +15,6 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     let mut configs = vec![];
     for path in &args.cases {
         let c = configuration(path, String::new(), args.overrides.clone())?;
-        super::error::single_tether(&c.case, "compare")?;
         let label = if configs
             .iter()
             .any(|x: &crate::compare::Configuration| x.case.name == c.case.name)
@@ -47,6 +46,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         all.extend(sets.iter().cloned());
         configs.push(configuration(&args.cases[0], name, all)?);
     }
+    crate::compare::same_system(&configs).map_err(compare_error)?;
     if configs.len() < 2 {
         return Err(CliError::BadArgument(
             "compare needs at least two configurations: several CASE files and/or --set-variant NAME:k=v".into(),
@@ -72,7 +72,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         .reduce(Estimate::then)
         .expect("at least two configurations")
         .check("compare", args.allow_long)?;
-    let sweeps = with_jobs(args.jobs, || sweep_all(configs, &speeds))??;
+    let sweeps = with_jobs(args.jobs, || sweep_all(configs, &speeds))?.map_err(compare_error)?;
     let provenance = CompareProvenance::new(&sweeps, &args.overrides, &variants);
     let report = CompareReport::new(&sweeps, &at, provenance);
     // Each comparison its own folder: `compare-` + every label, + the common `--set`s.
@@ -132,4 +132,13 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
     out(&text)?;
     Ok(())
+}
+
+/// A refused comparison: a bad case or model as for any command, a mix of systems as bad
+/// input (exit 2).
+fn compare_error(e: crate::compare::CompareError) -> CliError {
+    match e {
+        crate::compare::CompareError::System(e) => CliError::System(e),
+        mixed @ crate::compare::CompareError::Mixed { .. } => CliError::BadArgument(mixed.to_string()),
+    }
 }
