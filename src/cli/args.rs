@@ -212,7 +212,9 @@ pub struct ScanArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// A design parameter and its grid: PATH=START:STOP:STEP, e.g.
-    /// aerostat.attachment.pitch_deg=-10:0:1 (one or two).
+    /// aerostat.attachment.pitch_deg=-10:0:1, or a comma list of values, numbers increasing
+    /// or words each once, e.g. network.leash.length=11.1,33.3,100 or
+    /// network.aerostat=streamlined,sphere (one or two).
     #[arg(long = "param", value_name = "PATH=START:STOP:STEP", allow_hyphen_values = true)]
     pub params: Vec<String>,
     /// Wind speeds [m/s]: START:STOP:STEP or a comma list (default as for sweep).
