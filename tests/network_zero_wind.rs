@@ -13,13 +13,13 @@
 //! sphere swinging at about `√(T_l/(m_S l_l))`), the sphere bouncing on the leash, and P on
 //! its three tethers in x, y, z.
 //!
-//! - **Weightless tethers and leash** (check 5's option: rope density × 1e-6): the lines
-//!   are straight and massless to 1e-6, so the model is exact and the network's lowest
-//!   eigenvalues must equal it to finite-difference accuracy.
-//! - **With weight**: the pendulum (0.25 rad/s) lies far below the tethers' first harmonic
-//!   (~1.7 rad/s), so the tethers act as their static (sagging) stiffness: K_P from Ernst's
-//!   modulus (check 6), and the leash pendulum must match the two-body model to the tether
-//!   mass's dynamic participation (below).
+//! - **Light tethers and leash** (rope density × 1e-4): the lines are straight and nearly
+//!   massless, so the model is the limit, and the mismatch must fall in proportion to the
+//!   line mass.
+//! - **With weight**: the pendulum (0.55 rad/s) lies below the tethers' first harmonic, so
+//!   the tethers act nearly as their static (sagging) stiffness: K_P from Ernst's modulus
+//!   (check 6), and the leash pendulum must match the two-body model to the tethers' inertia
+//!   (below).
 
 mod common;
 
@@ -33,18 +33,28 @@ use aerostab::trim::network_lengths::{passive_lengths, weightless_lengths};
 use aerostab::trim::trim_from_state;
 use nalgebra::{Complex, DMatrix, Matrix3, Vector3};
 
-/// Weightless lines: each two-body eigenvalue against the network's nearest, relative to
-/// |λ|. The residual line mass (1e-6 of the rope's) shifts modes by ~1e-6 of the tether to
-/// payload mass ratio (~1e-7), and the FD error of A is ~1e-9 relative; measured (the
-/// test's output) 4.6e-8 worst. 1e-6 keeps a decade above the neglected mass's effect.
-const WEIGHTLESS_RELATIVE: f64 = 1e-6;
+/// Light lines: each two-body eigenvalue against the network's nearest, relative to |λ|,
+/// with the rope density × [`LIGHT_ROPE`]. The residual line mass shifts the modes in
+/// proportion to it: measured (the test's output) 2.83e-4 at × 1e-3 and 2.82e-5 at × 1e-4, a
+/// factor 10.0 for 10 — the massless model is the limit, and the finite-difference error of A
+/// (~1e-9) is far below. (× 1e-6, check 5's weightless option, is not used here: its node
+/// modes reach ~1e9 1/s and faer's real Schur iteration does not return on that matrix.)
+/// 1e-4 is the measured 2.8e-5 with a margin of 3.5.
+const LIGHT_RELATIVE: f64 = 1e-4;
+
+/// The density factor of the light lines, and the ten times heavier run that shows the
+/// mismatch scales with the line mass.
+const LIGHT_ROPE: f64 = 1e-4;
+
+/// The mismatch must fall with the line mass: between × 10 LIGHT_ROPE and × LIGHT_ROPE by a
+/// factor in [5, 20] (linear: 10).
+const SCALING: (f64, f64) = (5.0, 20.0);
 
 /// With weight: the leash pendulum's ω_n against the two-body model with Ernst's tether
-/// stiffness. The model neglects the tethers' inertia (they move with P, ~1/3 of their
-/// 10.9 kg each at most, against P's 18.5 kg and the sphere's 114 kg, at a frequency
-/// (ω/ω₁)² ≈ 2 % of their first harmonic's) and Ernst's modulus is good to ~1 % (check 6);
-/// measured (the test's output) 0.06 %. 1 % is that with margin, and a wrong leash
-/// tension, length or sphere mass (each a ≥ 3 % change of ω) fails it.
+/// stiffness. The model neglects the tethers' inertia (10.9 kg each, against P's 18.5 kg and
+/// the sphere's 114 kg) and Ernst's modulus is good to ~1 % (check 6); measured (the test's
+/// output) 0.23 %, against 4.9 % for a pendulum on a fixed P (asserted to miss: P's
+/// compliance matters). 1 % is the measurement with a margin of four.
 const PENDULUM_RELATIVE: f64 = 0.01;
 
 fn spec_b() -> NetworkSpec {
@@ -140,23 +150,34 @@ fn nearest(eigenvalues: &[Complex<f64>], l: Complex<f64>) -> Complex<f64> {
         .expect("not empty")
 }
 
-#[test]
-fn weightless_lines_give_the_two_body_eigenvalues_exactly() {
+/// The worst relative mismatch between the two-body eigenvalues and the network's nearest,
+/// with the rope density × `factor` (straight lines: weightless lengths).
+fn light_line_mismatch(factor: f64) -> f64 {
     let mut spec = spec_b();
-    spec.tether.density *= 1e-6;
+    spec.tether.density *= factor;
     spec.tether_lengths = weightless_lengths(&spec).expect("an equilibrium exists");
     let x = analysed(&spec);
     let tethers = common::network::chord_stiffness(&x.network, &x.analysis.trim, false);
     let model = two_body(&x, &tethers);
     let network = network_eigenvalues(&x);
-    let mut worst = 0.0_f64;
-    for l in &model {
-        let got = nearest(&network, *l);
-        let err = (got - l).norm() / l.norm();
-        worst = worst.max(err);
-        assert!(err < WEIGHTLESS_RELATIVE, "two-body λ = {l}, network {got} ({err:.1e})");
-    }
-    eprintln!("weightless: two-body eigenvalues {model:?}\nworst relative mismatch {worst:.2e}");
+    let worst = model
+        .iter()
+        .map(|l| (nearest(&network, *l) - l).norm() / l.norm())
+        .fold(0.0, f64::max);
+    eprintln!("density × {factor:e}: two-body eigenvalues {model:?}\nworst relative mismatch {worst:.2e}");
+    worst
+}
+
+#[test]
+fn light_lines_converge_to_the_two_body_eigenvalues() {
+    let light = light_line_mismatch(LIGHT_ROPE);
+    assert!(light < LIGHT_RELATIVE, "density × {LIGHT_ROPE:e}: mismatch {light:.2e}");
+    let heavier = light_line_mismatch(10.0 * LIGHT_ROPE);
+    let ratio = heavier / light;
+    assert!(
+        (SCALING.0..=SCALING.1).contains(&ratio),
+        "the mismatch should scale with the line mass: {heavier:.2e} / {light:.2e} = {ratio:.1}"
+    );
 }
 
 #[test]
@@ -193,4 +214,8 @@ fn the_leash_pendulum_with_weight_matches_the_two_body_model_with_ernst_stiffnes
     let l = (n.body_position(AEROSTAT, state) - n.payload_position(state)).norm();
     let fixed = (n.element_tensions(state)[LEASH][0] / (inertial_mass(n, AEROSTAT) * l)).sqrt();
     eprintln!("pendulum on a fixed P: {fixed:.6} rad/s");
+    assert!(
+        (fixed - pendulum).abs() / pendulum > PENDULUM_RELATIVE,
+        "the test tells P's compliance apart"
+    );
 }

@@ -220,6 +220,7 @@ pub fn problems(n: &NetworkCaseSpec, streamlined: bool, c: &mut Rules<Problem>) 
     c.positive(&at("rope.diameter"), r.diameter);
     c.positive(&at("rope.density"), r.density);
     c.positive(&at("rope.elastic_modulus"), r.elastic_modulus);
+    super::validate::rope_wave_speed(c, &at("rope.density"), r.elastic_modulus, r.density);
     match (r.damping_ratio, r.damping_coefficient) {
         (Some(z), None) => c.non_negative(&at("rope.damping_ratio"), z),
         (None, Some(b)) => c.non_negative(&at("rope.damping_coefficient"), b),

@@ -10,6 +10,31 @@ use crate::settings::{FieldProblem, Rules};
 /// than the physics needs (the harmonics of interest converge by n ≈ 40).
 pub const MAX_ELEMENTS: usize = 2000;
 
+/// The largest axial wave speed √(E/ρ_t) of a rope [m/s]. Real ropes lie far below it
+/// (steel 4.3, Spectra 4.5, Plasma 6.7, carbon fibre ~11 km/s); a rope much lighter for its
+/// stiffness (e.g. a density entered in the wrong unit) makes the chain's node modes so
+/// fast that the state matrix spans more than ten decades, where the eigen-solver's
+/// iteration may not return (seen with density × 1e-6 on set B: node rates ~1e9 1/s).
+pub const MAX_WAVE_SPEED: f64 = 30_000.0;
+
+/// `density` must not make the rope's axial wave speed exceed [`MAX_WAVE_SPEED`].
+pub fn rope_wave_speed(c: &mut Rules<Problem>, density_field: &str, elastic_modulus: f64, density: f64) {
+    if !(elastic_modulus > 0.0 && density > 0.0) {
+        return; // reported by the positivity rules
+    }
+    let speed = (elastic_modulus / density).sqrt();
+    if speed > MAX_WAVE_SPEED {
+        c.fail(
+            density_field,
+            format!(
+                "the rope's axial wave speed sqrt(E/density) = {} m/s exceeds {} m/s (real ropes: 4-11 km/s); is the density in kg/m^3?",
+                fmt_num(speed.round()),
+                fmt_num(MAX_WAVE_SPEED)
+            ),
+        );
+    }
+}
+
 /// The lowest `environment.wind.reference_height` [m]: below it U_ref (z/z_ref)^p at the
 /// aerostat's height is not a physical wind (at 1e-300 m it overflows to ∞ and the loads to NaN).
 pub const MIN_REFERENCE_HEIGHT: f64 = 1e-3;
@@ -303,6 +328,7 @@ fn tether_rules(t: &super::case::TetherSpec, c: &mut Checker) {
     c.positive("tether.diameter", t.diameter);
     c.positive("tether.density", t.density);
     c.positive("tether.elastic_modulus", t.elastic_modulus);
+    rope_wave_speed(c, "tether.density", t.elastic_modulus, t.density);
     c.non_negative("tether.damping_ratio", t.damping_ratio);
     c.non_negative("tether.normal_drag", t.normal_drag);
     c.non_negative("tether.tangential_drag", t.tangential_drag);
