@@ -1,5 +1,7 @@
 //! Nonlinear time response against the linear one (MODEL.md section 13: the thesis'
-//! Figure 3.1), from the trim plus a perturbation of the aerostat's position and attitude.
+//! Figure 3.1), from the trim plus a perturbation of the aerostat's position and attitude
+//! (the attitude only for a rigid aerostat), for any topology: the single tether or the
+//! tri-tethered system of NETWORK.md. What is recorded: [`variables`].
 //!
 //! - Nonlinear: classical Runge–Kutta (RK4) on `Ẋ = f(X)` with a fixed step chosen from
 //!   the fastest eigenvalue of the state matrix, `h = Δt_out / ceil(Δt_out |λ|max)`, so
@@ -8,19 +10,23 @@
 //! - Linear: `δX(t) = exp(A t) δX₀`, stepped exactly with `exp(A Δt_out)`.
 //! - Agreement: per variable, the RMS of (nonlinear − linear) over the run divided by the
 //!   RMS of the linear response (a normalized RMS difference); a variable whose linear
-//!   response is below [`ROUND_OFF_FLOOR`] × the largest response (positions over the
-//!   tether length) is not excited linearly and gets no ratio.
+//!   response is below [`ROUND_OFF_FLOOR`] × the largest response (each variable over its
+//!   scale: positions over the system's size, [`variables::system_size`]) is not excited
+//!   linearly and gets no ratio.
 //!
-//! Only the aerostat is perturbed (the tether nodes start at their trim positions), as in
+//! Only the aerostat is perturbed (every other node and body starts at its trim), as in
 //! the thesis. The run records whether it leaves the model's validity (a fin past 90°,
-//! i.e. reversed flow, or a slack element).
+//! i.e. reversed flow, or a slack element of any line).
 //!
 //! Limits, checked before the run ([`SimulateError`], bad input): at most
 //! [`MAX_OUTPUT_SAMPLES`] output samples, and at most [`MAX_WORK`] state-steps (RK4 steps
 //! × states + output samples × states², the linear propagation) — about three minutes
 //! on a 2-core machine. A run whose state stops being finite, or whose aerostat moves
-//! more than [`DIVERGENCE_RADIUS`] tether lengths from its trim, has diverged: it stops there and
+//! more than [`DIVERGENCE_RADIUS`] × the system's size (the tether length of the single
+//! tether) from its trim, has diverged: it stops there and
 //! says when and how ([`SimulateError::Diverged`]).
+
+pub mod variables;
 
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -28,8 +34,10 @@ use serde::Serialize;
 use crate::analysis::Analysis;
 use crate::model::loads::{loads_into, Loads};
 use crate::model::state::{EULER, POSITION};
-use crate::model::{state_derivative_into, Model, StateLayout};
+use crate::model::topology::BodyDynamics;
+use crate::model::{state_derivative_into, Model};
 use crate::trim::{ValidityWarning, WarningKind};
+pub use variables::{Source, Variable};
 
 /// The perturbation of the aerostat: c.m. position [m] and Euler angles [rad].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -69,7 +77,7 @@ impl Perturbation {
     }
 }
 
-/// Names of the six recorded deviations.
+/// Names of the six recorded deviations of the single tether.
 pub const VARIABLES: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
 
 #[derive(Debug, Clone, Serialize)]
@@ -83,30 +91,36 @@ pub struct Simulation {
     pub step: f64,
     /// |λ|max of the state matrix [1/s].
     pub fastest_eigenvalue: f64,
+    /// The system's size [m] ([`variables::system_size`]): the divergence radius's unit.
+    pub system_size: f64,
+    /// The recorded variables ([`variables`]): for the single tether the aerostat's x, y,
+    /// z [m], φ, θ, ψ [rad] ([`VARIABLES`]).
+    pub variables: Vec<Variable>,
     pub times: Vec<f64>,
-    /// Aerostat deviations from the trim (x, y, z [m], φ, θ, ψ [rad]) per output time.
-    pub nonlinear: Vec<[f64; 6]>,
-    pub linear: Vec<[f64; 6]>,
+    /// Deviations from the trim per output time, one per variable.
+    pub nonlinear: Vec<Vec<f64>>,
+    pub linear: Vec<Vec<f64>>,
     /// Normalized RMS difference per variable; None where the linear response is below
     /// the round-off floor ([`ROUND_OFF_FLOOR`] × the largest RMS response of any
-    /// variable, positions over the tether length): "not excited".
-    pub agreement: [Option<f64>; 6],
+    /// variable, each over its scale): "not excited".
+    pub agreement: Vec<Option<f64>>,
     /// Per variable: the linear response is below the floor but the nonlinear one is not
     /// (excited only through the nonlinearity; no ratio to give).
-    pub nonlinear_only: [bool; 6],
+    pub nonlinear_only: Vec<bool>,
     /// Reasons the nonlinear run left the model's validity (empty when it did not).
     pub validity_warnings: Vec<ValidityWarning>,
 }
 
-/// A response whose RMS is below this fraction of the largest one (positions over the
-/// tether length, angles in rad) is round-off: not excited.
+/// A response whose RMS is below this fraction of the largest one (each over its scale:
+/// positions over the system's size, angles in rad, tensions over the trim's) is
+/// round-off: not excited.
 pub const ROUND_OFF_FLOOR: f64 = 1e-9;
 /// At most this many output samples.
 pub const MAX_OUTPUT_SAMPLES: usize = 1_000_000;
 /// At most this much work: RK4 steps × states + output samples × states².
 pub const MAX_WORK: f64 = 5e9;
-/// The run has diverged when the aerostat is farther than this many tether lengths from
-/// its trim position.
+/// The run has diverged when the aerostat is farther than this many system sizes
+/// ([`variables::system_size`]: tether lengths for the single tether) from its trim position.
 pub const DIVERGENCE_RADIUS: f64 = 10.0;
 
 #[derive(Debug, thiserror::Error)]
@@ -127,6 +141,9 @@ pub enum SimulateError {
     },
     #[error("the nonlinear run diverged at t = {time:.4} s: {reason}")]
     Diverged { time: f64, reason: String },
+    /// A rotation perturbed on an aerostat that has none (a point-mass sphere).
+    #[error("--perturb: `{variable}` must be 0: the aerostat is a point mass (no rotation; only x, y, z)")]
+    NoRotation { variable: &'static str },
 }
 
 /// A count for a message: `1.2346e10`, or "more than 1e308" where it overflowed.
@@ -145,17 +162,24 @@ impl SimulateError {
     }
 }
 
-fn aerostat_deviation(layout: &StateLayout, x: &[f64], trim: &[f64]) -> [f64; 6] {
-    let a = layout.aerostat();
-    let idx = [
-        a + POSITION,
-        a + POSITION + 1,
-        a + POSITION + 2,
-        a + EULER,
-        a + EULER + 1,
-        a + EULER + 2,
-    ];
-    idx.map(|i| x[i] - trim[i])
+/// Each variable's deviation from the trim at state `x` (tensions: `tensions` minus the trim's).
+fn deviation(vars: &[Variable], x: &[f64], trim: &[f64], tensions: &[f64], trim_tensions: &[f64]) -> Vec<f64> {
+    vars.iter()
+        .map(|v| match v.source {
+            Source::State(i) => x[i] - trim[i],
+            Source::TopTension(l) => tensions[l] - trim_tensions[l],
+        })
+        .collect()
+}
+
+/// The linear response's deviations at `dx` (tensions through their gradients).
+fn linear_deviation(vars: &[Variable], dx: &[f64], gradients: &[Vec<f64>]) -> Vec<f64> {
+    vars.iter()
+        .map(|v| match v.source {
+            Source::State(i) => dx[i],
+            Source::TopTension(l) => gradients[l].iter().zip(dx).map(|(g, d)| g * d).sum(),
+        })
+        .collect()
 }
 
 pub fn simulate(
@@ -200,27 +224,42 @@ pub fn simulate(
     let substeps = substeps_f as usize;
     let h = output_interval / substeps as f64;
     let outputs = samples as usize;
-    let divergence_limit = DIVERGENCE_RADIUS * model.tether().length;
+    let size = variables::system_size(model, trim);
+    let divergence_limit = DIVERGENCE_RADIUS * size;
+    let damping = &analysis.damping;
+    let vars = variables::variables(model, damping, u, trim);
+    let gradients = variables::tension_gradients(model, damping, u, trim, &vars);
 
+    let aerostat = variables::aerostat_body(model);
+    let rigid = model.bodies()[aerostat].is_rigid();
     let mut dx0 = DVector::zeros(n);
-    let base = layout.aerostat();
+    let base = layout.body(aerostat);
     let offsets = [POSITION, POSITION + 1, POSITION + 2, EULER, EULER + 1, EULER + 2];
-    for (k, v) in offsets.iter().zip(perturbation.as_array()) {
+    for ((k, v), name) in offsets.iter().zip(perturbation.as_array()).zip(VARIABLES) {
+        if *k >= EULER && !rigid {
+            if v != 0.0 {
+                return Err(SimulateError::NoRotation { variable: name });
+            }
+            continue;
+        }
         dx0[base + k] = v;
     }
     let propagator: DMatrix<f64> = (a * output_interval).exp();
     let mut lin = dx0.clone();
     let mut x: Vec<f64> = trim.iter().zip(dx0.iter()).map(|(t, d)| t + d).collect();
 
-    let damping = &analysis.damping;
     let mut k1 = vec![0.0; n];
     let mut k2 = vec![0.0; n];
     let mut k3 = vec![0.0; n];
     let mut k4 = vec![0.0; n];
     let mut tmp = vec![0.0; n];
     let mut times = vec![0.0];
-    let mut nonlinear = vec![aerostat_deviation(layout, &x, trim)];
-    let mut linear = vec![aerostat_deviation(layout, lin.as_slice(), &vec![0.0; n])];
+    let mut buffer = Loads::default();
+    let trim_tensions = variables::top_tensions(model, damping, u, trim, &mut buffer);
+    let tensions = variables::top_tensions(model, damping, u, &x, &mut buffer);
+    let mut nonlinear = vec![deviation(&vars, &x, trim, &tensions, &trim_tensions)];
+    let mut linear = vec![linear_deviation(&vars, lin.as_slice(), &gradients)];
+    let single = model.is_single_tether();
     // The trim's own warnings first (overload, strain beyond the limit…), then the run's.
     let mut warnings: Vec<ValidityWarning> = analysis.summary.validity_warnings.clone();
     // One warning per kind: the first time it happens.
@@ -229,7 +268,6 @@ pub fn simulate(
             warnings.push(ValidityWarning::new(kind, message));
         }
     };
-    let mut buffer = Loads::default();
     for step_out in 1..=outputs {
         for _ in 0..substeps {
             state_derivative_into(model, damping, u, &x, &mut k1, &mut buffer);
@@ -257,51 +295,79 @@ pub fn simulate(
                 reason: format!("state `{}` is no longer finite{}", layout.name(i), after(&warnings)),
             });
         }
-        let a = layout.aerostat() + POSITION;
+        let a = base + POSITION;
         let distance = (0..3).map(|k| (x[a + k] - trim[a + k]).powi(2)).sum::<f64>().sqrt();
         if distance > divergence_limit {
+            let radius = if single {
+                format!("{DIVERGENCE_RADIUS} tether lengths")
+            } else {
+                format!("{DIVERGENCE_RADIUS} × the system's size ({size:.1} m)")
+            };
             return Err(SimulateError::Diverged {
                 time: t,
                 reason: format!(
-                    "the aerostat is {distance:.4e} m from its trim, more than {DIVERGENCE_RADIUS} tether lengths{}",
+                    "the aerostat is {distance:.4e} m from its trim, more than {radius}{}",
                     after(&warnings)
                 ),
             });
         }
         loads_into(model, damping, u, &x, &mut buffer);
         let l = &buffer;
-        for (fin, load) in model.aerostat().fins.iter().zip(&l.aerostat().own.fins) {
-            if load.alpha.abs() > std::f64::consts::FRAC_PI_2 {
+        for (body, loads) in model.bodies().iter().zip(&l.bodies) {
+            let BodyDynamics::Rigid(rigid) = &body.dynamics else {
+                continue;
+            };
+            for (fin, load) in rigid.fins.iter().zip(&loads.own.fins) {
+                if load.alpha.abs() > std::f64::consts::FRAC_PI_2 {
+                    warn(
+                        WarningKind::FinReversedFlow,
+                        format!("fin `{}` in reversed flow (|α| > 90°) from t = {t:.1} s", fin.name),
+                    );
+                }
+            }
+        }
+        for (line, loads) in model.lines().iter().zip(&l.lines) {
+            if let Some(e) = loads.elements.iter().position(|e| e.tension <= 0.0) {
+                let which = if single {
+                    String::new()
+                } else {
+                    format!("line `{}` ", line.name)
+                };
                 warn(
-                    WarningKind::FinReversedFlow,
-                    format!("fin `{}` in reversed flow (|α| > 90°) from t = {t:.1} s", fin.name),
+                    WarningKind::SlackElement,
+                    format!("{which}element {} slack from t = {t:.1} s", e + 1),
                 );
             }
         }
-        if let Some(e) = l.tether().elements.iter().position(|e| e.tension <= 0.0) {
-            warn(
-                WarningKind::SlackElement,
-                format!("element {} slack from t = {t:.1} s", e + 1),
-            );
-        }
+        let tensions = variables::tensions_of(l);
         times.push(t);
-        nonlinear.push(aerostat_deviation(layout, &x, trim));
-        linear.push(aerostat_deviation(layout, lin.as_slice(), &vec![0.0; n]));
+        nonlinear.push(deviation(&vars, &x, trim, &tensions, &trim_tensions));
+        linear.push(linear_deviation(&vars, lin.as_slice(), &gradients));
     }
-    // RMS per variable, positions over the tether length so that all six compare.
+    // RMS per variable, each over its scale so that all compare.
     let rms = |f: &dyn Fn(usize) -> f64| {
         (times.iter().enumerate().map(|(k, _)| f(k).powi(2)).sum::<f64>() / times.len() as f64).sqrt()
     };
-    let scale = |v: usize| if v < 3 { 1.0 / model.tether().length } else { 1.0 };
-    let lin_rms: [f64; 6] = std::array::from_fn(|v| rms(&|k| linear[k][v]) * scale(v));
-    let nonlin_rms: [f64; 6] = std::array::from_fn(|v| rms(&|k| nonlinear[k][v]) * scale(v));
+    let count = vars.len();
+    let lin_rms: Vec<f64> = (0..count)
+        .map(|v| rms(&|k| linear[k][v]) * (1.0 / vars[v].scale))
+        .collect();
+    let nonlin_rms: Vec<f64> = (0..count)
+        .map(|v| rms(&|k| nonlinear[k][v]) * (1.0 / vars[v].scale))
+        .collect();
     let floor = ROUND_OFF_FLOOR * lin_rms.iter().chain(&nonlin_rms).fold(0.0_f64, |m, &r| m.max(r));
-    let agreement = std::array::from_fn(|v| {
-        let diff_rms = rms(&|k| nonlinear[k][v] - linear[k][v]) * scale(v);
-        (lin_rms[v] > floor && lin_rms[v] > 0.0).then(|| diff_rms / lin_rms[v])
-    });
-    let nonlinear_only = std::array::from_fn(|v| lin_rms[v] <= floor && nonlin_rms[v] > floor);
+    let agreement = (0..count)
+        .map(|v| {
+            let diff_rms = rms(&|k| nonlinear[k][v] - linear[k][v]) * (1.0 / vars[v].scale);
+            (lin_rms[v] > floor && lin_rms[v] > 0.0).then(|| diff_rms / lin_rms[v])
+        })
+        .collect();
+    let nonlinear_only = (0..count)
+        .map(|v| lin_rms[v] <= floor && nonlin_rms[v] > floor)
+        .collect();
     Ok(Simulation {
+        system_size: size,
+        variables: vars,
         wind_speed: u,
         perturbation,
         duration: outputs as f64 * output_interval,

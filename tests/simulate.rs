@@ -23,7 +23,7 @@ const STEP_LIMIT_ROUND_OFF: f64 = 1e-12;
 /// transient is not quite gone at t = 100 s. Measured 1.1 % (×6.49 against ×6.42, U = 2 m/s).
 const GROWTH_RELATIVE: f64 = 0.10;
 
-fn worst(agreement: &[Option<f64>; 6]) -> f64 {
+fn worst(agreement: &[Option<f64>]) -> f64 {
     agreement.iter().flatten().fold(0.0_f64, |m, v| m.max(*v))
 }
 

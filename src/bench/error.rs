@@ -20,4 +20,11 @@ pub enum BenchError {
     /// shared (`Arc`) to keep the error `Clone`.
     #[error("n = {elements}: {source}")]
     Case { elements: usize, source: Arc<CaseError> },
+    /// The network case with `elements` ground-tether elements does not build
+    /// (`crate::trim::system::model_of`: its spec, its passive lengths).
+    #[error("n = {elements}: {source}")]
+    System {
+        elements: usize,
+        source: Box<crate::trim::system::SystemError>,
+    },
 }

@@ -1,9 +1,12 @@
 //! `aerostab bench`: where the time goes, at several tether discretizations. Figures, not
 //! assertions: the targets of issue 6 are read off this output (see BENCHMARKS.md).
+//! A network case has its own timings ([`network`]).
 
 pub mod error;
+pub mod network;
 
 pub use error::BenchError;
+pub use network::{bench_network, NetworkBenchRow};
 
 use std::sync::Arc;
 use std::time::Instant;

@@ -199,9 +199,10 @@ pub struct BenchArgs {
     /// model: src/budget.rs). An estimated memory above 8 GiB is refused even so.
     #[arg(long)]
     pub allow_long: bool,
-    /// Element counts to time.
-    #[arg(long, default_value = "10,20,50,100,200")]
-    pub elements: String,
+    /// Element counts to time [default: 10,20,50,100,200; a network case: its own
+    /// network.tether_elements], for a network the ground tethers' network.tether_elements.
+    #[arg(long)]
+    pub elements: Option<String>,
     /// Time the whole 0…20 m/s sweep for counts up to this.
     #[arg(long, default_value_t = 100)]
     pub sweep_up_to: usize,

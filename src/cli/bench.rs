@@ -1,9 +1,11 @@
-//! `aerostab bench [CASE] [--elements 10,20,50,100,200] [--sweep-up-to 100]`
+//! `aerostab bench [CASE] [--elements 10,20,50,100,200] [--sweep-up-to 100]`; a network
+//! case times its own pipeline ([`crate::bench::network`]) at its `network.tether_elements`
+//! (or the `--elements` given for it).
 
 use super::args::BenchArgs;
 use super::error::CliError;
 use super::out;
-use crate::bench::bench;
+use crate::bench::{bench, bench_network, network::network_speeds, NetworkBenchRow};
 use crate::budget::{threads, Estimate};
 use crate::model::load::parse_case;
 use crate::model::load_case;
@@ -20,9 +22,13 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             &args.overrides,
         )?,
     };
-    super::error::single_tether(&case, "bench")?;
-    let counts: Vec<usize> = args
-        .elements
+    let network = case.network.as_ref().map(|n| n.tether_elements);
+    let elements = match (&args.elements, network) {
+        (Some(e), _) => e.clone(),
+        (None, Some(n)) => n.to_string(),
+        (None, None) => "10,20,50,100,200".into(),
+    };
+    let counts: Vec<usize> = elements
         .split(',')
         .map(|s| {
             s.trim()
@@ -35,6 +41,9 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
         .any(|&n| n == 0 || n > crate::model::validate::MAX_ELEMENTS)
     {
         return Err(CliError::BadArgument("--elements: counts must be in 1..=2000".into()));
+    }
+    if network.is_some() {
+        return run_network(&case, &counts, args);
     }
     // Per count: the timed parts (about three analyses), and three timed sweeps up to
     // --sweep-up-to.
@@ -85,4 +94,89 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
     );
     out(&text)?;
     Ok(())
+}
+
+/// The network's timings: the budget at each count's state count, then one table.
+fn run_network(case: &crate::model::Case, counts: &[usize], args: &BenchArgs) -> Result<(), CliError> {
+    let speeds = network_speeds();
+    let at = |n: usize| {
+        let mut c = case.clone();
+        if let Some(net) = c.network.as_mut() {
+            net.tether_elements = n;
+        }
+        c.budget_elements()
+    };
+    counts
+        .iter()
+        .map(|&n| {
+            // The passive lengths, the trims and matrices timed: about five analyses.
+            let timed = Estimate::sequential(at(n), 5.0);
+            if n <= args.sweep_up_to {
+                let s = Estimate::sweep(at(n), &speeds, threads(0));
+                timed.then(s).then(s).then(s)
+            } else {
+                timed
+            }
+        })
+        .reduce(Estimate::then)
+        .map_or(Ok(()), |e| e.check("bench", args.allow_long))?;
+    let rows = bench_network(case, counts, args.sweep_up_to)?;
+    out(&network_table(&case.name, &rows))?;
+    Ok(())
+}
+
+fn network_table(name: &str, rows: &[NetworkBenchRow]) -> String {
+    let mut text = format!(
+        "case {name} (network), U = {} m/s (sweeps: 0…6 m/s by 0.5, 13 speeds, report files rendered, median of 3 runs)\n",
+        crate::bench::network::NETWORK_WIND
+    );
+    for r in rows {
+        text.push_str(&format!(
+            "n_t = {}, n_l = {}: {} states{}\n",
+            r.tether_elements,
+            r.leash_elements,
+            r.states,
+            if r.passive { " (passive lengths)" } else { "" }
+        ));
+        text.push_str(&format!("  f                          {:>10.2} µs\n", r.f_eval_us));
+        text.push_str(&format!(
+            "  model{}  {:>10.2} ms\n",
+            if r.passive {
+                " (passive lengths)"
+            } else {
+                " (lengths given)  "
+            },
+            r.model_ms
+        ));
+        text.push_str(&format!("  trim, lengths given        {:>10.2} ms\n", r.trim_ms));
+        text.push_str(&format!(
+            "  trim from scratch, in all  {:>10.2} ms\n",
+            r.model_ms + r.trim_ms
+        ));
+        text.push_str(&format!(
+            "  state matrix (h, h/2)      {:>10.2} ms (one coloured matrix {:.2} ms)\n",
+            r.state_matrix_ms, r.matrix_coloured_ms
+        ));
+        for b in &r.blocks {
+            text.push_str(&format!(
+                "  eigen {:<13} {:>4}  {:>10.2} ms (eigenvalues only {:.2} ms)\n",
+                b.kind.as_str(),
+                b.states,
+                b.eigen_ms,
+                b.eigenvalues_ms
+            ));
+        }
+        text.push_str(&format!(
+            "  analysis (model built)     {:>10.2} ms (trim, A, eigen, classification)\n",
+            r.analysis_ms
+        ));
+        text.push_str(&format!(
+            "  sweep 0…6 m/s              {:>10}\n",
+            match (r.sweep_s, r.sweep_reports_s) {
+                (Some(s), Some(f)) => format!("{s:.3} s (files {f:.3} s)"),
+                _ => "–".into(),
+            }
+        ));
+    }
+    text
 }

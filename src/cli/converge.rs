@@ -1,11 +1,13 @@
 //! `aerostab converge CASE --wind U [--elements 5,10,20,40,80] [--drag-lumping both|element_mean|node]
-//! [--json FILE] [--set k=v]…`: one table per drag lumping.
+//! [--json FILE] [--set k=v]…`: one table per drag lumping. A network case (NETWORK.md):
+//! n is `network.tether_elements` (the leash scaled with it), one table (its lines lump
+//! drag by element mean), the network's mode names per block.
 
 use super::args::ConvergeArgs;
 use super::error::CliError;
 use super::out;
 use crate::budget::Estimate;
-use crate::converge::{converge, LumpingStudy};
+use crate::converge::{converge, own_elements, with_elements, LumpingStudy};
 use crate::model::case::DragLumping;
 use crate::model::load_case_recorded;
 use crate::model::validate::MAX_ELEMENTS;
@@ -61,27 +63,49 @@ pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
     super::speeds::single("--wind", args.wind)?;
     let counts = parse_counts(&args.elements).map_err(CliError::BadArgument)?;
     let lumpings = parse_lumpings(&args.drag_lumping).map_err(CliError::BadArgument)?;
-    let (_, tether) = super::error::single_tether(&case, "converge")?;
+    let network = case.network.is_some();
+    if network && !lumpings.contains(&DragLumping::ElementMean) {
+        return Err(CliError::BadArgument(format!(
+            "--drag-lumping {}: a network's lines lump drag by element mean only; use `element_mean` or `both`",
+            args.drag_lumping
+        )));
+    }
+    // A network runs one lumping; its passive lengths cost about one more analysis per count.
+    let per_count = if network { 2.0 } else { lumpings.len() as f64 };
     let mut all = counts.clone();
-    all.push(tether.elements);
+    all.push(own_elements(&case));
     all.sort_unstable();
     all.dedup();
     all.iter()
-        .map(|&n| Estimate::sequential(n, lumpings.len() as f64))
+        .map(|&n| {
+            let elements = with_elements(&case, n, DragLumping::ElementMean).budget_elements();
+            Estimate::sequential(elements, per_count)
+        })
         .reduce(Estimate::then)
         .expect("at least two counts")
         .check("converge", args.case.allow_long)?;
     let c = converge(&case, args.wind, &counts, &lumpings);
     let mut text = String::new();
     for st in &c.studies {
-        text.push_str(&format!(
-            "case {}, U = {} m/s, tether.drag_lumping = {}{}: natural period τ_n [s] (ζ) against the number of elements n (case: n = {})\n",
-            provenance.title(&case.name),
-            args.wind,
-            st.drag_lumping.as_str(),
-            if st.drag_lumping == c.case_drag_lumping { " (the case's)" } else { "" },
-            c.case_elements
-        ));
+        if network {
+            let leash: Vec<String> = c.leash_elements.iter().map(|(n, l)| format!("{n} → {l}")).collect();
+            text.push_str(&format!(
+                "case {}, U = {} m/s, network (drag lumped by element mean): natural period τ_n [s] (ζ) against the ground tethers' element count n = network.tether_elements (case: n = {}); the leash scales with it (network.leash.elements, at least 2: {})\n",
+                provenance.title(&case.name),
+                args.wind,
+                c.case_elements,
+                leash.join(", ")
+            ));
+        } else {
+            text.push_str(&format!(
+                "case {}, U = {} m/s, tether.drag_lumping = {}{}: natural period τ_n [s] (ζ) against the number of elements n (case: n = {})\n",
+                provenance.title(&case.name),
+                args.wind,
+                st.drag_lumping.as_str(),
+                if st.drag_lumping == c.case_drag_lumping { " (the case's)" } else { "" },
+                c.case_elements
+            ));
+        }
         table(&mut text, st);
         text.push('\n');
     }
@@ -122,7 +146,22 @@ fn table(text: &mut String, st: &LumpingStudy) {
         .first()
         .map(|r| r.points.iter().map(|p| p.elements).collect())
         .unwrap_or_default();
-    text.push_str(&format!("{:<12} {:<18}", "block", "mode"));
+    // Columns as wide as the longest block and mode name (at least the single tether's).
+    let bw = st
+        .rows
+        .iter()
+        .map(|r| r.block.as_str().len())
+        .max()
+        .unwrap_or(0)
+        .max(12);
+    let mw = st
+        .rows
+        .iter()
+        .map(|r| r.mode.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(18);
+    text.push_str(&format!("{:<bw$} {:<mw$}", "block", "mode"));
     for n in &ns {
         text.push_str(&format!(" {:>16}", format!("n = {n}")));
     }
@@ -131,7 +170,7 @@ fn table(text: &mut String, st: &LumpingStudy) {
         "limit (Richardson)", "order", "error at case n τ, ζ", "expected ω, ζ"
     ));
     for r in &st.rows {
-        text.push_str(&format!("{:<12} {:<18}", r.block.as_str(), r.mode));
+        text.push_str(&format!("{:<bw$} {:<mw$}", r.block.as_str(), r.mode));
         for p in &r.points {
             text.push_str(&format!(
                 " {:>16}",

@@ -12,7 +12,7 @@ use crate::format::fmt_num;
 use crate::model::{load_case_recorded, Model};
 use crate::report::folder::write_folder;
 use crate::report::simulation_files::{simulation_files, INTEGRATOR};
-use crate::simulate::{simulate, Perturbation, VARIABLES};
+use crate::simulate::{simulate, Perturbation};
 
 /// `x=0.1,phi=0.01,…` → a perturbation (unnamed components are zero).
 pub fn parse_perturbation(text: &str) -> Result<Perturbation, String> {
@@ -48,17 +48,27 @@ pub fn parse_perturbation(text: &str) -> Result<Perturbation, String> {
 
 /// Largest angle inside the linear range [rad].
 pub const LARGE_ANGLE: f64 = 0.5;
-/// Largest position, as a fraction of the tether length, inside the linear range.
+/// Largest position, as a fraction of the length the aerostat swings on (the tether;
+/// a network's leash), inside the linear range.
 pub const LARGE_POSITION: f64 = 0.1;
 
+/// The length the aerostat swings on, for [`large_perturbation`]: (its name, [m]).
+pub fn swing_length(case: &crate::model::Case) -> (&'static str, f64) {
+    match (&case.network, &case.tether) {
+        (Some(n), _) => ("leash length", n.leash.length),
+        (None, Some(t)) => ("tether length", t.length),
+        (None, None) => ("tether length", f64::INFINITY),
+    }
+}
+
 /// Which components of `p` are large (|angle| > [`LARGE_ANGLE`] rad, |position| >
-/// [`LARGE_POSITION`] × `tether_length`); none when all are small.
-pub fn large_perturbation(p: &Perturbation, tether_length: f64) -> Option<String> {
+/// [`LARGE_POSITION`] × `length`, the `what` of [`swing_length`]); none when all are small.
+pub fn large_perturbation(p: &Perturbation, (what, length): (&str, f64)) -> Option<String> {
     let mut big = vec![];
     for (name, v) in [("x", p.x), ("y", p.y), ("z", p.z)] {
-        if v.abs() > LARGE_POSITION * tether_length {
+        if v.abs() > LARGE_POSITION * length {
             big.push(format!(
-                "|{name}| = {} m > {} × tether length",
+                "|{name}| = {} m > {} × {what}",
                 fmt_num(v.abs()),
                 LARGE_POSITION
             ));
@@ -93,16 +103,26 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
     let perturbation = match &args.perturb {
         Some(p) => parse_perturbation(p).map_err(CliError::BadArgument)?,
+        // A point-mass sphere has no rotation: the thesis' translations only.
+        None if case.network.is_some() && case.aerostat.is_none() => Perturbation {
+            phi: 0.0,
+            theta: 0.0,
+            psi: 0.0,
+            ..Perturbation::THESIS
+        },
         None => Perturbation::THESIS,
     };
     // The analysis, then the run at its own work limit; its samples, linear and nonlinear.
     let samples = (args.duration / args.interval + 1.0).min(crate::simulate::MAX_OUTPUT_SAMPLES as f64);
-    let (_, tether) = super::error::single_tether(&case, "simulate")?;
-    let tether_length = tether.length;
-    Estimate::sequential(tether.elements, 1.0)
+    let swing = swing_length(&case);
+    Estimate::sequential(case.budget_elements(), 1.0)
         .plus(crate::budget::SIMULATE_SECONDS, samples * 2.0 * 7.0 * 8.0)
         .check("simulate", args.case.allow_long)?;
-    let model = Model::from_validated(&case);
+    let model = if case.network.is_some() {
+        crate::trim::system::model_of(&case)?
+    } else {
+        Model::from_validated(&case)
+    };
     let a = analyze(&model, args.wind, &case.settings)?;
     let s = simulate(&model, &a, perturbation, args.duration, args.interval)?;
     let dir = args.out.clone().unwrap_or_else(|| {
@@ -127,9 +147,17 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         s.fastest_eigenvalue,
         s.step
     );
-    for ((v, a), only) in VARIABLES.iter().zip(s.agreement).zip(s.nonlinear_only) {
+    let width = s
+        .variables
+        .iter()
+        .map(|v| v.name.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(6);
+    for ((v, a), only) in s.variables.iter().zip(&s.agreement).zip(&s.nonlinear_only) {
         text.push_str(&format!(
-            "  {v:<6} {}\n",
+            "  {:<width$} {}\n",
+            v.name,
             match (a, only) {
                 (Some(x), _) => format!("{:.2} %", 100.0 * x),
                 (None, true) => "– (not excited linearly: excited only by the nonlinear response)".into(),
@@ -137,7 +165,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
             }
         ));
     }
-    if let Some(why) = large_perturbation(&perturbation, tether_length) {
+    if let Some(why) = large_perturbation(&perturbation, swing) {
         text.push_str(&format!(
             "WARNING the perturbation is large ({why}): far outside the linear range, the linear response is no reference\n"
         ));

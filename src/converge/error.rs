@@ -30,6 +30,13 @@ pub enum ConvergeError {
         drag_lumping: DragLumping,
         source: Arc<CaseError>,
     },
+    /// The network case with `elements` ground-tether elements does not build (its
+    /// passive lengths, its spec: `crate::trim::system::model_of`); nothing was analysed.
+    #[error("{source}")]
+    System {
+        elements: usize,
+        source: Box<crate::trim::system::SystemError>,
+    },
     /// The analysis with every finite-difference step multiplied by `scale` did not complete.
     #[error("FD step study, steps × {scale}: {source}")]
     StepScale { scale: f64, source: AnalysisError },

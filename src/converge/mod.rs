@@ -12,6 +12,14 @@
 //!   `settings.modes.max_discretization_error` is flagged unresolved. The study runs once
 //!   per drag lumping asked for (`tether.drag_lumping`: the two converge to the same limit
 //!   from opposite sides for the harmonics' ζ).
+//! - **Network cases** (NETWORK.md): n is the ground tethers' `network.tether_elements`
+//!   n_t; the leash's `network.leash.elements` scales with it, `max(2, round(n_t·n_l/n_t₀))`
+//!   of the case's n_l/n_t₀ ([`with_elements`]); the passive lengths are solved again at
+//!   every count. The lines lump drag by element mean (the only lumping a network has).
+//!   The modes followed are the network's own names ([`studied`]): every mode of the
+//!   case's own count that is named once in its block, is not `mixed:` and, for a line
+//!   harmonic, is one of the first three (`leash.pendulum.cross`, `aerostat.pitch`,
+//!   `tether1.inplane.h2`, …), per block (`symmetric`/`antisymmetric`, or `full`).
 //! - [`fd_study`]: the low modes' eigenvalues for FD steps h·{4, 2, 1, 1/2, 1/4}; a
 //!   plateau (changes at round-off level between neighbours) shows where truncation and
 //!   round-off balance.
@@ -29,8 +37,9 @@ use crate::model::state::BlockKind::{self, Lateral, Longitudinal};
 use crate::model::{Case, Model};
 use crate::modes::discretization::{assess, DiscretizationError};
 use crate::modes::groups::Groups;
+use crate::trim::system::model_of;
 
-/// The modes a study follows.
+/// The modes a study of the single tether follows.
 pub const STUDIED: [(BlockKind, &str); 11] = [
     (Longitudinal, "pendulum"),
     (Longitudinal, "pitch"),
@@ -87,7 +96,12 @@ pub struct LumpingStudy {
 #[derive(Debug, Clone, Serialize)]
 pub struct Convergence {
     pub wind_speed: f64,
+    /// The case's own count: the single tether's n, a network's n_t.
     pub case_elements: usize,
+    /// A network's leash element count per studied n_t (in the order of the counts);
+    /// empty for the single tether.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub leash_elements: Vec<(usize, usize)>,
     /// The case's own lumping.
     pub case_drag_lumping: DragLumping,
     /// One study per lumping asked for, in the order asked.
@@ -101,17 +115,79 @@ impl Convergence {
     }
 }
 
-fn with_elements(case: &Case, n: usize, lumping: DragLumping) -> Case {
+/// `case` with `n` elements and drag lumping `lumping` (the single tether), or with
+/// `network.tether_elements = n` and the leash scaled with it, at least 2 (a network,
+/// whose lumping is fixed: element mean).
+pub fn with_elements(case: &Case, n: usize, lumping: DragLumping) -> Case {
     let mut c = case.clone();
     if let Some(t) = c.tether.as_mut() {
         t.elements = n;
         t.drag_lumping = lumping;
     }
+    if let Some(net) = c.network.as_mut() {
+        net.leash.elements = leash_elements(net.leash.elements, net.tether_elements, n);
+        net.tether_elements = n;
+    }
     c
 }
 
+/// The leash's count at `n` ground-tether elements, in proportion to the case's
+/// (`leash` at `tether`), at least 2.
+pub fn leash_elements(leash: usize, tether: usize, n: usize) -> usize {
+    ((n as f64 * leash as f64 / tether.max(1) as f64).round() as usize).max(2)
+}
+
+/// The case's own element count: the single tether's n or a network's n_t.
+pub fn own_elements(case: &Case) -> usize {
+    match (&case.network, &case.tether) {
+        (Some(n), _) => n.tether_elements,
+        (None, Some(t)) => t.elements,
+        (None, None) => 0,
+    }
+}
+
+/// The model of a count's case, or why it is no valid case.
+fn model_for(case: &Case, n: usize, lumping: DragLumping) -> Result<Model, ConvergeError> {
+    if case.network.is_some() {
+        model_of(case).map_err(|source| ConvergeError::System {
+            elements: n,
+            source: Box::new(source),
+        })
+    } else {
+        Model::from_case(case).map_err(|e| ConvergeError::Case {
+            elements: n,
+            drag_lumping: lumping,
+            source: std::sync::Arc::new(e),
+        })
+    }
+}
+
+/// Is `name` a line harmonic above the third (`….h4`, `tether_harmonic_4`)?
+fn high_harmonic(name: &str) -> bool {
+    let k = name
+        .rsplit_once(".h")
+        .map(|(_, k)| k)
+        .or_else(|| name.rsplit_once("harmonic_").map(|(_, k)| k));
+    k.and_then(|k| k.parse::<usize>().ok()).is_some_and(|k| k > 3)
+}
+
+/// The (block, mode) pairs a network study follows: every mode of `a` named once in its
+/// block, not `mixed:`, not a harmonic above the third; in the blocks' and modes' order.
+pub fn studied(a: &Analysis) -> Vec<(BlockKind, String)> {
+    let mut out = vec![];
+    for b in &a.blocks {
+        for m in &b.modes {
+            let once = b.named(&m.name).count() == 1;
+            if once && !m.name.starts_with("mixed:") && !high_harmonic(&m.name) {
+                out.push((b.kind, m.name.clone()));
+            }
+        }
+    }
+    out
+}
+
 fn one(a: &Analysis, block: BlockKind, name: &str) -> Option<(Option<f64>, Option<f64>)> {
-    let found: Vec<_> = a.block(block).named(name).collect();
+    let found: Vec<_> = a.find_block(block)?.named(name).collect();
     match found.as_slice() {
         [m] => Some((m.metrics.period_n, m.metrics.zeta)),
         _ => None,
@@ -123,22 +199,36 @@ fn richardson(n1: usize, v1: f64, n2: usize, v2: f64, p: f64) -> f64 {
     v2 + (v2 - v1) / ((n2 as f64 / n1 as f64).powf(p) - 1.0)
 }
 
-/// The study at `elements` (and the case's own n) for each lumping of `lumpings`.
+/// The study at `elements` (and the case's own n) for each lumping of `lumpings` (a
+/// network: once, element mean, whatever is asked).
 pub fn converge(case: &Case, wind_speed: f64, elements: &[usize], lumpings: &[DragLumping]) -> Convergence {
-    // A network case has no single tether: every count then fails with the case's error.
-    let (own_elements, own_lumping) = case
+    let own_elements = own_elements(case);
+    let own_lumping = case
         .tether
         .as_ref()
-        .map_or((0, DragLumping::default()), |t| (t.elements, t.drag_lumping));
+        .map_or(DragLumping::ElementMean, |t| t.drag_lumping);
     let mut counts: Vec<usize> = elements.to_vec();
     if own_elements > 0 && !counts.contains(&own_elements) {
         counts.push(own_elements);
     }
     counts.sort_unstable();
     counts.dedup();
+    let network = case.network.is_some();
+    let lumpings: Vec<DragLumping> = if network {
+        vec![DragLumping::ElementMean]
+    } else {
+        lumpings.to_vec()
+    };
+    let leash_elements = case.network.as_ref().map_or(vec![], |net| {
+        counts
+            .iter()
+            .map(|&n| (n, leash_elements(net.leash.elements, net.tether_elements, n)))
+            .collect()
+    });
     Convergence {
         wind_speed,
         case_elements: own_elements,
+        leash_elements,
         case_drag_lumping: own_lumping,
         studies: lumpings.iter().map(|&l| study(case, wind_speed, &counts, l)).collect(),
     }
@@ -147,22 +237,21 @@ pub fn converge(case: &Case, wind_speed: f64, elements: &[usize], lumpings: &[Dr
 fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -> LumpingStudy {
     let mut analyses = vec![];
     let mut failures = vec![];
+    // The case's own element count, with this lumping: what its harmonics are assessed at.
+    let own = own_elements(case);
+    let mut case_groups = None;
     for &n in counts {
         let c = with_elements(case, n, lumping);
-        let model = match Model::from_case(&c) {
+        let model = match model_for(&c, n, lumping) {
             Ok(model) => model,
             Err(e) => {
-                failures.push((
-                    n,
-                    ConvergeError::Case {
-                        elements: n,
-                        drag_lumping: lumping,
-                        source: std::sync::Arc::new(e),
-                    },
-                ));
+                failures.push((n, e));
                 continue;
             }
         };
+        if n == own {
+            case_groups = Some(Groups::of(&model));
+        }
         match analyze(&model, wind_speed, &c.settings) {
             Ok(a) => analyses.push((n, a)),
             Err(source) => failures.push((
@@ -175,14 +264,20 @@ fn study(case: &Case, wind_speed: f64, counts: &[usize], lumping: DragLumping) -
             )),
         }
     }
-    // The case's own element count, with this lumping: what its harmonics are assessed at.
-    let own = case.tether.as_ref().map_or(0, |t| t.elements);
-    let case_groups = Model::from_case(&with_elements(case, own, lumping))
-        .ok()
-        .map(|m| Groups::of(&m));
-    let rows = STUDIED
+    let followed: Vec<(BlockKind, String)> = if case.network.is_some() {
+        analyses
+            .iter()
+            .find(|(n, _)| *n == own)
+            .or(analyses.last())
+            .map_or(vec![], |(_, a)| studied(a))
+    } else {
+        STUDIED.iter().map(|&(b, m)| (b, m.to_string())).collect()
+    };
+    let rows = followed
         .iter()
-        .map(|&(block, mode)| {
+        .map(|(block, mode)| {
+            let block = *block;
+            let mode = mode.as_str();
             let points: Vec<ConvergencePoint> = analyses
                 .iter()
                 .map(|(n, a)| {
@@ -269,7 +364,7 @@ pub fn fd_study(model: &Model, case: &Case, wind_speed: f64) -> Result<Vec<FdRow
         .collect::<Result<_, _>>()?;
     let base = &analyses[2];
     let mut rows = vec![];
-    for block in [Longitudinal, Lateral] {
+    for block in base.blocks.iter().map(|b| b.kind) {
         for m in base
             .block(block)
             .modes

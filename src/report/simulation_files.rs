@@ -1,15 +1,19 @@
 //! The files of a `simulate` run: `report.json` (settings, step, agreement, validity),
 //! `response.csv` and `response.svg`.
 //!
-//! `response.csv`: header `t [s]`, then for each aerostat variable `V` of x, y, z [m]
-//! (inertial frame, anchor at the origin, z up) and phi, theta, psi [rad] (Z-Y-X Euler
-//! angles) the two columns `V_linear [unit]` and `V_nonlinear [unit]`: the deviation from
-//! the trim, one row per output time.
+//! `response.csv`: header `t [s]`, then for each recorded variable `V`
+//! ([`crate::simulate::variables`]) the two columns `V_linear [unit]` and
+//! `V_nonlinear [unit]`: the deviation from the trim, one row per output time. For the
+//! single tether the variables are the aerostat's x, y, z [m] (inertial frame, anchor at
+//! the origin, z up) and phi, theta, psi [rad] (Z-Y-X Euler angles); for a network every
+//! body's `payload.x` … `aerostat.psi` (the angles for a streamlined aerostat only) and
+//! every line's `tether1.top_tension` … `leash.top_tension` [N].
 //!
 //! `report.json` format: `{ "tool", "provenance", "title", "case", "wind_speed", "perturbation": {x, y, z, phi,
 //! theta, psi}, "duration", "output_interval", "step", "fastest_eigenvalue",
 //! "integrator", "agreement": {x: nrms | null, …}, "validity_warnings": [] }` — the
-//! agreement is the RMS of (nonlinear − linear) over the RMS of the linear response.
+//! agreement is the RMS of (nonlinear − linear) over the RMS of the linear response, one
+//! key per recorded variable.
 
 use serde::Serialize;
 
@@ -18,7 +22,7 @@ use super::json::ToolInfo;
 use super::plot::response::{draw, ResponsePanel};
 use super::ReportError;
 use crate::model::{Case, Provenance};
-use crate::simulate::{Perturbation, Simulation, VARIABLES};
+use crate::simulate::{Perturbation, Simulation};
 
 #[derive(Serialize)]
 struct SimulationReport<'a> {
@@ -39,16 +43,14 @@ struct SimulationReport<'a> {
 
 pub const INTEGRATOR: &str = "fixed-step RK4, h = Δt_out / ceil(Δt_out·|λ|max) (h|λ|max ≤ 1); linear: exp(A Δt_out)";
 
-/// The unit of each of [`VARIABLES`].
-pub const UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
-
 pub fn simulation_files(case: &Case, provenance: &Provenance, s: &Simulation) -> Result<Files, ReportError> {
-    let agreement = VARIABLES
+    let agreement = s
+        .variables
         .iter()
-        .zip(s.agreement)
+        .zip(&s.agreement)
         .map(|(v, a)| {
             (
-                v.to_string(),
+                v.name.clone(),
                 a.map(serde_json::Value::from).unwrap_or(serde_json::Value::Null),
             )
         })
@@ -69,23 +71,24 @@ pub fn simulation_files(case: &Case, provenance: &Provenance, s: &Simulation) ->
         validity_warnings: &s.validity_warnings,
     };
     let mut csv = String::from("t [s]");
-    for (v, unit) in VARIABLES.iter().zip(UNITS) {
-        csv.push_str(&format!(",{v}_linear [{unit}],{v}_nonlinear [{unit}]"));
+    for v in &s.variables {
+        csv.push_str(&format!(
+            ",{}_linear [{}],{}_nonlinear [{}]",
+            v.name, v.unit, v.name, v.unit
+        ));
     }
     csv.push('\n');
     for (k, t) in s.times.iter().enumerate() {
         csv.push_str(&format!("{t}"));
-        for v in 0..6 {
+        for v in 0..s.variables.len() {
             csv.push_str(&format!(",{},{}", s.linear[k][v], s.nonlinear[k][v]));
         }
         csv.push('\n');
     }
-    let units = UNITS;
-    let labels = ["x", "y", "z", "φ", "θ", "ψ"];
-    let panels: Vec<ResponsePanel> = (0..6)
+    let panels: Vec<ResponsePanel> = (0..s.variables.len())
         .map(|v| ResponsePanel {
-            label: labels[v],
-            unit: units[v],
+            label: &s.variables[v].label,
+            unit: s.variables[v].unit,
             linear: s.linear.iter().map(|r| r[v]).collect(),
             nonlinear: s.nonlinear.iter().map(|r| r[v]).collect(),
         })

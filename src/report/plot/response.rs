@@ -1,4 +1,5 @@
-//! Time responses: six panels (the aerostat's x, y, z, φ, θ, ψ deviations from the trim),
+//! Time responses: one panel per variable, two per row (the single tether's six: the
+//! aerostat's x, y, z, φ, θ, ψ deviations from the trim; a network's bodies and tensions),
 //! the linear response solid and the nonlinear one dashed — the thesis' Figure 3.1. Tick
 //! labels carry the precision the axis range needs (see [`super::ticks`]); one legend sits
 //! in a strip below the title, off every panel.
@@ -19,7 +20,10 @@ pub struct ResponsePanel<'a> {
 pub fn draw(title: &str, times: &[f64], panels: &[ResponsePanel]) -> PlotResult {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1400, 1000)).into_drawing_area();
+        // Three rows of two in 1000 px (the single tether's six panels); more rows, taller.
+        let rows = panels.len().div_ceil(2).max(3);
+        let height = (1000 * rows / 3) as u32;
+        let root = SVGBackend::with_string(&mut svg, (1400, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let root = root.titled(title, ("sans-serif", 26)).map_err(err)?;
         let (strip, root) = root.split_vertically(40);
@@ -40,7 +44,7 @@ pub fn draw(title: &str, times: &[f64], panels: &[ResponsePanel]) -> PlotResult 
         ];
         legend::draw(&strip, (1150, 0), &entries[..1])?;
         legend::draw(&strip, (1260, 0), &entries[1..])?;
-        let areas = root.split_evenly((3, 2));
+        let areas = root.split_evenly((rows, 2));
         let t1 = times.last().copied().unwrap_or(1.0).max(1e-9);
         for (p, area) in panels.iter().zip(areas.iter()) {
             let all = p.linear.iter().chain(&p.nonlinear).copied();
