@@ -1,8 +1,7 @@
 //! Network case files (issue 13): `cases/lar-b-symmetric.json` runs through `analyze`
 //! (passive lengths, trim, modes named per line and body, `--json` with the per-line
-//! summary), bad network fields exit 2 naming the field, commands that work on the single
-//! tether only refuse a network case with exit 2, and a network without enough lift says
-//! why with its numbers.
+//! summary), bad network fields exit 2 naming the field, `simulate` and `converge` run on
+//! it, and a network without enough lift says why with its numbers.
 
 mod common;
 
@@ -57,15 +56,46 @@ fn bad_network_fields_exit_2_with_the_field() {
 }
 
 #[test]
-fn single_tether_commands_refuse_a_network_case() {
-    for command in [
-        vec!["simulate", CASE, "--wind", "3"],
-        vec!["converge", CASE, "--wind", "3"],
-    ] {
-        let (code, _, err) = run_binary(&command, None);
-        assert_eq!(code, 2, "{command:?}: {err}");
-        assert!(err.contains("network case") && err.contains(command[0]), "{err}");
-    }
+fn simulate_and_converge_run_a_network_case() {
+    // Issue 13: both work on a network (tests/network_simulate.rs, tests/network_converge.rs);
+    // the sphere is perturbed in translation only.
+    let dir = std::env::temp_dir().join(format!("aerostab-network-case-sim-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    let (code, out, err) = run_binary(
+        &[
+            "simulate",
+            CASE,
+            "--wind",
+            "3",
+            "--duration",
+            "0.2",
+            "--out",
+            d,
+            "--force",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("payload.x") && out.contains("leash.top_tension"), "{out}");
+    std::fs::remove_dir_all(&dir).ok();
+    let (code, out, err) = run_binary(&["converge", CASE, "--wind", "3", "--elements", "5,10"], None);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("leash.pendulum"), "{out}");
+    let (code, _, err) = run_binary(
+        &[
+            "converge",
+            CASE,
+            "--wind",
+            "3",
+            "--elements",
+            "5,10",
+            "--drag-lumping",
+            "node",
+        ],
+        None,
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--drag-lumping"), "{err}");
     // A single-tether case cannot turn its wind.
     let baseline = concat!(env!("CARGO_MANIFEST_DIR"), "/cases/baseline.json");
     let (code, _, err) = run_binary(

@@ -16,6 +16,10 @@
 //! - the sweep [`network_speeds`] (13 speeds) with tracking and its report files rendered
 //!   (not written) [s], the median of [`super::SWEEP_RUNS`] runs, and the part that renders.
 //!
+//! The analysis and the sweep are also given in CPU time of the process (all threads;
+//! [`cpu_seconds`]): on this shared 2-core machine the wall times of a loaded hour are 2–3×
+//! the idle ones, the CPU times are not.
+//!
 //! Figures, not assertions: BENCHMARKS.md records them.
 
 use std::time::Instant;
@@ -74,12 +78,27 @@ pub struct NetworkBenchRow {
     /// One coloured matrix at one step [ms].
     pub matrix_coloured_ms: f64,
     pub blocks: Vec<BlockTiming>,
-    /// A whole analysis with the model built [ms].
+    /// A whole analysis with the model built [ms], and its CPU time [ms].
     pub analysis_ms: f64,
+    pub analysis_cpu_ms: f64,
     /// The sweep of [`network_speeds`] with its report files rendered [s] (median), and
     /// the part of it that renders the files (when run: n_t up to `sweep_up_to`).
     pub sweep_s: Option<f64>,
     pub sweep_reports_s: Option<f64>,
+    /// The CPU time of that median sweep, all threads [s].
+    pub sweep_cpu_s: Option<f64>,
+}
+
+/// The CPU time this process has used so far, all threads [s] (`CLOCK_PROCESS_CPUTIME_ID`).
+pub fn cpu_seconds() -> f64 {
+    let mut t = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: `t` is a valid timespec the call writes; the clock id is a constant.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) };
+    if rc == 0 {
+        t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
+    } else {
+        f64::NAN
+    }
 }
 
 /// The timings of `case` (a network case) at each ground-tether count of `elements`, with
@@ -143,26 +162,29 @@ pub fn bench_network(case: &Case, elements: &[usize], sweep_up_to: usize) -> Res
                     }),
             })
             .collect();
-        let t0 = Instant::now();
+        let (t0, cpu0) = (Instant::now(), cpu_seconds());
         analyze(&model, u, &c.settings).map_err(failed)?;
         let analysis_ms = ms(t0);
+        let analysis_cpu_ms = (cpu_seconds() - cpu0) * 1e3;
         // The median of three runs: this shared machine's noise is ±30 % on one.
         let speeds = network_speeds();
         let timings = (n <= sweep_up_to).then(|| {
-            let mut runs: Vec<(f64, f64)> = (0..SWEEP_RUNS)
+            let mut runs: Vec<(f64, f64, f64)> = (0..SWEEP_RUNS)
                 .map(|_| {
-                    let t0 = Instant::now();
+                    let (t0, cpu0) = (Instant::now(), cpu_seconds());
                     let sweep = run_sweep(&model, &speeds, &c.settings);
                     let t1 = Instant::now();
                     let report = SweepReport::new(&c, &sweep);
                     let _ = sweep_files(&report, false);
-                    (t0.elapsed().as_secs_f64(), t1.elapsed().as_secs_f64())
+                    let cpu = cpu_seconds() - cpu0;
+                    (t0.elapsed().as_secs_f64(), t1.elapsed().as_secs_f64(), cpu)
                 })
                 .collect();
             runs.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
             runs[SWEEP_RUNS / 2]
         });
-        let (sweep_s, sweep_reports_s) = (timings.map(|t| t.0), timings.map(|t| t.1));
+        let (sweep_s, sweep_reports_s, sweep_cpu_s) =
+            (timings.map(|t| t.0), timings.map(|t| t.1), timings.map(|t| t.2));
         rows.push(NetworkBenchRow {
             tether_elements: n,
             leash_elements,
@@ -175,8 +197,10 @@ pub fn bench_network(case: &Case, elements: &[usize], sweep_up_to: usize) -> Res
             matrix_coloured_ms: coloured * 1e3,
             blocks,
             analysis_ms,
+            analysis_cpu_ms,
             sweep_s,
             sweep_reports_s,
+            sweep_cpu_s,
         });
     }
     Ok(rows)

@@ -167,13 +167,13 @@ fn network_table(name: &str, rows: &[NetworkBenchRow]) -> String {
             ));
         }
         text.push_str(&format!(
-            "  analysis (model built)     {:>10.2} ms (trim, A, eigen, classification)\n",
-            r.analysis_ms
+            "  analysis (model built)     {:>10.2} ms (trim, A, eigen, classification; CPU {:.2} ms)\n",
+            r.analysis_ms, r.analysis_cpu_ms
         ));
         text.push_str(&format!(
             "  sweep 0…6 m/s              {:>10}\n",
-            match (r.sweep_s, r.sweep_reports_s) {
-                (Some(s), Some(f)) => format!("{s:.3} s (files {f:.3} s)"),
+            match (r.sweep_s, r.sweep_reports_s, r.sweep_cpu_s) {
+                (Some(s), Some(f), Some(c)) => format!("{s:.3} s (files {f:.3} s; CPU {c:.3} s, all threads)"),
                 _ => "–".into(),
             }
         ));

@@ -13,10 +13,35 @@ pub enum Basis {
     /// Coordinate k is full state `states[k]` (ascending).
     Selection(Vec<usize>),
     /// Coordinate k is `Q[:, k]ᵀ X`; Q has orthonormal columns; `names[k]` names it.
-    Orthonormal { columns: DMatrix<f64>, names: Vec<String> },
+    /// `nonzeros[k]`: column k's nonzero entries (state, weight), ascending: Q is sparse
+    /// (a mirror pair's (e_i ± e_j)/√2), and products with it skip its zeros.
+    Orthonormal {
+        columns: DMatrix<f64>,
+        names: Vec<String>,
+        nonzeros: Vec<Vec<(usize, f64)>>,
+    },
 }
 
 impl Basis {
+    /// Orthonormal columns Q with their coordinates' names.
+    pub fn orthonormal(columns: DMatrix<f64>, names: Vec<String>) -> Self {
+        let nonzeros = (0..columns.ncols())
+            .map(|k| {
+                columns
+                    .column(k)
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(i, &w)| (w != 0.0).then_some((i, w)))
+                    .collect()
+            })
+            .collect();
+        Self::Orthonormal {
+            columns,
+            names,
+            nonzeros,
+        }
+    }
+
     /// The number of block coordinates.
     pub fn len(&self) -> usize {
         match self {
@@ -50,7 +75,28 @@ impl Basis {
     pub fn between(rows: &Self, a: &DMatrix<f64>, cols: &Self) -> DMatrix<f64> {
         match (rows, cols) {
             (Self::Selection(r), Self::Selection(c)) => DMatrix::from_fn(r.len(), c.len(), |i, j| a[(r[i], c[j])]),
-            _ => rows.columns(a.nrows()).transpose() * a * cols.columns(a.ncols()),
+            // Q is sparse (a mirror pair's (e_i ± e_j)/√2, a few entries per column):
+            // Σ over the nonzeros only, not two dense products.
+            _ => {
+                let (r, c) = (rows.nonzeros(), cols.nonzeros());
+                DMatrix::from_fn(r.len(), c.len(), |i, j| {
+                    let mut sum = 0.0;
+                    for &(p, wp) in &r[i] {
+                        for &(q, wq) in &c[j] {
+                            sum += wp * a[(p, q)] * wq;
+                        }
+                    }
+                    sum
+                })
+            }
+        }
+    }
+
+    /// The nonzero entries (state, weight) of each coordinate's column of Q.
+    fn nonzeros(&self) -> Vec<Vec<(usize, f64)>> {
+        match self {
+            Self::Selection(states) => states.iter().map(|&i| vec![(i, 1.0)]).collect(),
+            Self::Orthonormal { nonzeros, .. } => nonzeros.clone(),
         }
     }
 
@@ -82,10 +128,13 @@ impl Basis {
                     full[i] = v[k];
                 }
             }
-            Self::Orthonormal { columns, .. } => {
+            Self::Orthonormal { nonzeros, .. } => {
+                // Q's zeros add nothing: only its nonzeros, in the order of the dense sum.
                 for (k, vk) in v.iter().enumerate() {
-                    for i in 0..len {
-                        full[i] += *vk * columns[(i, k)];
+                    for &(i, q) in &nonzeros[k] {
+                        if i < len {
+                            full[i] += *vk * q;
+                        }
                     }
                 }
             }

@@ -148,10 +148,10 @@ pub fn split_at(
         let keep: Vec<usize> = (0..q.ncols())
             .filter(|&k| !(frozen_rotation && (0..q.nrows()).any(|i| q[(i, k)] != 0.0 && is_rotation(layout, i))))
             .collect();
-        Basis::Orthonormal {
-            columns: q.select_columns(&keep),
-            names: keep.iter().map(|&k| names[k].clone()).collect(),
-        }
+        Basis::orthonormal(
+            q.select_columns(&keep),
+            keep.iter().map(|&k| names[k].clone()).collect(),
+        )
     };
     let blocks: Vec<Block> = [
         (BlockKind::Symmetric, basis(&map.symmetric, &map.symmetric_names)),
