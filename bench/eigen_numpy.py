@@ -31,12 +31,13 @@ def main(npy, report):
     a = np.load(npy)
     meta = json.load(open(npy[: -len(".npy")] + ".states.json"))
     rep = json.load(open(report))
+    blocks = {b["name"]: b for b in rep["blocks"]}  # `blocks` is a list with names (issue 13)
     print(f"A: {a.shape[0]}×{a.shape[1]} at U = {meta['wind_speed']} m/s; numpy {np.__version__}")
     for block in ("longitudinal", "lateral"):
         idx = meta[block]
         b = a[np.ix_(idx, idx)]
         t = best_time(lambda: np.linalg.eig(b))
-        ours = np.array([complex(re, im) for re, im in rep["blocks"][block]["eigenvalues"]])
+        ours = np.array([complex(re, im) for re, im in blocks[block]["eigenvalues"]])
         theirs = np.linalg.eigvals(b)
         worst = max(np.min(np.abs(theirs - l)) for l in ours)
         scale = np.max(np.abs(theirs))

@@ -62,8 +62,16 @@ fn json_report_has_the_documented_fields() {
     }
     assert_eq!(v["trim"]["status"], "converged");
     assert!(v["coupling"]["relative"].as_f64().unwrap() < COUPLING_RELATIVE);
-    let long = v["blocks"]["longitudinal"]["eigenvalues"].as_array().unwrap();
-    let lat = v["blocks"]["lateral"]["eigenvalues"].as_array().unwrap();
+    // `blocks` is a list with names, in block order.
+    assert_eq!(v["blocks"][0]["name"], "longitudinal");
+    assert_eq!(v["blocks"][1]["name"], "lateral");
+    assert_eq!(v["blocks"].as_array().unwrap().len(), 2);
+    assert!(
+        v.get("payload").is_none() && v.get("lines").is_none(),
+        "single tether: no payload"
+    );
+    let long = v["blocks"][0]["eigenvalues"].as_array().unwrap();
+    let lat = v["blocks"][1]["eigenvalues"].as_array().unwrap();
     assert_eq!(long.len() + lat.len(), 66);
     let modes = v["modes"].as_array().unwrap();
     for m in modes {

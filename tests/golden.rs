@@ -3,6 +3,12 @@
 //! `tests/golden/regenerate.sh` before the layout redesign, compared field by field with what
 //! the binary writes today.
 //!
+//! Format change (issue 13): `blocks` became a list of `{ "name", …the block's fields… }` in
+//! block order (it was an object keyed by block name). The files were converted mechanically
+//! by a Python one-off (each `"<kind>": {…}` entry → `{ "name": "<kind>", … }`, same order,
+//! every value and every other byte untouched, checked by reloading both); the results did
+//! not change. Block eigenvalue paths are now `blocks[i].eigenvalues[j]`.
+//!
 //! Contract: object keys, array lengths, strings, booleans, nulls and integers must be equal
 //! exactly; numbers are compared with the named tolerance of their field's class (below).
 //! Ignored: `tool.version` and any other `tool.*` field except `tool.name` (it changes with a
@@ -114,7 +120,7 @@ fn tolerance(path: &str, golden: &Value, neutral_bound: f64, number: f64) -> Tol
         let stability = golden["modes"][index]["stability"].as_str();
         return if stability == Some("neutral") { neutral } else { FD };
     }
-    if path.starts_with("blocks.") && path.contains(".eigenvalues[") {
+    if path.starts_with("blocks[") && path.contains(".eigenvalues[") {
         // The golden pair's modulus decides; `number` is one of its parts.
         let pair_path = &path[..path.rfind('[').expect("pair index")];
         let modulus = lookup(golden, pair_path)

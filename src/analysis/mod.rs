@@ -3,6 +3,7 @@
 //! [`probe`] is the cheap version for one mode (the bisection of a stability crossing).
 
 pub mod compliance;
+pub mod payload;
 pub mod probe;
 
 use nalgebra::Complex;

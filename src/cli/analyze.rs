@@ -4,9 +4,11 @@ use super::args::AnalyzeArgs;
 use super::error::CliError;
 use super::out;
 use crate::analysis::analyze;
+use crate::analysis::payload::{payload_compliance_at, payload_state};
 use crate::budget::Estimate;
 use crate::model::load_case_recorded;
-use crate::report::{json::AnalyzeReport, npy, text, write::write_atomic};
+use crate::report::json::{AnalyzeReport, PayloadReport};
+use crate::report::{npy, text, write::write_atomic};
 
 pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
@@ -21,12 +23,12 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     let a = analyze(&model, args.wind, &case.settings)?;
     out(&text::render_analysis(&provenance.title(&case.name), &a))?;
     if let Some(path) = &args.json {
-        write_atomic(
-            path,
-            AnalyzeReport::recorded(&case, &a, provenance.clone())
-                .to_json()
-                .as_bytes(),
-        )?;
+        let mut report = AnalyzeReport::recorded(&case, &a, provenance.clone());
+        if let Some(state) = payload_state(&case, &a) {
+            let compliance = payload_compliance_at(&case, &model, &a);
+            report = report.with_payload(PayloadReport::new(&state, compliance.as_ref()), &a);
+        }
+        write_atomic(path, report.to_json().as_bytes())?;
         out(&format!("\nJSON report: {}\n", path.display()))?;
     }
     if args.fd_study {

@@ -21,11 +21,33 @@
 //!     "blow_down_deg", "top_elevation_deg", "anchor_elevation_deg", "airspeed",
 //!     "fins": [{ "name", "alpha_deg", "stalled" }], "validity_warnings": ["…"]
 //!   },
+//!   "payload": {                          network cases only (a body named `payload`)
+//!     "position": [x, y, z],                           P at the trim, inertial, m
+//!     "desired_position": [x, y, z],                   p_d on the focal hemisphere, m
+//!     "focal_line": [x, y, z],                         n̂ = p_d/R, unit
+//!     "offset": {                                      e = p − p_d (NETWORK.md §12.1), m
+//!       "vector": [x, y, z], "in_plane": ‖(I − n̂n̂ᵀ)e‖, "out_of_plane": n̂ᵀe (+ away
+//!       from the reflector), "azimuthal": ê_azᵀe, "zenithal": ê_zeᵀe, "norm": ‖e‖,
+//!       "basis": "focal" (ê_az, ê_ze) | "wind" (θ_ze = 0: v̂ for ê_az, û for ê_ze) },
+//!     "compliance": {                                  C = ∂p*/∂F (§12.3; analysis/compliance.rs)
+//!       "inertial": [[C_xx, C_xy, C_xz], …] rows, m/N, inertial axes,
+//!       "stiffness": K = C⁻¹ rows, N/m, "principal_values": C's symmetric part's
+//!       eigenvalues ascending, m/N, "principal_axes": [unit vector per value],
+//!       "singular_values": descending, m/N, "asymmetry": ‖C − Cᵀ‖_F/‖C‖_F,
+//!       "null_directions", "smallest_singular_value", "null_motion" } | null,
+//!     "compliance_problem": null | "why C is not defined here"
+//!   },
+//!   "lines": [{ "name", "top_tension", "bottom_tension", "max_tension", N;
+//!               "safety_factor": break strength / max_tension, "max_strain",
+//!               "lowest_z": height of the lowest point, ends included, m }],
+//!                                         network cases only, one per line, bottom first
 //!   "element_damping": [b_e …],                        N·s/m, fixed at the trim
 //!   "state_matrix": { "size": 6n+6, "states": [names], "step_error": { "max_change", "relative" } },
 //!   "coupling": { "longitudinal_from_lateral", "lateral_from_longitudinal", "matrix_max", "relative" },
-//!   "blocks": { "longitudinal" | "lateral" | "full": { "states": [names], "eigenvalues": [[re, im] …],
-//!               "least_damped": mode name | null, "stable": bool } },
+//!   "blocks": [{ "name": "longitudinal" | "lateral" | "symmetric" | "antisymmetric" | "full",
+//!                "states": [names], "eigenvalues": [[re, im] …],
+//!                "least_damped": mode name | null, "stable": bool, "verdict" }],
+//!                                         a list, in the analysis' block order
 //!   "modes": [{ "block", "name", "eigenvalue": [re, im], "sigma", "omega_d", "omega_n",
 //!               "zeta", "period_n", "period_d", "time_to_half", "time_to_double",
 //!               "stability": "stable" | "neutral" | "unstable",
@@ -48,13 +70,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::block_map::BlockMap;
+use crate::analysis::compliance::{Compliance, ComplianceError};
+use crate::analysis::payload::{FocalError, PayloadState};
 use crate::analysis::Analysis;
 use crate::linearize::{Coupling, StepErrorEstimate};
 use crate::model::{Case, Provenance};
 use crate::modes::{reference::Reference, Mode};
 use crate::settings::Settings;
-use crate::trim::{outcome::ConvexStageRecord, Trim, TrimStatus, TrimSummary};
+use crate::trim::{outcome::ConvexStageRecord, summary::LineSummary, Trim, TrimStatus, TrimSummary};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ToolInfo {
@@ -119,6 +142,78 @@ pub struct BlockReport<'a> {
     pub verdict: crate::modes::Verdict,
 }
 
+/// One entry of `blocks`: the block's name, then its report.
+#[derive(Debug, Serialize)]
+pub struct NamedBlock<'a> {
+    pub name: &'static str,
+    #[serde(flatten)]
+    pub block: BlockReport<'a>,
+}
+
+/// C and what is derived from it, as written (rows of the matrices).
+#[derive(Debug, Clone, Serialize)]
+pub struct ComplianceReport {
+    pub inertial: [[f64; 3]; 3],
+    pub stiffness: [[f64; 3]; 3],
+    pub principal_values: [f64; 3],
+    pub principal_axes: [[f64; 3]; 3],
+    pub singular_values: [f64; 3],
+    pub asymmetry: f64,
+    pub null_directions: usize,
+    pub smallest_singular_value: f64,
+    pub null_motion: f64,
+}
+
+fn rows(m: &nalgebra::Matrix3<f64>) -> [[f64; 3]; 3] {
+    [0, 1, 2].map(|r| [0, 1, 2].map(|c| m[(r, c)]))
+}
+
+impl From<&Compliance> for ComplianceReport {
+    fn from(c: &Compliance) -> Self {
+        Self {
+            inertial: rows(&c.inertial),
+            stiffness: rows(&c.stiffness),
+            principal_values: c.principal_values,
+            principal_axes: [0, 1, 2].map(|k| [0, 1, 2].map(|r| c.principal_axes[(r, k)])),
+            singular_values: c.singular_values,
+            asymmetry: c.asymmetry,
+            null_directions: c.null_directions,
+            smallest_singular_value: c.smallest_singular_value,
+            null_motion: c.null_motion,
+        }
+    }
+}
+
+/// The payload quantities of a network case (module doc, `payload`).
+#[derive(Debug, Clone, Serialize)]
+pub struct PayloadReport {
+    pub position: [f64; 3],
+    pub desired_position: [f64; 3],
+    pub focal_line: [f64; 3],
+    pub offset: FocalError,
+    pub compliance: Option<ComplianceReport>,
+    /// Why `compliance` is null (an outcome of the static solve, not an error of the run).
+    pub compliance_problem: Option<String>,
+}
+
+impl PayloadReport {
+    pub fn new(state: &PayloadState, compliance: Option<&Result<Compliance, ComplianceError>>) -> Self {
+        let (compliance, compliance_problem) = match compliance {
+            Some(Ok(c)) => (Some(c.into()), None),
+            Some(Err(e)) => (None, Some(e.to_string())),
+            None => (None, Some("the model has no payload body".into())),
+        };
+        Self {
+            position: state.position,
+            desired_position: state.desired_position,
+            focal_line: state.focal_line,
+            offset: state.offset,
+            compliance,
+            compliance_problem,
+        }
+    }
+}
+
 #[derive(Debug, Serialize)]
 pub struct AnalyzeReport<'a> {
     pub tool: ToolInfo,
@@ -128,11 +223,17 @@ pub struct AnalyzeReport<'a> {
     pub settings: &'a Settings,
     pub wind_speed: f64,
     pub trim: TrimReport<'a>,
+    /// Network cases only ([`AnalyzeReport::with_payload`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub payload: Option<PayloadReport>,
+    /// Every line; written with `payload`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lines: Option<&'a [LineSummary]>,
     pub element_damping: &'a [f64],
     pub state_matrix: MatrixReport<'a>,
     pub coupling: Coupling,
-    /// Keyed by block name, in the analysis' block order.
-    pub blocks: BlockMap<BlockReport<'a>>,
+    /// In the analysis' block order.
+    pub blocks: Vec<NamedBlock<'a>>,
     pub modes: Vec<&'a Mode>,
     /// No mode unstable or undetermined.
     pub stable: bool,
@@ -167,6 +268,8 @@ impl<'a> AnalyzeReport<'a> {
             settings: &case.settings,
             wind_speed: a.wind_speed,
             trim: TrimReport::new(&a.trim, Some(&a.summary)),
+            payload: None,
+            lines: None,
             element_damping: &a.damping.0,
             state_matrix: MatrixReport {
                 size: a.state_matrix.names.len(),
@@ -174,12 +277,27 @@ impl<'a> AnalyzeReport<'a> {
                 step_error: a.state_matrix.step_error,
             },
             coupling: a.coupling,
-            blocks: BlockMap::of(&a.blocks, |b| b.kind, block_report),
+            blocks: a
+                .blocks
+                .iter()
+                .map(|b| NamedBlock {
+                    name: b.kind.as_str(),
+                    block: block_report(b),
+                })
+                .collect(),
             modes: a.modes().collect(),
             stable: a.stable(),
             verdict: a.verdict(),
             references: &a.references,
         }
+    }
+
+    /// The report with the payload quantities of a network case and its every line
+    /// (`a`'s, as given to [`AnalyzeReport::recorded`]).
+    pub fn with_payload(mut self, payload: PayloadReport, a: &'a Analysis) -> Self {
+        self.payload = Some(payload);
+        self.lines = Some(a.summary.lines.as_slice());
+        self
     }
 
     pub fn to_json(&self) -> String {
