@@ -8,6 +8,7 @@ use super::speeds::sweep_speeds;
 use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
 use crate::model::load_case_recorded;
+use crate::report::added_mass_forms::{form_name, other_form};
 use crate::report::folder::write_folder;
 use crate::report::plot::shapes::SweepShapes;
 use crate::report::sweep_files::{stability_summary, sweep_files_with_shapes};
@@ -21,7 +22,17 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let model = crate::trim::system::model_of(&case)?;
     let sweep = with_jobs(args.jobs, || run_sweep(&model, &speeds, &case.settings))?;
     let folder = provenance.folder_name(&case.name);
-    let report = SweepReport::recorded(&case, &sweep, provenance);
+    let mut report = SweepReport::recorded(&case, &sweep, provenance.clone());
+    // A network's streamlined aerostat: the same sweep in the other added-mass form
+    // (MODEL.md sections 5.1 and 13), reported side by side.
+    if let (Some(_), Some(aerostat)) = (&case.network, &case.aerostat) {
+        let mut other = case.clone();
+        let form = other_form(aerostat.added_mass.form);
+        other.aerostat.as_mut().expect("checked above").added_mass.form = form;
+        let other_model = crate::trim::system::model_of(&other)?;
+        let other_sweep = with_jobs(args.jobs, || run_sweep(&other_model, &speeds, &other.settings))?;
+        report = report.with_added_mass_forms(&SweepReport::recorded(&other, &other_sweep, provenance));
+    }
     // A modified case never lands in (and replaces) the unmodified case's folder.
     let dir = args
         .out
@@ -56,6 +67,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
             l.zeta
         ));
     }
+    text.push_str(&added_mass_lines(&report));
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
     out(&text)?;
     Ok(())
@@ -96,5 +108,47 @@ pub fn warning_lines(report: &SweepReport) -> String {
         };
         text.push_str(&format!("warning: {what} at {range}\n"));
     }
+    text
+}
+
+/// Both added-mass forms (network cases with a streamlined aerostat): each form's
+/// instability ranges and least-damped mode per speed, and the verdict; empty otherwise.
+pub fn added_mass_lines(report: &SweepReport) -> String {
+    let Some(forms) = &report.added_mass_forms else {
+        return String::new();
+    };
+    let mut text = String::from("added-mass forms (aerostat.added_mass.form, MODEL.md section 5.1):\n");
+    for f in &forms.forms {
+        let run = if f.as_run { " (as run)" } else { "" };
+        let ranges: Vec<String> = f
+            .instability_ranges
+            .iter()
+            .map(|r| format!("{} {} {}", r.block.as_str(), r.mode, r.describe()))
+            .collect();
+        let ranges = if ranges.is_empty() {
+            "no mode unstable".to_string()
+        } else {
+            format!("UNSTABLE: {}", ranges.join("; "))
+        };
+        text.push_str(&format!("  {}{run}: {ranges}\n", form_name(f.form)));
+        if f.as_run {
+            text.push_str("    least damped: as listed above\n");
+            continue;
+        }
+        for l in &f.least_damped {
+            text.push_str(&format!(
+                "    U = {:>5} m/s  {:<12} {:<22} ζ = {:.4}\n",
+                l.wind_speed,
+                l.block.as_str(),
+                l.mode,
+                l.zeta
+            ));
+        }
+    }
+    text.push_str(&format!(
+        "{}{}\n",
+        if forms.differs { "WARNING: " } else { "" },
+        forms.statement
+    ));
     text
 }

@@ -4,7 +4,8 @@
 //! - `analyze`: the terminal tables ([`text`]), the JSON report ([`json`]), the state
 //!   matrix export ([`npy`]);
 //! - `sweep`: the record `report.json` and `modes.csv` ([`sweep_json`]) and the report
-//!   folder with its plots and page ([`sweep_files`]);
+//!   folder with its plots and page ([`sweep_files`]); both added-mass forms of a network's
+//!   streamlined aerostat side by side ([`added_mass_forms`]);
 //! - `compare`: [`compare_files`]; `scan`: [`scan_files`]; `simulate`: [`simulation_files`];
 //! - the pieces: one JSON object per block ([`block_map`]), SVG plots ([`plot`]), self-contained HTML pages ([`html`]);
 //! - writing: every single file atomically ([`write`]), every report folder as a whole
@@ -12,6 +13,7 @@
 //!   (what killed runs left), [`marker`] (what makes a folder a report) and [`swap`]
 //!   (putting the new folder in place)).
 
+pub mod added_mass_forms;
 pub mod block_map;
 pub mod compare_files;
 pub mod folder;

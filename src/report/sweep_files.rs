@@ -5,6 +5,13 @@
 //! `mode-shapes-longitudinal.svg`, `mode-shapes-lateral.svg`. The page inlines every SVG
 //! with its caption and lists the trims' validity warnings (per speed, with their kind)
 //! near the top.
+//!
+//! A network case (its points carry `payload` and `lines`) also gets [`FOCAL_ERROR_FILE`]
+//! (P's focal-plane errors against U), [`LINE_TENSIONS_FILE`] (every line's tensions and
+//! safety factor against U), tables of both, and, with the shapes, [`NETWORK_SHAPE_FILE`]
+//! (every line at a few speeds, side and plan views) in place of `tether-shapes.svg`; with
+//! both added-mass forms ([`super::added_mass_forms`]) a section comparing them. The single
+//! tether's files are unchanged.
 
 use super::folder::Files;
 use super::html::{esc, num, Page};
@@ -119,6 +126,12 @@ fn plot_error(plot: &str) -> impl Fn(String) -> ReportError + '_ {
 /// The figures a sweep report holds beyond [`PLOT_FILES`], from the report record.
 pub const CAMPBELL_FILE: &str = "campbell.svg";
 pub const TRIM_FILE: &str = "trim.svg";
+/// A network's payload offset against U ([`plot::network::focal_error`]).
+pub const FOCAL_ERROR_FILE: &str = "focal-error.svg";
+/// A network's line tensions against U ([`plot::network::line_tensions`]).
+pub const LINE_TENSIONS_FILE: &str = "line-tensions.svg";
+/// A network's trim shape ([`plot::network::network_shape`]).
+pub const NETWORK_SHAPE_FILE: &str = "network-shape.svg";
 /// The figures drawn from the analyses ([`SweepShapes`]).
 /// (The single tether's: the trim shapes, then its two blocks' [`mode_shape_file`]s.)
 pub const SHAPE_FILES: [&str; 3] = [
@@ -212,13 +225,39 @@ fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) ->
         trim_plot::draw(report),
         "Trim against wind speed U [m/s]: pitch θ [deg] (positive nose-down); blow-down [deg], the angle of the tether's attachment point from the vertical above the anchor (the table's blow-down; the `blow_down` warning is beyond 60°); the c.m.'s downwind position x [m] (wind toward −x) and height z [m] (anchor at the origin); top-element tension [N]; safety factor = break strength / largest element tension [–], with SF = 1 dashed and the region below it shaded.".into(),
     )?;
-    if let Some(shapes) = shapes {
+    let network = report.points.iter().any(|p| p.payload.is_some());
+    if network {
         add(
+            "Payload and lines against wind speed",
+            FOCAL_ERROR_FILE,
+            plot::network::focal_error(report),
+            "The payload's mean-wind offset e = p − p_d from the focal point [m] against wind speed U [m/s] (NETWORK.md section 12.1): left, the in-plane error e_in = ‖(I − n̂n̂ᵀ)e‖, the out-of-plane error (defocus) e_out = n̂ᵀe, positive away from the reflector, and the 3-D error ‖e‖; right, the in-plane components on ê_ze and ê_az (on the wind frame's û and v̂ when the receiver points at the zenith).".into(),
+        )?;
+        add(
+            "Payload and lines against wind speed",
+            LINE_TENSIONS_FILE,
+            plot::network::line_tensions(report),
+            "Every line's tension [N] against wind speed U [m/s]: the top element's, the bottom element's (the winch tension of a ground tether; at the payload for the leash), and the safety factor = break strength / largest element tension [–], with SF = 1 dashed and the region below it shaded.".into(),
+        )?;
+    }
+    if let Some(shapes) = shapes.filter(|s| !s.network.is_empty()) {
+        let speeds: Vec<String> = shapes.network.iter().map(|n| format!("{}", n.wind_speed)).collect();
+        add(
+            "Network shape at the trims",
+            NETWORK_SHAPE_FILE,
+            plot::network::network_shape(&format!("{name}: the network at its trims"), &shapes.network),
+            format!("The network's trim shape at U = {} m/s (lowest, middle and highest analysed speed) [m], inertial axes: top, the side view (x–z); middle, the plan view from above (x–y); bottom, the side view zoomed on the payload (the leash and the ground tethers' top two elements), where the wind's deflection shows. Every line from its bottom end (a winch, or the payload P for the leash) to its top, coloured by speed (blue lowest to red highest) and dashed by line; × the bodies' c.m. (payload, aerostat) labelled with U, and the winches. The axes of a panel are not to the same scale.", speeds.join(", ")),
+        )?;
+    }
+    if let Some(shapes) = shapes {
+        if shapes.network.is_empty() {
+            add(
             "Tether shape at each trim",
             SHAPE_FILES[0],
             tether_shape::draw(&format!("{name}: tether at each trim"), &shapes.tethers),
             "The tether's nodes in the x–z plane [m] at every analysed wind speed (one curve per U, equal scales on both axes); ▲ the anchor (ground point), ○ the aerostat's c.m., joined to the attachment point; the brown line is the ground.".into(),
         )?;
+        }
         for &block in &blocks {
             let file = &mode_shape_file(block);
             let modes: Vec<ModeShape> = shapes.modes.iter().filter(|m| m.block == block).cloned().collect();
@@ -404,6 +443,7 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
         })
         .collect();
     page.table(&["U [m/s]", "block", "mode", "ζ"], &rows);
+    network_tables(&mut page, r);
     page.p("Unresolved modes are left out here: a chain harmonic whose expected discretization error (in ω or ζ: src/modes/discretization.rs) is above settings.modes.max_discretization_error, or a mode that mixes a harmonic with a body mode. With the element-mean drag lumping the chain under-damps harmonic k by about cos²(kπ/2n); see `aerostab converge`.");
     let mut section = "";
     for f in figures {
@@ -448,4 +488,145 @@ fn index_html(r: &SweepReport, figures: &[Figure], all_modes: bool) -> String {
         }
     }
     page.finish()
+}
+
+/// A network's payload and line tables and the added-mass forms' comparison (nothing for
+/// the single tether).
+fn network_tables(page: &mut Page, r: &SweepReport) {
+    if let Some(forms) = &r.added_mass_forms {
+        page.h2("Added-mass forms");
+        let class = if forms.differs { "bad" } else { "ok" };
+        page.raw(&format!("<p class=\"{class}\">{}</p>", esc(&forms.statement)));
+        let names: Vec<String> = forms
+            .forms
+            .iter()
+            .map(|f| {
+                format!(
+                    "{}{}",
+                    super::added_mass_forms::form_name(f.form),
+                    if f.as_run { " (as run)" } else { "" }
+                )
+            })
+            .collect();
+        let rows: Vec<Vec<String>> = forms
+            .forms
+            .iter()
+            .zip(&names)
+            .flat_map(|(f, name)| {
+                let none = vec![vec![name.clone(), "none".into(), String::new(), String::new()]];
+                let ranges: Vec<Vec<String>> = f
+                    .instability_ranges
+                    .iter()
+                    .map(|x| {
+                        vec![
+                            name.clone(),
+                            format!("{} {}", x.block.as_str(), x.key),
+                            format!("{:.2}{}", x.from, if x.open_start { " (start of sweep)" } else { "" }),
+                            format!("{:.2}{}", x.to, if x.open_end { " (end of sweep)" } else { "" }),
+                        ]
+                    })
+                    .collect();
+                if ranges.is_empty() {
+                    none
+                } else {
+                    ranges
+                }
+            })
+            .collect();
+        page.table(
+            &["added-mass form", "unstable mode", "from U [m/s]", "to U [m/s]"],
+            &rows,
+        );
+        let mut header = vec!["U [m/s]".to_string()];
+        for name in &names {
+            header.push(format!("{name}: least-damped mode"));
+            header.push(format!("{name}: ζ"));
+        }
+        let rows: Vec<Vec<String>> = r
+            .wind_speeds
+            .iter()
+            .map(|&u| {
+                let mut row = vec![format!("{u}")];
+                for f in &forms.forms {
+                    match f.least_damped.iter().find(|l| l.wind_speed == u) {
+                        Some(l) => {
+                            row.push(format!("{} {}", l.block.as_str(), l.mode));
+                            row.push(format!("{:.4}", l.zeta));
+                        }
+                        None => row.extend([String::new(), String::new()]),
+                    }
+                }
+                row
+            })
+            .collect();
+        let header: Vec<&str> = header.iter().map(String::as_str).collect();
+        page.table(&header, &rows);
+    }
+    if !r.points.iter().any(|p| p.payload.is_some()) {
+        return;
+    }
+    page.h2("Payload offset from the focal point");
+    let rows: Vec<Vec<String>> = r
+        .points
+        .iter()
+        .filter_map(|p| p.payload.as_ref().map(|q| (p.wind_speed, q)))
+        .map(|(u, q)| {
+            let e = &q.offset;
+            vec![
+                format!("{u}"),
+                format!("{:.3}", q.position[0]),
+                format!("{:.3}", q.position[1]),
+                format!("{:.3}", q.position[2]),
+                format!("{:.4}", e.in_plane),
+                format!("{:.4}", e.out_of_plane),
+                format!("{:.4}", e.norm),
+            ]
+        })
+        .collect();
+    page.table(
+        &[
+            "U [m/s]",
+            "P x [m]",
+            "P y [m]",
+            "P z [m]",
+            "e_in [m]",
+            "e_out [m]",
+            "‖e‖ [m]",
+        ],
+        &rows,
+    );
+    page.h2("Line tensions");
+    let names: Vec<String> = r
+        .points
+        .iter()
+        .find_map(|p| p.lines.as_ref())
+        .map(|l| l.iter().map(|l| l.name.clone()).collect())
+        .unwrap_or_default();
+    let mut header = vec!["U [m/s]".to_string()];
+    for n in &names {
+        header.push(format!("{n} top [N]"));
+        header.push(format!("{n} bottom [N]"));
+        header.push(format!("{n} SF"));
+    }
+    let rows: Vec<Vec<String>> = r
+        .points
+        .iter()
+        .filter_map(|p| p.lines.as_ref().map(|l| (p.wind_speed, l)))
+        .map(|(u, lines)| {
+            let mut row = vec![format!("{u}")];
+            for n in &names {
+                match lines.iter().find(|l| &l.name == n) {
+                    Some(l) => row.extend([
+                        format!("{:.1}", l.top_tension),
+                        format!("{:.1}", l.bottom_tension),
+                        format!("{:.1}", l.safety_factor),
+                    ]),
+                    None => row.extend([String::new(), String::new(), String::new()]),
+                }
+            }
+            row
+        })
+        .collect();
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    page.table(&header, &rows);
 }

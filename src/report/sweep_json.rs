@@ -17,11 +17,21 @@
 //!                          "top_tension", "safety_factor", "blow_down_deg",
 //!                          "validity_warnings" } | null,
 //!                "coupling": relative coupling | null,
-//!                "eigenvalues": { "longitudinal": [[re, im] …], "lateral": […] } | null }],  one key per block
+//!                "eigenvalues": { "longitudinal": [[re, im] …], "lateral": […] } | null,  one key per block
+//!                "payload": { "position", "desired_position", "focal_line", "offset": { "vector",
+//!                             "in_plane", "out_of_plane", "azimuthal", "zenithal", "norm",
+//!                             "basis" } },          network cases only (as in analyze's JSON)
+//!                "lines": [{ "name", "top_tension", "bottom_tension", "max_tension",
+//!                            "safety_factor", "lowest_z" }] }],     network cases only
 //!   "tracked_modes": [{ "key", "id", "block", "name", "flags": ["…"],
 //!                       "points": [{ "wind_speed", "name", "sigma", "omega_d", "omega_n",
 //!                                    "zeta", "period_n", "period_d", "confidence", "mac",
-//!                                    "stability", "resolved" }] }]
+//!                                    "stability", "resolved" }] }],
+//!   "added_mass_forms": { "forms": [{ "form": "inertial" | "relative", "as_run": bool,
+//!                                     "instability_ranges": […], "least_damped": […],
+//!                                     "light_wind_lateral": […] }],   the case's form first
+//!                         "differs": bool, "statement": "…" }
+//!                       network cases with a streamlined aerostat only ([`super::added_mass_forms`])
 //! }
 //! ```
 //!
@@ -38,8 +48,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::added_mass_forms::AddedMassForms;
 use super::block_map::BlockMap;
 use super::json::ToolInfo;
+use crate::analysis::payload::{payload_state, PayloadState};
 use crate::linearize::BlockKind;
 use crate::model::{Case, Provenance};
 use crate::modes::Stability;
@@ -89,6 +101,25 @@ pub struct PointRecord {
     pub trim: Option<TrimRecord>,
     pub coupling: Option<f64>,
     pub eigenvalues: Option<BlockEigenvalues>,
+    /// P's position and focal-plane errors (network cases).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub payload: Option<PayloadState>,
+    /// Every line's tensions (network cases).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lines: Option<Vec<LineRecord>>,
+}
+
+/// One line at a trim (a network's [`crate::trim::summary::LineSummary`]) [N, m].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LineRecord {
+    pub name: String,
+    pub top_tension: f64,
+    pub bottom_tension: f64,
+    pub max_tension: f64,
+    /// Break strength / largest tension [-].
+    pub safety_factor: f64,
+    /// Height of the lowest point [m].
+    pub lowest_z: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -137,6 +168,10 @@ pub struct SweepReport {
     pub least_damped: Vec<LeastDampedRecord>,
     pub points: Vec<PointRecord>,
     pub tracked_modes: Vec<TrackRecord>,
+    /// Both added-mass forms' results (network cases with a streamlined aerostat;
+    /// [`SweepReport::with_added_mass_forms`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub added_mass_forms: Option<AddedMassForms>,
 }
 
 /// The blocks of the single-tether topology every [`Case`] describes (its x–z mirror plane):
@@ -241,6 +276,21 @@ impl SweepReport {
                     }),
                     coupling: Some(a.coupling.relative),
                     eigenvalues: Some(BlockMap::of(&a.blocks, |b| b.kind, |b| eigen(&b.eigenvalues))),
+                    payload: payload_state(case, a),
+                    lines: case.network.as_ref().map(|_| {
+                        a.summary
+                            .lines
+                            .iter()
+                            .map(|l| LineRecord {
+                                name: l.name.clone(),
+                                top_tension: l.top_tension,
+                                bottom_tension: l.bottom_tension,
+                                max_tension: l.max_tension,
+                                safety_factor: l.safety_factor,
+                                lowest_z: l.lowest_z,
+                            })
+                            .collect()
+                    }),
                 },
                 PointOutcome::Failed { .. } => PointRecord {
                     wind_speed: p.wind_speed,
@@ -249,6 +299,8 @@ impl SweepReport {
                     trim: None,
                     coupling: None,
                     eigenvalues: None,
+                    payload: None,
+                    lines: None,
                 },
             })
             .collect();
@@ -268,7 +320,15 @@ impl SweepReport {
             least_damped: sweep.least_damped.iter().map(least_record).collect(),
             points,
             tracked_modes,
+            added_mass_forms: None,
         }
+    }
+
+    /// The report with both added-mass forms' results: this report's (the case's form) and
+    /// `other`'s, the same sweep with the other `aerostat.added_mass.form`.
+    pub fn with_added_mass_forms(mut self, other: &SweepReport) -> Self {
+        self.added_mass_forms = AddedMassForms::of(&self, other);
+        self
     }
 
     pub fn to_json(&self) -> String {

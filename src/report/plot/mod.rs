@@ -23,6 +23,7 @@ pub mod labels;
 pub mod legend;
 pub mod lines;
 pub mod mode_shape;
+pub mod network;
 pub mod response;
 pub mod root_locus;
 pub mod shapes;

@@ -60,9 +60,58 @@ pub struct ModeShape {
     pub aerostat: [f64; 6],
 }
 
+/// A network (more than one line) at one trim, inertial [m]: every line's points from its
+/// bottom end (winch, or P for the leash) to its top end, each node the previous plus the
+/// element's tangent × length; P's and the aerostat's c.m.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NetworkShape {
+    pub wind_speed: f64,
+    /// (line name, its points bottom → top).
+    pub lines: Vec<(String, Vec<[f64; 3]>)>,
+    /// Every body's (name, c.m.).
+    pub bodies: Vec<(String, [f64; 3])>,
+}
+
+impl NetworkShape {
+    fn of(model: &Model, a: &crate::analysis::Analysis) -> Self {
+        use crate::model::topology::End;
+        let l = crate::model::loads::loads(
+            model,
+            &crate::model::ElementDamping::none(model.total_elements()),
+            a.wind_speed,
+            &a.trim.state,
+        );
+        let lines = model
+            .lines()
+            .iter()
+            .zip(&l.lines)
+            .map(|(line, loads)| {
+                let mut p = match &line.bottom {
+                    End::Anchor(p) => *p,
+                    End::Body { body, point } => l.bodies[*body].pose.point(point).0,
+                };
+                let mut points = vec![<[f64; 3]>::from(p)];
+                for e in &loads.elements {
+                    p += e.tangent * e.length;
+                    points.push(p.into());
+                }
+                (line.name.clone(), points)
+            })
+            .collect();
+        Self {
+            wind_speed: a.wind_speed,
+            lines,
+            bodies: a.summary.bodies.iter().map(|b| (b.name.clone(), b.position)).collect(),
+        }
+    }
+}
+
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct SweepShapes {
     pub tethers: Vec<TetherShape>,
+    /// A network's shape at the lowest, middle and highest analysed speed (empty for the
+    /// single tether).
+    pub network: Vec<NetworkShape>,
     /// The speeds the mode shapes are drawn at (lowest, middle and highest analysed).
     pub mode_speeds: Vec<f64>,
     pub modes: Vec<ModeShape>,
@@ -103,6 +152,17 @@ impl SweepShapes {
             .collect();
         let analysed: Vec<f64> = tethers.iter().map(|t| t.wind_speed).collect();
         let mode_speeds = chosen_speeds(&analysed);
+        let network = if model.lines().len() > 1 {
+            sweep
+                .points
+                .iter()
+                .filter_map(|p| p.analysis())
+                .filter(|a| mode_speeds.contains(&a.wind_speed))
+                .map(|a| NetworkShape::of(model, a))
+                .collect()
+        } else {
+            vec![]
+        };
         let mut modes = vec![];
         for block in sweep.blocks() {
             for name in SHAPE_MODES {
@@ -150,6 +210,7 @@ impl SweepShapes {
         }
         Self {
             tethers,
+            network,
             mode_speeds,
             modes,
         }
