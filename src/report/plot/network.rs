@@ -195,12 +195,7 @@ pub fn network_shape(title: &str, shapes: &[NetworkShape]) -> PlotResult {
     let panels = vec![
         panel_of("wind plane (side view, x–z)", "z [m]", (0, 2), false),
         panel_of("plan view (from above, x–y)", "y [m]", (0, 1), false),
-        panel_of(
-            "around the payload: the leash and the ground tethers' top elements (x–z)",
-            "z [m]",
-            (0, 2),
-            true,
-        ),
+        panel_of("near the payload (side view, x–z)", "z [m]", (0, 2), true),
     ];
     lines::draw(title, "x [m] (wind toward +x at θ_w = 0)", &panels, 1)
 }
