@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 cargo build --release --quiet
 bin=target/release/aerostab
 $bin analyze cases/baseline.json --wind 1 --json reports/baseline-U1.json > reports/baseline-U1.txt
+$bin analyze cases/lar-c-symmetric.json --wind 3 --json reports/lar-c-symmetric-U3.json > reports/lar-c-symmetric-U3.txt
 for case in cases/*.json; do
   $bin sweep "$case" --out "reports/$(basename "$case" .json)" > /dev/null
 done
@@ -22,4 +23,11 @@ $bin converge cases/baseline.json --wind 10 > reports/converge-baseline-U10.txt
 $bin check cases/ > reports/check.txt
 $bin scan cases/baseline.json --param aerostat.attachment.pitch_deg=-10:0:1 --wind 0:20:1 --jobs 2 \
   --out reports/scan-pitch-baseline > reports/scan-pitch-baseline.txt
+$bin scan cases/lar-c-symmetric.json --param network.leash.length=11.1,33.3,100 --wind 0:6:0.5 --jobs 2 \
+  --out reports/scan-leash-lar-c > reports/scan-leash-lar-c.txt
+$bin compare cases/lar-c-symmetric.json --set-variant relative:aerostat.added_mass.form=relative \
+  --wind 0:6:0.5 --out reports/compare-lar-c-added-mass-form > /dev/null
+$bin simulate cases/lar-c-symmetric.json --wind 3 --duration 120 --interval 0.1 \
+  --out reports/simulate-lar-c-U3 > reports/simulate-lar-c-U3.txt
+$bin converge cases/lar-c-symmetric.json --wind 3 > reports/converge-lar-c-U3.txt
 echo "reports regenerated"

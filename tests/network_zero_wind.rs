@@ -13,7 +13,7 @@
 //! sphere swinging at about `√(T_l/(m_S l_l))`), the sphere bouncing on the leash, and P on
 //! its three tethers in x, y, z.
 //!
-//! - **Light tethers and leash** (rope density × 1e-4): the lines are straight and nearly
+//! - **Light tethers and leash** (rope density × 1e-6): the lines are straight and nearly
 //!   massless, so the model is the limit, and the mismatch must fall in proportion to the
 //!   line mass.
 //! - **With weight**: the pendulum (0.55 rad/s) lies below the tethers' first harmonic, so
@@ -34,17 +34,17 @@ use aerostab::trim::trim_from_state;
 use nalgebra::{Complex, DMatrix, Matrix3, Vector3};
 
 /// Light lines: each two-body eigenvalue against the network's nearest, relative to |λ|,
-/// with the rope density × [`LIGHT_ROPE`]. The residual line mass shifts the modes in
-/// proportion to it: measured (the test's output) 2.83e-4 at × 1e-3 and 2.82e-5 at × 1e-4, a
-/// factor 10.0 for 10 — the massless model is the limit, and the finite-difference error of A
-/// (~1e-9) is far below. (× 1e-6, check 5's weightless option, is not used here: its node
-/// modes reach ~1e9 1/s and faer's real Schur iteration does not return on that matrix.)
-/// 1e-4 is the measured 2.8e-5 with a margin of 3.5.
-const LIGHT_RELATIVE: f64 = 1e-4;
+/// with the rope density × [`LIGHT_ROPE`] (check 5's weightless option). The residual line
+/// mass shifts the modes in proportion to it: measured (the test's output) 2.8e-6 at × 1e-5
+/// and 2.8e-7 at × 1e-6, a factor 10.2 for 10 — the massless model is the limit, and the
+/// finite-difference error of A is below. (Before the eigen-solver balanced its matrix,
+/// faer's real Schur iteration did not return on this matrix: node rates ~1e9 1/s beside
+/// 0.5 rad/s; `src/modes/balance.rs`.) 1e-6 is the measured 2.8e-7 with a margin of 3.6.
+const LIGHT_RELATIVE: f64 = 1e-6;
 
 /// The density factor of the light lines, and the ten times heavier run that shows the
 /// mismatch scales with the line mass.
-const LIGHT_ROPE: f64 = 1e-4;
+const LIGHT_ROPE: f64 = 1e-6;
 
 /// The mismatch must fall with the line mass: between × 10 LIGHT_ROPE and × LIGHT_ROPE by a
 /// factor in [5, 20] (linear: 10).

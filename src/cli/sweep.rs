@@ -18,7 +18,19 @@ use crate::sweep::run_sweep;
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
     let speeds = sweep_speeds("--wind", args.wind.as_deref(), &case)?;
-    Estimate::sweep(case.budget_elements(), &speeds, threads(args.jobs)).check("sweep", args.case.allow_long)?;
+    let one = Estimate::sweep(case.budget_elements(), &speeds, threads(args.jobs));
+    // A network's streamlined aerostat is swept in both added-mass forms (below), the first
+    // sweep held while the second runs.
+    let both_forms = case.network.is_some() && case.aerostat.is_some();
+    let estimate = if both_forms {
+        Estimate {
+            bytes: 2.0 * one.bytes,
+            ..one.then(one)
+        }
+    } else {
+        one
+    };
+    estimate.check("sweep", args.case.allow_long)?;
     let model = crate::trim::system::model_of(&case)?;
     let sweep = with_jobs(args.jobs, || run_sweep(&model, &speeds, &case.settings))?;
     let folder = provenance.folder_name(&case.name);

@@ -162,15 +162,6 @@ fn model_for(case: &Case, n: usize, lumping: DragLumping) -> Result<Model, Conve
     }
 }
 
-/// Is `name` a line harmonic above the third (`….h4`, `tether_harmonic_4`)?
-fn high_harmonic(name: &str) -> bool {
-    let k = name
-        .rsplit_once(".h")
-        .map(|(_, k)| k)
-        .or_else(|| name.rsplit_once("harmonic_").map(|(_, k)| k));
-    k.and_then(|k| k.parse::<usize>().ok()).is_some_and(|k| k > 3)
-}
-
 /// The (block, mode) pairs a network study follows: every mode of `a` named once in its
 /// block, not `mixed:`, not a harmonic above the third; in the blocks' and modes' order.
 pub fn studied(a: &Analysis) -> Vec<(BlockKind, String)> {
@@ -178,7 +169,7 @@ pub fn studied(a: &Analysis) -> Vec<(BlockKind, String)> {
     for b in &a.blocks {
         for m in &b.modes {
             let once = b.named(&m.name).count() == 1;
-            if once && !m.name.starts_with("mixed:") && !high_harmonic(&m.name) {
+            if once && !m.name.starts_with("mixed:") && m.harmonic.is_none_or(|k| k <= 3) {
                 out.push((b.kind, m.name.clone()));
             }
         }

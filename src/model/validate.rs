@@ -12,9 +12,9 @@ pub const MAX_ELEMENTS: usize = 2000;
 
 /// The largest axial wave speed √(E/ρ_t) of a rope [m/s]. Real ropes lie far below it
 /// (steel 4.3, Spectra 4.5, Plasma 6.7, carbon fibre ~11 km/s); a rope much lighter for its
-/// stiffness (e.g. a density entered in the wrong unit) makes the chain's node modes so
-/// fast that the state matrix spans more than ten decades, where the eigen-solver's
-/// iteration may not return (seen with density × 1e-6 on set B: node rates ~1e9 1/s).
+/// stiffness is an input error (a density in the wrong unit), and it makes the chain's node
+/// modes so fast that the state matrix spans ten decades or more (density × 1e-6 on set B:
+/// node rates ~1e9 1/s), where the eigen-analysis relies on balancing alone.
 pub const MAX_WAVE_SPEED: f64 = 30_000.0;
 
 /// `density` must not make the rope's axial wave speed exceed [`MAX_WAVE_SPEED`].

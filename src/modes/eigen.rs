@@ -1,6 +1,9 @@
 //! Eigenvalues and eigenvectors of a real state matrix with faer — the only file that
 //! talks to faer.
 //!
+//! The matrix is balanced first ([`super::balance`]: an exact diagonal similarity that faer
+//! does not apply itself), and the eigenvectors are mapped back.
+//!
 //! faer returns eigenvectors unnormalized, with a scale and phase that may change between
 //! runs; here every eigenvector is scaled to unit 2-norm and rotated so that its largest
 //! component is real and positive, so that the classification and the reports are
@@ -105,6 +108,9 @@ fn decompose(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64>>, V
 fn decompose_here(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64>>, Vec<EigenTriple>), ModesError> {
     check(a)?;
     let n = a.nrows();
+    // B = D⁻¹AD (super::balance): A's right eigenvectors are D v, its left ones D⁻¹ w.
+    let (balanced, scale) = super::balance::balance(a);
+    let a = &balanced;
     let params: Spec<EvdParams, f64> = Default::default();
     let (mut re, mut im) = (Diag::<f64>::zeros(n), Diag::<f64>::zeros(n));
     let (mut right, mut left) = (Mat::<f64>::zeros(n, n), Mat::<f64>::zeros(n, n));
@@ -132,8 +138,12 @@ fn decompose_here(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64
         .filter(|&k| !upper_only || im[k] >= 0.0)
         .map(|k| {
             let mut vector = unpack(right.as_ref(), &im, k);
-            normalize(&mut vector);
             let mut left = unpack(left.as_ref(), &im, k);
+            for ((v, w), d) in vector.iter_mut().zip(left.iter_mut()).zip(&scale) {
+                *v *= *d;
+                *w /= *d;
+            }
+            normalize(&mut vector);
             let norm = left.norm();
             if norm > 0.0 {
                 left /= Complex::new(norm, 0.0);
@@ -159,7 +169,8 @@ fn decompose_here(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64
 pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, ModesError> {
     check(a)?;
     faer::set_global_parallelism(Par::Seq);
-    super::gate::run(|| to_faer(a).eigenvalues()).map_err(|_| ModesError::NoConvergence { size: a.nrows() })
+    let (balanced, _) = super::balance::balance(a);
+    super::gate::run(|| to_faer(&balanced).eigenvalues()).map_err(|_| ModesError::NoConvergence { size: a.nrows() })
 }
 
 /// All inner products `vᵢᴴwⱼ` of two sets of equally long vectors (the numerators of the

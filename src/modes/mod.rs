@@ -3,6 +3,7 @@
 //! shapes ([`shape`]), names ([`classify`]) and analytic references ([`reference`]).
 
 pub mod assignment;
+pub mod balance;
 pub mod classify;
 pub mod discretization;
 pub mod eigen;
