@@ -10,7 +10,8 @@
 //! not change. Block eigenvalue paths are now `blocks[i].eigenvalues[j]`.
 //!
 //! Contract: object keys, array lengths, strings, booleans, nulls and integers must be equal
-//! exactly; numbers are compared with the named tolerance of their field's class (below).
+//! exactly (a block's `eigenvalues` list is compared as a set: its order is the solver's
+//! internal order, see `nearest_order`); numbers are compared with the named tolerance of their field's class (below).
 //! Ignored: `tool.version` and any other `tool.*` field except `tool.name` (it changes with a
 //! release, not with the results). `provenance.case_file` is compared exactly: the script and
 //! this test both pass the case relative to the repository root (`cases/<name>.json`).
@@ -35,6 +36,10 @@
 //!   round-off only (max|A_long,lat| ≈ 3e-10 absolute on max|A| ≈ 1e5), far inside the step
 //!   study, so 1e-6 relative admits it and nothing the FD cannot resolve is called a change,
 //!   while every printed digit (5 significant) is held. The absolute 1e-9 covers the round-off zeros (energy shares of 1e-27, couplings).
+//!   The times `time_to_half` / `time_to_double` (ln 2/|σ|) carry σ's tolerance through:
+//!   relative max(1e-6, 1e-9/|σ|). A slow decay at zero wind (σ ≈ 2e-6 1/s on a 32 rad/s
+//!   harmonic) moves its t½ by 1e-4 relative when σ moves by 5e-10 — round-off of A, far
+//!   inside σ's own bound (balancing the matrix before the eigen-solver did exactly that).
 //! - [`NEUTRAL`] — every number of a mode whose golden stability is `neutral` (and a block
 //!   eigenvalue of modulus ≤ settings.modes.max_neutral_uncertainty): the zero-wind yaw is a
 //!   defective double zero (rigid rotation about the vertical); its eigenvalues (1e-9 … 2e-6
@@ -118,7 +123,19 @@ fn tolerance(path: &str, golden: &Value, neutral_bound: f64, number: f64) -> Tol
             .parse()
             .expect("mode index");
         let stability = golden["modes"][index]["stability"].as_str();
-        return if stability == Some("neutral") { neutral } else { FD };
+        if stability == Some("neutral") {
+            return neutral;
+        }
+        // t½, t×2 = ln 2/|σ|: σ's own FD tolerance, max(1e-6 |σ|, 1e-9), carried through.
+        let sigma = golden["modes"][index]["sigma"].as_f64().map(f64::abs);
+        return match sigma {
+            Some(sigma) if path.ends_with(".time_to_half") || path.ends_with(".time_to_double") => Tolerance {
+                name: "FD (through σ)",
+                rel: FD.rel.max(FD.abs / sigma),
+                abs: FD.abs,
+            },
+            _ => FD,
+        };
     }
     if path.starts_with("blocks[") && path.contains(".eigenvalues[") {
         // The golden pair's modulus decides; `number` is one of its parts.
@@ -171,6 +188,33 @@ fn join(path: &str, key: &str) -> String {
     }
 }
 
+/// A block's eigenvalue list in the golden list's order: each golden [re, im] takes the
+/// nearest unused one. The list's order is the eigen-solver's internal (Schur) order, which
+/// carries no meaning and changes with any change of the solver's arithmetic (balancing the
+/// matrix first reordered it); the values are compared after the pairing as before.
+fn nearest_order(got: &[Value], want: &[Value]) -> Vec<Value> {
+    let pair = |v: &Value| -> (f64, f64) {
+        let a = v.as_array().expect("an eigenvalue is [re, im]");
+        (a[0].as_f64().expect("re"), a[1].as_f64().expect("im"))
+    };
+    let mut unused: Vec<&Value> = got.iter().collect();
+    want.iter()
+        .map(|w| {
+            let (wr, wi) = pair(w);
+            let k = (0..unused.len())
+                .min_by(|&a, &b| {
+                    let d = |v: &Value| {
+                        let (r, i) = pair(v);
+                        (r - wr).hypot(i - wi)
+                    };
+                    d(unused[a]).total_cmp(&d(unused[b])).then(a.cmp(&b))
+                })
+                .expect("equal lengths");
+            unused.swap_remove(k).clone()
+        })
+        .collect()
+}
+
 fn compare(ctx: &mut Ctx, path: &str, got: &Value, want: &Value) {
     if ignored(path) {
         return;
@@ -193,6 +237,13 @@ fn compare(ctx: &mut Ctx, path: &str, got: &Value, want: &Value) {
                     .push(format!("{path}: length {} != golden {}", g.len(), w.len()));
                 return;
             }
+            let matched;
+            let g = if path.starts_with("blocks[") && path.ends_with(".eigenvalues") {
+                matched = nearest_order(g, w);
+                &matched
+            } else {
+                g
+            };
             for (i, (gv, wv)) in g.iter().zip(w).enumerate() {
                 compare(ctx, &format!("{path}[{i}]"), gv, wv);
             }
