@@ -6,6 +6,7 @@ pub mod compliance;
 pub mod probe;
 
 use nalgebra::Complex;
+use rayon::prelude::*;
 
 use crate::linearize::{self, split::split_at, Basis, BlockKind, Coupling, LinearizeError, StateMatrix, Symmetry};
 use crate::model::{ElementDamping, Model};
@@ -170,10 +171,14 @@ pub fn analyze_trim(model: &Model, trim: Trim, settings: &Settings) -> Result<An
             modes,
         })
     };
+    // The blocks are independent: analysed on rayon, collected in block order, and the
+    // first block's error wins as in a sequential loop (the output is the sequential one).
     let analysed = blocks
-        .iter()
+        .par_iter()
         .zip(&half_blocks)
         .map(|(block, half)| analyse(block, half))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Analysis {
         wind_speed: u,

@@ -12,7 +12,8 @@
 //!   matrix at one step [ms];
 //! - per block of the trim's split (symmetric/antisymmetric on a mirror plane, else full):
 //!   its size, eigenvalues with eigenvectors and eigenvalues only [ms];
-//! - one whole analysis with the model built (trim, A, split, eigen, classification) [ms];
+//! - a whole analysis with the model built (trim, A, split, eigen, classification) [ms],
+//!   the median of [`ANALYSIS_RUNS`] runs;
 //! - the sweep [`network_speeds`] (13 speeds) with tracking and its report files rendered
 //!   (not written) [s], the median of [`super::SWEEP_RUNS`] runs, and the part that renders.
 //!
@@ -42,6 +43,10 @@ use crate::sweep::run_sweep;
 use crate::trim::summary::TrimSummary;
 use crate::trim::system::model_of;
 use crate::trim::trim;
+
+/// Runs of the whole analysis, of which the median is reported (one run's noise on this
+/// shared machine is ±30 %).
+pub const ANALYSIS_RUNS: usize = 5;
 
 /// The wind speed of the single-speed timings [m/s]: set C's operating range is 0…6 m/s.
 pub const NETWORK_WIND: f64 = 3.0;
@@ -162,10 +167,15 @@ pub fn bench_network(case: &Case, elements: &[usize], sweep_up_to: usize) -> Res
                     }),
             })
             .collect();
-        let (t0, cpu0) = (Instant::now(), cpu_seconds());
-        analyze(&model, u, &c.settings).map_err(failed)?;
-        let analysis_ms = ms(t0);
-        let analysis_cpu_ms = (cpu_seconds() - cpu0) * 1e3;
+        // The median of ANALYSIS_RUNS (by wall time, with that run's CPU time).
+        let mut analyses = Vec::with_capacity(ANALYSIS_RUNS);
+        for _ in 0..ANALYSIS_RUNS {
+            let (t0, cpu0) = (Instant::now(), cpu_seconds());
+            analyze(&model, u, &c.settings).map_err(failed)?;
+            analyses.push((ms(t0), (cpu_seconds() - cpu0) * 1e3));
+        }
+        analyses.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        let (analysis_ms, analysis_cpu_ms) = analyses[ANALYSIS_RUNS / 2];
         // The median of three runs: this shared machine's noise is ±30 % on one.
         let speeds = network_speeds();
         let timings = (n <= sweep_up_to).then(|| {
