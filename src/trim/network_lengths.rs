@@ -6,10 +6,17 @@
 //!    (the bodies' net lifts less the leash's free-node weights, all vertical), solve
 //!    `Σ_j t_j (p_wj − p_d)/d_j + F_rest ẑ = 0` (3×3) and set `L_j = d_j/(1 + t_j/EA)`.
 //!    A t_j ≤ 0 (or a singular system) means no equilibrium: the error gives the numbers.
-//! 2. Newton on the L_j: the residual is `p*(L) − p_d`, p* P's position at the free
+//! 2. Broyden on the L_j: the residual is `p*(L) − p_d`, p* P's position at the free
 //!    zero-wind trim ([`super::trim_from_state`]: Newton on the full static residual, from
-//!    straight lines at first, then from the previous trim), its 3×3 Jacobian by forward
-//!    differences of step [`LENGTH_STEP`]. Converged when `‖p* − p_d‖ ≤ tolerance`.
+//!    straight lines at first, then from the previous trim). The first Jacobian ∂p*/∂L is
+//!    the weightless straight tethers' one (no trim): P's chord stiffness
+//!    `K = Σ_j (T_j/l_j)(I − ê_j ê_jᵀ) + (EA/L_j) ê_j ê_jᵀ` against the pull a longer tether
+//!    loses, `∂F/∂L_j = (EA l_j/L_j²) ê_j`, so `J = K⁻¹ [EA l_j/L_j² ê_j]` (the leash adds
+//!    no static stiffness at zero wind: the aerostat stays above P). Each step then updates
+//!    J by Broyden's rank-one rule (one trim a step). Sag makes the first J off by a few
+//!    tenths of a per cent (set B: 0.3 %), so the steps converge superlinearly; a step that does not reduce the offset
+//!    replaces J by forward differences of step [`LENGTH_STEP`] (three trims) at the new
+//!    point, the earlier Newton's Jacobian. Converged when `‖p* − p_d‖ ≤ tolerance`.
 //!
 //! The free trim with the lengths found is check 8 of NETWORK.md section 13; the spec's
 //! constrained trim (P held at p_d, each chain solved separately) would reach the same
@@ -28,7 +35,7 @@ use crate::settings::TrimSettings;
 /// Newton's last step, never moves its root.
 pub const LENGTH_STEP: f64 = 1e-3;
 
-/// Newton iterations on the lengths at most.
+/// Steps on the lengths at most.
 pub const MAX_ITERATIONS: usize = 20;
 
 /// The lengths and the trim they give.
@@ -42,8 +49,10 @@ pub struct NominalLengths {
     pub trim: Trim,
     /// ‖p* − p_d‖ at that trim [m].
     pub offset: f64,
-    /// Newton iterations on the lengths.
+    /// Steps on the lengths.
     pub iterations: usize,
+    /// Zero-wind trims solved, the forward differences' included.
+    pub trims: usize,
 }
 
 #[derive(Debug, Clone, thiserror::Error)]
@@ -62,7 +71,7 @@ pub enum NominalLengthsError {
         status: TrimStatus,
         message: String,
     },
-    #[error("Newton on the lengths: the offset ‖p* − p_d‖ = {offset} m after {iterations} iterations (tolerance {tolerance} m)")]
+    #[error("the passive lengths: the offset ‖p* − p_d‖ = {offset} m after {iterations} iterations (tolerance {tolerance} m)")]
     NotConverged {
         offset: f64,
         iterations: usize,
@@ -78,8 +87,21 @@ fn with_lengths(spec: &NetworkSpec, lengths: [f64; 3]) -> NetworkSpec {
     }
 }
 
-/// The weightless straight-tether lengths (step 1) and their tensions.
+/// The weightless straight tethers with P at p_d (step 1).
+struct Weightless {
+    /// Unstretched lengths L_j [m].
+    lengths: [f64; 3],
+    /// ∂p/∂L of the straight tethers (step 2's first Jacobian) [m/m].
+    jacobian: Matrix3<f64>,
+}
+
+/// The weightless straight-tether lengths (step 1).
 pub fn weightless_lengths(spec: &NetworkSpec) -> Result<[f64; 3], NominalLengthsError> {
+    Ok(weightless(spec)?.lengths)
+}
+
+/// The weightless straight tethers: their lengths, from their tensions, and their ∂p/∂L.
+fn weightless(spec: &NetworkSpec) -> Result<Weightless, NominalLengthsError> {
     let network = Network::build(spec)?;
     let model = &network.model;
     let g = model.gravity;
@@ -99,7 +121,17 @@ pub fn weightless_lengths(spec: &NetworkSpec) -> Result<[f64; 3], NominalLengths
         return Err(NominalLengthsError::NoEquilibrium { tensions, rest });
     }
     let ea = model.lines()[TETHERS[0]].tether.axial_stiffness;
-    Ok([0, 1, 2].map(|j| chords[j].length / (1.0 + tensions[j] / ea)))
+    let lengths = [0, 1, 2].map(|j| chords[j].length / (1.0 + tensions[j] / ea));
+    let mut stiffness = Matrix3::zeros();
+    let mut pull = Matrix3::zeros();
+    for j in 0..3 {
+        let (e, l, big_l) = (chords[j].direction, chords[j].length, lengths[j]);
+        let eet = e * e.transpose();
+        stiffness += (Matrix3::identity() - eet) * (tensions[j] / l) + eet * (ea / big_l);
+        pull.set_column(j, &(e * (ea * l / (big_l * big_l))));
+    }
+    let jacobian = stiffness.lu().solve(&pull).ok_or(NominalLengthsError::Singular)?;
+    Ok(Weightless { lengths, jacobian })
 }
 
 /// The zero-wind trim of the spec with `lengths`, from `guess` (or straight lines to p_d),
@@ -127,15 +159,37 @@ fn trim_at(
     Ok((trim, offset))
 }
 
+/// The forward-difference ∂p*/∂L at `lengths` (three trims from `trim`).
+fn fd_jacobian(
+    spec: &NetworkSpec,
+    lengths: [f64; 3],
+    settings: &TrimSettings,
+    trim: &Trim,
+    offset: &Vector3<f64>,
+) -> Result<Matrix3<f64>, NominalLengthsError> {
+    let mut jacobian = Matrix3::zeros();
+    for j in 0..3 {
+        let mut l = lengths;
+        l[j] += LENGTH_STEP;
+        let (_, o) = trim_at(spec, l, settings, Some(&trim.state))?;
+        jacobian.set_column(j, &((o - offset) / LENGTH_STEP));
+    }
+    Ok(jacobian)
+}
+
 /// L_j⁰: P at p_d at the free zero-wind trim, to `tolerance` [m].
 pub fn passive_lengths(
     spec: &NetworkSpec,
     settings: &TrimSettings,
     tolerance: f64,
 ) -> Result<NominalLengths, NominalLengthsError> {
-    let weightless = weightless_lengths(spec)?;
+    let Weightless {
+        lengths: weightless,
+        mut jacobian,
+    } = weightless(spec)?;
     let mut lengths = weightless;
     let (mut trim, mut offset) = trim_at(spec, lengths, settings, None)?;
+    let mut trims = 1;
     for iterations in 0..=MAX_ITERATIONS {
         if offset.norm() <= tolerance {
             return Ok(NominalLengths {
@@ -144,27 +198,59 @@ pub fn passive_lengths(
                 offset: offset.norm(),
                 trim,
                 iterations,
+                trims,
             });
         }
         if iterations == MAX_ITERATIONS {
             break;
         }
-        let mut jacobian = Matrix3::zeros();
-        for j in 0..3 {
-            let mut l = lengths;
-            l[j] += LENGTH_STEP;
-            let (_, o) = trim_at(spec, l, settings, Some(&trim.state))?;
-            jacobian.set_column(j, &((o - offset) / LENGTH_STEP));
-        }
         let step = jacobian.lu().solve(&(-offset)).ok_or(NominalLengthsError::Singular)?;
         for j in 0..3 {
             lengths[j] += step[j];
         }
-        (trim, offset) = trim_at(spec, lengths, settings, Some(&trim.state))?;
+        let (new_trim, new_offset) = trim_at(spec, lengths, settings, Some(&trim.state))?;
+        trims += 1;
+        if new_offset.norm() < offset.norm() {
+            // Broyden: J += (Δp − J Δl) Δlᵀ / (Δlᵀ Δl).
+            let change = new_offset - offset;
+            jacobian += (change - jacobian * step) * step.transpose() / step.norm_squared();
+            (trim, offset) = (new_trim, new_offset);
+        } else {
+            (trim, offset) = (new_trim, new_offset);
+            jacobian = fd_jacobian(spec, lengths, settings, &trim, &offset)?;
+            trims += 3;
+        }
     }
     Err(NominalLengthsError::NotConverged {
         offset: offset.norm(),
         iterations: MAX_ITERATIONS,
         tolerance,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::network::sets::set_b;
+    use crate::model::network::Pointing;
+
+    /// The first Jacobian (weightless straight tethers) against forward differences of the
+    /// real trims at the weightless lengths of set B: within 2 % (measured 0.34 %: the sag
+    /// of the ~430 m tethers softens them slightly), so the Broyden steps start close to
+    /// Newton's.
+    #[test]
+    fn the_straight_tether_jacobian_is_close_to_the_trimmed_one() {
+        let set = set_b();
+        let pointing = Pointing::zenith();
+        let p_d = set.geometry.desired_position(&pointing);
+        let chords = set.geometry.chords(&p_d).map(|c| c.length);
+        let spec = NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere");
+        let settings = TrimSettings::default();
+        let w = weightless(&spec).expect("weightless");
+        let (trim, offset) = trim_at(&spec, w.lengths, &settings, None).expect("trims");
+        let fd = fd_jacobian(&spec, w.lengths, &settings, &trim, &offset).expect("differences");
+        let error = (w.jacobian - fd).norm() / fd.norm();
+        println!("straight {:.6} fd {:.6} relative {error:.3e}", w.jacobian, fd);
+        assert!(error < 0.02, "relative difference {error}");
+    }
 }
