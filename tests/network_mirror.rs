@@ -50,6 +50,12 @@ const SAME_EIGENVALUES: f64 = 1e-10;
 /// tensions (FD noise of A and of the tension differences).
 const NO_SYMMETRIC_RESPONSE: f64 = 1e-8;
 
+/// The same for the tensions at P, by central differences of the element tensions along
+/// δx: their round-off over the step (T = EA (l − L)/L, ε·l·EA/L ~ 1e-9 N over 2h ~ 6e-4)
+/// is ~1e-8 of the response. Measured 0 with passive lengths from a Newton on forward
+/// differences (a bitwise-symmetric cancellation) and 1.1e-8 with Broyden's, 1e-9 m away.
+const NO_SYMMETRIC_TENSION_RESPONSE: f64 = 1e-7;
+
 fn max_abs(m: &DMatrix<f64>) -> f64 {
     m.iter().fold(0.0, |a, v| a.max(v.abs()))
 }
@@ -270,7 +276,7 @@ fn a_load_normal_to_the_plane_moves_no_symmetric_output() {
         .fold(0.0, f64::max)
         / scale;
     println!("dT/dF: {dt:?}, symmetric part {worst:e}");
-    assert!(worst <= NO_SYMMETRIC_RESPONSE, "{dt:?}");
+    assert!(worst <= NO_SYMMETRIC_TENSION_RESPONSE, "{dt:?}");
 }
 
 /// A network of set B pointing at (θ_ze, θ_az) [deg] with the wind toward θ_w [deg], its
