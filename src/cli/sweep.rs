@@ -71,13 +71,7 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     text.push_str(&warning_lines(&report));
     text.push_str("least damped (resolved modes only: an unresolved chain harmonic is never ranked):\n");
     for l in &report.least_damped {
-        text.push_str(&format!(
-            "  U = {:>5} m/s  {:<12} {:<22} ζ = {:.4}\n",
-            l.wind_speed,
-            l.block.as_str(),
-            l.mode,
-            l.zeta
-        ));
+        text.push_str(&least_damped_line("  ", l));
     }
     text.push_str(&added_mass_lines(&report));
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
@@ -148,13 +142,7 @@ pub fn added_mass_lines(report: &SweepReport) -> String {
             continue;
         }
         for l in &f.least_damped {
-            text.push_str(&format!(
-                "    U = {:>5} m/s  {:<12} {:<22} ζ = {:.4}\n",
-                l.wind_speed,
-                l.block.as_str(),
-                l.mode,
-                l.zeta
-            ));
+            text.push_str(&least_damped_line("    ", l));
         }
     }
     text.push_str(&format!(
@@ -163,4 +151,15 @@ pub fn added_mass_lines(report: &SweepReport) -> String {
         forms.statement
     ));
     text
+}
+
+/// One least-damped row of the text output, after `indent`.
+fn least_damped_line(indent: &str, l: &crate::report::sweep_json::LeastDampedRecord) -> String {
+    format!(
+        "{indent}U = {:>5} m/s  {:<12} {:<22} ζ = {:.4}\n",
+        l.wind_speed,
+        l.block.as_str(),
+        l.mode,
+        l.zeta
+    )
 }

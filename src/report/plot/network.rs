@@ -12,17 +12,9 @@
 use super::lines::{self, Floor, Line, LinePanel};
 use super::shapes::NetworkShape;
 use super::style::Dash;
-use super::{color, PlotResult};
+use super::trim_plot::line;
+use super::PlotResult;
 use crate::report::sweep_json::{LineRecord, SweepReport};
-
-fn line(label: &str, k: usize, points: Vec<(f64, f64)>) -> Line {
-    Line {
-        label: label.into(),
-        color: color(k),
-        dash: [Dash::Solid, Dash::Dashed][k % 2],
-        points,
-    }
-}
 
 fn panel(title: &str, y: &str, lines: Vec<Line>, floor: Option<Floor>) -> LinePanel {
     LinePanel {

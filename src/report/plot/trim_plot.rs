@@ -12,7 +12,8 @@ use super::style::Dash;
 use super::{color, PlotResult};
 use crate::report::sweep_json::SweepReport;
 
-fn line(label: &str, k: usize, points: Vec<(f64, f64)>) -> Line {
+/// A curve in the k-th colour, solid and dashed by turns.
+pub(super) fn line(label: &str, k: usize, points: Vec<(f64, f64)>) -> Line {
     Line {
         label: label.into(),
         color: color(k),
