@@ -102,7 +102,9 @@ pub fn modal_decomposition(a: &DMatrix<f64>) -> Result<(Vec<Complex<f64>>, Vec<E
 }
 
 fn decompose(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64>>, Vec<EigenTriple>), ModesError> {
-    super::gate::run(|| decompose_here(a, upper_only))
+    let owned = a.clone();
+    let n = a.nrows();
+    super::gate::run(move || super::deadline::within(n, move || decompose_here(&owned, upper_only)))
 }
 
 fn decompose_here(a: &DMatrix<f64>, upper_only: bool) -> Result<(Vec<Complex<f64>>, Vec<EigenTriple>), ModesError> {
@@ -170,7 +172,14 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, ModesError> {
     check(a)?;
     faer::set_global_parallelism(Par::Seq);
     let (balanced, _) = super::balance::balance(a);
-    super::gate::run(|| to_faer(&balanced).eigenvalues()).map_err(|_| ModesError::NoConvergence { size: a.nrows() })
+    let n = a.nrows();
+    super::gate::run(move || {
+        super::deadline::within(n, move || {
+            to_faer(&balanced)
+                .eigenvalues()
+                .map_err(|_| ModesError::NoConvergence { size: n })
+        })
+    })
 }
 
 /// All inner products `vᵢᴴwⱼ` of two sets of equally long vectors (the numerators of the

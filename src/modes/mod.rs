@@ -5,6 +5,7 @@
 pub mod assignment;
 pub mod balance;
 pub mod classify;
+pub mod deadline;
 pub mod discretization;
 pub mod eigen;
 pub mod energy;
