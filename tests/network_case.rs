@@ -48,6 +48,15 @@ fn bad_network_fields_exit_2_with_the_field() {
         ("network.leash.length=-1", "network.leash.length"),
         ("network.tether_elements=0", "network.tether_elements"),
         ("network.payload.mass=0", "network.payload.mass"),
+        (
+            "network.tether_lengths=\"active\"",
+            "network.tether_lengths: expected \"passive\" or three",
+        ),
+        ("network.tether_lengths=[400,400]", "network.tether_lengths: expected"),
+        (
+            "network.rope.density=0.01",
+            "network.rope.density: the rope's axial wave speed",
+        ),
     ] {
         let (code, out, err) = run_binary(&["analyze", CASE, "--wind", "3", "--set", set], None);
         assert_eq!(code, 2, "{set}: {out}\n{err}");

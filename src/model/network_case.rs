@@ -109,8 +109,10 @@ impl NetworkCaseSpec {
     }
 }
 
-/// The ground tethers' unstretched lengths.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+/// The ground tethers' unstretched lengths: `"passive"` or `[L1, L2, L3]` (read by hand so
+/// that anything else is refused with what was expected, not serde's "did not match any
+/// variant").
+#[derive(Debug, Clone, Serialize, PartialEq)]
 #[serde(untagged)]
 pub enum TetherLengths {
     /// `"passive"`: the lengths that put P at p_d in zero wind.
@@ -123,6 +125,27 @@ pub enum TetherLengths {
 #[serde(rename_all = "snake_case")]
 pub enum LengthKeyword {
     Passive,
+}
+
+impl<'de> Deserialize<'de> for TetherLengths {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        let value = serde_json::Value::deserialize(deserializer)?;
+        let expected = "expected \"passive\" or three unstretched lengths [L1, L2, L3] in metres";
+        match &value {
+            serde_json::Value::String(s) if s == "passive" => Ok(Self::Keyword(LengthKeyword::Passive)),
+            serde_json::Value::Array(items) if items.len() == 3 => {
+                let mut lengths = [0.0; 3];
+                for (l, item) in lengths.iter_mut().zip(items) {
+                    *l = item
+                        .as_f64()
+                        .ok_or_else(|| D::Error::custom(format!("{expected}, got {value}")))?;
+                }
+                Ok(Self::Given(lengths))
+            }
+            _ => Err(D::Error::custom(format!("{expected}, got {value}"))),
+        }
+    }
 }
 
 impl Default for TetherLengths {
