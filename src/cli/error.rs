@@ -49,31 +49,12 @@ pub enum CliError {
     /// lengths for a network (exit 1: an outcome of its trims).
     #[error(transparent)]
     System(#[from] crate::trim::system::SystemError),
-    /// A command that works on single-tether cases only, given a network case (exit 2).
-    #[error("case {case:?} is a network case (it has `network`): `{command}` works on single-tether cases only")]
-    SingleTetherOnly { case: String, command: &'static str },
-}
-
-/// The single tether's aerostat and tether of `case`, or the error a network case gets from
-/// a command that works on the single tether only.
-pub fn single_tether<'a>(
-    case: &'a crate::model::Case,
-    command: &'static str,
-) -> Result<(&'a crate::model::case::AerostatSpec, &'a crate::model::case::TetherSpec), CliError> {
-    case.single_tether().ok_or_else(|| CliError::SingleTetherOnly {
-        case: case.name.clone(),
-        command,
-    })
 }
 
 impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
-            Self::Case(_)
-            | Self::BadArgument(_)
-            | Self::WindSpeeds { .. }
-            | Self::Budget(_)
-            | Self::SingleTetherOnly { .. } => 2,
+            Self::Case(_) | Self::BadArgument(_) | Self::WindSpeeds { .. } | Self::Budget(_) => 2,
             Self::System(crate::trim::system::SystemError::Lengths { .. }) => 1,
             Self::System(_) => 2,
             Self::Report(
