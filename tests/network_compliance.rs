@@ -6,21 +6,11 @@ mod common;
 
 use aerostab::analysis::compliance::{payload_compliance, Compliance, ComplianceError};
 use aerostab::model::network::builder::PAYLOAD;
-use aerostab::model::network::sets::set_b;
-use aerostab::model::network::{Network, NetworkSpec, Pointing};
+use aerostab::model::network::{Network, NetworkSpec};
 use aerostab::settings::Settings;
 use aerostab::trim::network_lengths::{passive_lengths, weightless_lengths};
 use aerostab::trim::{trim_from_state, Trim};
 use nalgebra::Matrix3;
-
-/// Set B, sphere at the zenith, wind toward θ_w = 0, tether lengths the chords.
-fn spec_b() -> NetworkSpec {
-    let set = set_b();
-    let pointing = Pointing::zenith();
-    let p_d = set.geometry.desired_position(&pointing);
-    let chords = set.geometry.chords(&p_d).map(|c| c.length);
-    NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere")
-}
 
 /// The zero-wind trim from straight lines to P at p_d, and C_P there.
 fn compliance_of(spec: &NetworkSpec) -> (Network, Trim, Compliance) {
@@ -47,7 +37,7 @@ fn relative(a: &Matrix3<f64>, b: &Matrix3<f64>) -> f64 {
 /// must miss by more than the tolerance: the test can tell the two apart.
 #[test]
 fn zero_wind_stiffness_matches_the_chords_with_ernst_modulus() {
-    let mut spec = spec_b();
+    let mut spec = common::network::set_b_spec();
     spec.tether_lengths = passive_lengths(&spec, &Settings::default().trim, 1e-8)
         .expect("lengths")
         .lengths;
@@ -85,7 +75,7 @@ fn zero_wind_stiffness_matches_the_chords_with_ernst_modulus() {
 /// trimmed tensions, so only its effect on the chord directions, far smaller, remains.
 #[test]
 fn weightless_stiffness_is_the_chord_formula_exactly() {
-    let mut spec = spec_b();
+    let mut spec = common::network::set_b_spec();
     spec.tether.density *= 1e-6;
     spec.tether_lengths = weightless_lengths(&spec).expect("an equilibrium exists");
     let (network, trim, c) = compliance_of(&spec);
@@ -105,7 +95,7 @@ fn weightless_stiffness_is_the_chord_formula_exactly() {
 /// y values: the principal axes are z and a degenerate horizontal pair.
 #[test]
 fn zero_wind_compliance_is_symmetric_with_principal_axes_x_y_z() {
-    let mut spec = spec_b();
+    let mut spec = common::network::set_b_spec();
     spec.tether_lengths = passive_lengths(&spec, &Settings::default().trim, 1e-8)
         .expect("lengths")
         .lengths;
@@ -151,7 +141,7 @@ fn zero_wind_compliance_is_symmetric_with_principal_axes_x_y_z() {
 /// A body the model does not have is refused before any linearisation.
 #[test]
 fn an_unknown_body_is_refused() {
-    let spec = spec_b();
+    let spec = common::network::set_b_spec();
     let network = Network::build(&spec).expect("builds");
     let settings = Settings::default();
     let guess = network.straight_state(&spec.desired_position());

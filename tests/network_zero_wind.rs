@@ -25,8 +25,8 @@ mod common;
 
 use aerostab::analysis::Analysis;
 use aerostab::model::network::builder::{AEROSTAT, LEASH, PAYLOAD, TETHERS};
-use aerostab::model::network::sets::{set_b, TetherDamping};
-use aerostab::model::network::{Network, NetworkSpec, Pointing};
+use aerostab::model::network::sets::TetherDamping;
+use aerostab::model::network::{Network, NetworkSpec};
 use aerostab::model::topology::BodyDynamics;
 use aerostab::settings::Settings;
 use aerostab::trim::network_lengths::{passive_lengths, weightless_lengths};
@@ -56,14 +56,6 @@ const SCALING: (f64, f64) = (5.0, 20.0);
 /// output) 0.23 %, against 4.9 % for a pendulum on a fixed P (asserted to miss: P's
 /// compliance matters). 1 % is the measurement with a margin of four.
 const PENDULUM_RELATIVE: f64 = 0.01;
-
-fn spec_b() -> NetworkSpec {
-    let set = set_b();
-    let pointing = Pointing::zenith();
-    let p_d = set.geometry.desired_position(&pointing);
-    let chords = set.geometry.chords(&p_d).map(|c| c.length);
-    NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere")
-}
 
 fn inertial_mass(network: &Network, body: usize) -> f64 {
     match &network.model.bodies()[body].dynamics {
@@ -153,7 +145,7 @@ fn nearest(eigenvalues: &[Complex<f64>], l: Complex<f64>) -> Complex<f64> {
 /// The worst relative mismatch between the two-body eigenvalues and the network's nearest,
 /// with the rope density × `factor` (straight lines: weightless lengths).
 fn light_line_mismatch(factor: f64) -> f64 {
-    let mut spec = spec_b();
+    let mut spec = common::network::set_b_spec();
     spec.tether.density *= factor;
     spec.tether_lengths = weightless_lengths(&spec).expect("an equilibrium exists");
     let x = analysed(&spec);
@@ -182,7 +174,7 @@ fn light_lines_converge_to_the_two_body_eigenvalues() {
 
 #[test]
 fn the_leash_pendulum_with_weight_matches_the_two_body_model_with_ernst_stiffness() {
-    let mut spec = spec_b();
+    let mut spec = common::network::set_b_spec();
     spec.tether_lengths = passive_lengths(&spec, &Settings::default().trim, 1e-8)
         .expect("lengths")
         .lengths;

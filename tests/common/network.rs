@@ -10,13 +10,18 @@ use aerostab::trim::Trim;
 use nalgebra::{Matrix3, Vector3};
 
 /// Set B with its sphere in the symmetric configuration (θ_ze = 0), wind toward θ_w = 0,
-/// the passive lengths (P at p_d in zero wind to 1e-8 m).
-pub fn set_b_network() -> Network {
+/// tether lengths the chords.
+pub fn set_b_spec() -> NetworkSpec {
     let set = set_b();
     let pointing = Pointing::zenith();
     let p_d = set.geometry.desired_position(&pointing);
     let chords = set.geometry.chords(&p_d).map(|c| c.length);
-    let mut spec = NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere");
+    NetworkSpec::of_set(&set, pointing, 0.0, chords).expect("set B has a sphere")
+}
+
+/// [`set_b_spec`] with the passive lengths (P at p_d in zero wind to 1e-8 m).
+pub fn set_b_network() -> Network {
+    let mut spec = set_b_spec();
     let settings = Settings::default();
     spec.tether_lengths = passive_lengths(&spec, &settings.trim, 1e-8).expect("lengths").lengths;
     Network::build(&spec).expect("builds")
