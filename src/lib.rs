@@ -5,10 +5,10 @@
 //! University of Victoria, 2002), as specified in `MODEL.md`. The mechanics are built over
 //! a topology of bodies (rigid, or point masses) and lines between them and fixed anchors
 //! ([`model::topology`]), whose state layout ([`model::state`]) is the one source of state
-//! offsets, names, blocks and sparsity. Case files build one topology today: one tether (a
-//! chain of elements from a fixed ground anchor) holding one rigid aerostat; the
-//! multi-tether network of the thesis (NETWORK.md) is not modelled yet, and the convex trim
-//! stage, the mode names and the reports are written for the single tether.
+//! offsets, names, blocks and sparsity. Case files build two topologies: one tether (a
+//! chain of elements from a fixed ground anchor) holding one rigid aerostat (MODEL.md), and
+//! the tri-tethered positioning system (NETWORK.md: three winched ground tethers, a payload,
+//! a leash to a streamlined or spherical aerostat).
 //!
 //! The pipeline, earliest first; a module uses only modules of its own stage or earlier
 //! ones, never a later one (`tests/layering.rs` checks every `crate::` path and `super::`
@@ -23,12 +23,14 @@
 //! 4. [`linearize`]: the state matrix by central differences, the longitudinal/lateral split;
 //! 5. [`modes`]: eigen-analysis, metrics, classification, tracking, analytic references;
 //! 6. [`analysis`]: the whole chain at one wind speed;
-//! 7. [`sweep`] (a wind-speed sweep, and the queries on its result), [`check`] (a case's
+//! 7. [`response`]: the linear response about a trim to turbulence and harmonic forcing
+//!    (RESPONSE.md): gust stations and shaping filters, covariances, spectra, maxima;
+//! 8. [`sweep`] (a wind-speed sweep, and the queries on its result), [`check`] (a case's
 //!    checks), [`simulate`] (time responses), [`converge`] (element-count convergence);
-//! 8. [`compare`] (configurations side by side), [`scan`] (design scans), both from sweeps;
-//! 9. [`report`]: text, JSON, CSV, `.npy`, SVG and HTML, serializing and drawing the results;
-//! 10. [`bench`]: timing of the pipeline;
-//! 11. [`cli`]: the commands (`main` only parses and calls [`cli::run`]).
+//! 9. [`compare`] (configurations side by side), [`scan`] (design scans), both from sweeps;
+//! 10. [`report`]: text, JSON, CSV, `.npy`, SVG and HTML, serializing and drawing the results;
+//! 11. [`bench`]: timing of the pipeline;
+//! 12. [`cli`]: the commands (`main` only parses and calls [`cli::run`]).
 
 pub mod analysis;
 pub mod bench;
@@ -45,6 +47,7 @@ pub mod modes;
 pub mod numeric;
 pub mod ranking;
 pub mod report;
+pub mod response;
 pub mod scan;
 pub mod settings;
 pub mod simulate;

@@ -1,6 +1,6 @@
 //! Imports point one way along the pipeline of `src/lib.rs`: foundation (`numeric`,
 //! `format`, `budget`, `settings`, `ranking`, `jacobian`) → `model` → `trim` → `linearize` → `modes` →
-//! `analysis` → `sweep`/`check`/`simulate`/`converge` → `compare`/`scan` → `report` →
+//! `analysis` → `response` → `sweep`/`check`/`simulate`/`converge` → `compare`/`scan` → `report` →
 //! `bench` → `cli`.
 //!
 //! The test reads every `src/**/*.rs` (comments left out), finds each `crate::<module>`
@@ -14,13 +14,14 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 /// The stages, earliest first.
-const STAGES: [&[&str]; 11] = [
+const STAGES: [&[&str]; 12] = [
     &["numeric", "format", "budget", "settings", "ranking", "jacobian"],
     &["model"],
     &["trim"],
     &["linearize"],
     &["modes"],
     &["analysis"],
+    &["response"],
     &["sweep", "check", "simulate", "converge"],
     &["compare", "scan"],
     &["report"],

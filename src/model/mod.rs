@@ -32,6 +32,7 @@ pub mod state;
 pub mod statics;
 pub mod tether;
 pub mod topology;
+pub mod turbulence;
 pub mod validate;
 pub mod vertical_plane;
 pub mod wind;

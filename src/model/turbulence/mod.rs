@@ -1,0 +1,1 @@
+//! Turbulence (RESPONSE.md section 3): spectra, scale lengths and intensities, shaping filters.
