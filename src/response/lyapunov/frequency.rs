@@ -1,6 +1,8 @@
 //! The frequency-domain route to an output covariance (RESPONSE.md section 4, the reference):
 //!
-//!     σ² = ∫₀^∞ Re Φ_y(ω) dω,   Φ_y = H(jω) Φ_in(ω) H(jω)ᴴ,
+//! ```text
+//! σ² = ∫₀^∞ Re Φ_y(ω) dω,   Φ_y = H(jω) Φ_in(ω) H(jω)ᴴ,
+//! ```
 //!
 //! with Φ_in one-sided per rad/s (white noise of intensity W: Φ_in = W/π). The real part is the
 //! covariance of a real system (Φ_y(−ω) = conj Φ_y(ω)); it is symmetrized.

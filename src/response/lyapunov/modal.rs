@@ -3,7 +3,9 @@
 //!
 //! The state is `z = [x; ξ]` (x: n mechanical states, ξ: m filter states) with
 //!
-//!     ż = A_a z + B n,   A_a = [[A, M], [0, F]],   B = [B_x; B_ξ],   E[n nᵀ] = I δ,
+//! ```text
+//! ż = A_a z + B n,   A_a = [[A, M], [0, F]],   B = [B_x; B_ξ],   E[n nᵀ] = I δ,
+//! ```
 //!
 //! A = V Λ V⁻¹ diagonalizable (the caller's eigenvalues and unit eigenvectors, conjugate pairs
 //! both present), F block diagonal in the given blocks (each possibly defective: never

@@ -7,8 +7,10 @@
 //! `sign Z = [[−I, 2P], [0, I]]`. Newton's iteration `Z ← (cZ + (cZ)⁻¹)/2` keeps the block
 //! form, and with `(cZ)⁻¹ = [[A⁻¹, A⁻¹QA⁻ᵀ], [0, −A⁻ᵀ]]/c` it reads
 //!
-//!     A_{k+1} = (c A_k + A_k⁻¹/c)/2
-//!     Q_{k+1} = (c Q_k + A_k⁻¹ Q_k A_k⁻ᵀ/c)/2          (= (c Q_k + c (cA_k)⁻¹ Q_k (cA_k)⁻ᵀ)/2)
+//! ```text
+//! A_{k+1} = (c A_k + A_k⁻¹/c)/2
+//! Q_{k+1} = (c Q_k + A_k⁻¹ Q_k A_k⁻ᵀ/c)/2          (= (c Q_k + c (cA_k)⁻¹ Q_k (cA_k)⁻ᵀ)/2)
+//! ```
 //!
 //! with A_k → −I and Q_k → 2P. The scale c (determinantal `|det A_k|^(−1/n)`, or the norm
 //! scale `sqrt(‖A_k⁻¹‖_F/‖A_k‖_F)`) speeds up the first iterations and is switched off once the
