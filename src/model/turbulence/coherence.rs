@@ -1,7 +1,7 @@
 //! Spatial coherence of the IEC option (RESPONSE.md section 4, `"iec"`; IEC 61400-1 Ed. 3):
 //! between two stations a separation r [m] apart normal to the mean wind,
 //! `Coh(f) = exp(−12 sqrt((f r/U)² + (0.12 r/L_c)²))`, `L_c = 8.1 Λ₁`, applied to every
-//! component, with no convective phase [choice], so `Φ_ab = Coh · sqrt(Φ_aa Φ_bb)`.
+//! component, with no convective phase \[choice\], so `Φ_ab = Coh · sqrt(Φ_aa Φ_bb)`.
 //!
 //! f in Hz, U the mean wind [m/s]. Coh = 1 at r = 0 (even at U = 0, where f r/U is 0/0).
 //! A pure law: NaN in, NaN out.

@@ -11,7 +11,7 @@
 //!
 //! - MIL-F-8785C prints the gains with an extra 1/√π, for noise of intensity π: the
 //!   process is the same.
-//! - **c factors** [choice]: with c = 1 the von Kármán variances are 0.9687σ² (u) and
+//! - **c factors** \[choice\]: with c = 1 the von Kármán variances are 0.9687σ² (u) and
 //!   0.9623σ² (v, w), as the spec prints them to four digits. `c = (variance at c = 1)^−½`
 //!   is computed here from the coefficients ([`white_noise_variance`]: 0.968713736 and
 //!   0.962335912), so that σ is the true rms exactly; the printed 0.9687^−½ and 0.9623^−½

@@ -5,7 +5,7 @@
 //!   L_v = L_u), h in **feet** inside the formulas only:
 //!   `L_w = h`, `L_u = L_v = h/(0.177 + 0.000823h)^1.2`;
 //!   `σ_u = I_u U`, `σ_v = σ_u`, `σ_w = σ_u (0.177 + 0.000823h)^0.4`.
-//!   h is clamped to [10, 1000] ft [choice] in the scales and in the σ_w/σ_u factor alike:
+//!   h is clamped to [10, 1000] ft \[choice\] in the scales and in the σ_w/σ_u factor alike:
 //!   above 1000 ft (304.8 m) all three scales are 304.8 m and σ_w = σ_u (the factor is 1
 //!   there: 0.177 + 0.823 = 1).
 //! - **IEC 61400-1 Ed. 3** (Kaimal): `(L_u, L_v, L_w) = (8.1, 2.7, 0.66) Λ₁`,
@@ -16,7 +16,7 @@
 
 /// Metres per foot (exact).
 pub const METRES_PER_FOOT: f64 = 0.3048;
-/// The MIL-F-8785C low-altitude height range [ft] [choice: clamped, not refused].
+/// The MIL-F-8785C low-altitude height range [ft] \[choice: clamped, not refused\].
 pub const MIL_HEIGHT_RANGE_FT: [f64; 2] = [10.0, 1000.0];
 /// IEC 61400-1's Λ₁ = 0.7z up to this height [m], constant above.
 pub const IEC_LAMBDA_HEIGHT: f64 = 60.0;

@@ -7,14 +7,14 @@
 //! - **von Kármán** (exact, MIL-F-8785C notation), with `a = 1.339`:
 //!   `Φ_u(Ω) = σ²(2L/π)/(1 + (aLΩ)²)^(5/6)`,
 //!   `Φ_v(Ω) = Φ_w(Ω) = σ²(L/π)(1 + (8/3)(aLΩ)²)/(1 + (aLΩ)²)^(11/6)`.
-//! - **Frozen turbulence** [choice]: `Ω = ω/V` and `Φ(ω) = Φ(Ω)/V`, so `∫₀^∞ Φ dω = σ²`.
+//! - **Frozen turbulence** \[choice\]: `Ω = ω/V` and `Φ(ω) = Φ(Ω)/V`, so `∫₀^∞ Φ dω = σ²`.
 //! - **Kaimal** (IEC 61400-1 Ed. 3), one-sided per Hz: `S(f) = 4σ²(L/V)/(1 + 6fL/V)^(5/3)`,
 //!   `∫₀^∞ S df = σ²`; per rad/s `Φ(ω) = S(ω/2π)/(2π)` (the same variance).
 //!
 //! Every spectrum is even in ω; [`psd`] reads |ω|. Units: σ [m/s], L [m], V [m/s], ω
 //! [rad/s], Φ [(m/s)²/(rad/s)].
 //!
-//! **Zero mean wind** [choice]: [`psd`] is 0 at V = 0. The spec says "at U = 0 there is no
+//! **Zero mean wind** \[choice\]: [`psd`] is 0 at V = 0. The spec says "at U = 0 there is no
 //! turbulence" (σ = I_u U = 0 there), and even at a fixed σ the frozen spectrum's variance
 //! collapses onto ω = 0 as V → 0 (τ = L/V → ∞), leaving nothing at any ω > 0. A zero-wind
 //! trim is a legitimate case, so this is a value, not an error.
@@ -28,11 +28,12 @@ use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 
-/// The von Kármán scale factor `a = 1.339` (`∫Φ dΩ = σ²` needs `a = Γ(1/3)/(√π Γ(5/6)) = 1.338995…`;
-/// MIL-F-8785C prints 1.339, so the exact spectra hold σ² to 4e-6 relative).
+/// The von Kármán scale factor `a = 1.339`, as MIL-F-8785C prints it. `∫Φ dΩ = σ²` needs
+/// `a = Γ(1/3)/(√π Γ(5/6)) = 1.3389853…`, so the exact spectra integrate to
+/// `σ² × 1.3389853/1.339`, 1.1e-5 below σ².
 pub const VON_KARMAN_A: f64 = 1.339;
 
-/// Which spectrum a case uses (`turbulence.spectrum`); Dryden is the default [choice].
+/// Which spectrum a case uses (`turbulence.spectrum`); Dryden is the default \[choice\].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SpectrumKind {
