@@ -6,8 +6,9 @@ use aerostab::model::turbulence::rational::{von_karman_c, white_noise_variance};
 use aerostab::model::turbulence::{psd, shaping_filter, Component, ShapingFilter, SpectrumKind, TurbulenceError};
 use nalgebra::DMatrix;
 
-/// The Lyapunov variance against σ²: a 9-unknown Kronecker solve on the balanced system
-/// (entries O(1/t₀) for any τ) is accurate to a few ulps times its condition (< 1e2 here).
+/// The Lyapunov variance against σ²: a Kronecker solve of at most 9 unknowns on the
+/// balanced system (entries O(1/t₀) for any τ); measured ≤ 5e-16 relative for τ from 1e-4
+/// to 1e7 s, so 1e-12 is round-off with a wide margin, and far below any wrong gain.
 const VARIANCE_TOL: f64 = 1e-12;
 /// `|H(jω)|²/π` against the Dryden Φ(ω): the same rational function evaluated two ways
 /// (a 2 × 2 complex solve against the closed form), a few ulps apart.
