@@ -61,13 +61,7 @@ impl FocalError {
     pub fn of(e: Vector3<f64>, n: Vector3<f64>, wind: &WindFrame) -> Self {
         let out_of_plane = n.dot(&e);
         let in_plane_vector = e - n * out_of_plane;
-        let z_cross_n = Vector3::z().cross(&n);
-        let (e_az, e_ze, basis) = if z_cross_n.norm() <= ZENITH_TOLERANCE {
-            (wind.v, wind.u, InPlaneBasis::Wind)
-        } else {
-            let e_az = z_cross_n.normalize();
-            (e_az, e_az.cross(&n), InPlaneBasis::Focal)
-        };
+        let (e_az, e_ze, basis) = in_plane_axes(&n, wind);
         Self {
             vector: e.into(),
             in_plane: in_plane_vector.norm(),
@@ -78,6 +72,48 @@ impl FocalError {
             basis,
         }
     }
+}
+
+/// The in-plane axes (ê_az, ê_ze) of the focal line `n` (unit): `ê_az = ẑ × n̂/‖ẑ × n̂‖`,
+/// `ê_ze = ê_az × n̂`; at the zenith the wind frame's v̂ and û (section 12.1's choice).
+pub fn in_plane_axes(n: &Vector3<f64>, wind: &WindFrame) -> (Vector3<f64>, Vector3<f64>, InPlaneBasis) {
+    let z_cross_n = Vector3::z().cross(n);
+    if z_cross_n.norm() <= ZENITH_TOLERANCE {
+        (wind.v, wind.u, InPlaneBasis::Wind)
+    } else {
+        let e_az = z_cross_n.normalize();
+        (e_az, e_az.cross(n), InPlaneBasis::Focal)
+    }
+}
+
+/// The focal frame of a network case: p_d, n̂ and the in-plane axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FocalFrame {
+    pub desired_position: Vector3<f64>,
+    pub normal: Vector3<f64>,
+    pub azimuthal: Vector3<f64>,
+    pub zenithal: Vector3<f64>,
+    pub basis: InPlaneBasis,
+}
+
+/// The focal frame of a network case (None for the single tether).
+pub fn focal_frame(case: &Case) -> Option<FocalFrame> {
+    let n = case.network.as_ref()?;
+    let geometry = Geometry {
+        focal_length: n.focal_length,
+        winch_radius: n.winch_radius,
+    };
+    let pointing = Pointing::from_degrees(n.zenith_deg, n.azimuth_deg);
+    let normal = geometry.focal_line(&pointing);
+    let wind = WindFrame::toward(case.environment.wind.direction_deg().unwrap_or(0.0).to_radians());
+    let (azimuthal, zenithal, basis) = in_plane_axes(&normal, &wind);
+    Some(FocalFrame {
+        desired_position: geometry.desired_position(&pointing),
+        normal,
+        azimuthal,
+        zenithal,
+        basis,
+    })
 }
 
 /// Where P is at a trim and how far it is from the focal point.

@@ -33,6 +33,9 @@ pub enum Command {
     Bench(BenchArgs),
     /// Stability map over one or two design parameters and the wind speed.
     Scan(ScanArgs),
+    /// Gust response at one wind speed: rms, expected maxima and modal shares of every
+    /// output in turbulence (the case's `turbulence` section).
+    Response(ResponseArgs),
 }
 
 /// Options every command that reads a case takes.
@@ -65,6 +68,25 @@ pub struct AnalyzeArgs {
     /// Also show the low modes' eigenvalues for finite-difference steps h·{4, 2, 1, 1/2, 1/4}.
     #[arg(long)]
     pub fd_study: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct ResponseArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Reference wind speed U [m/s].
+    #[arg(long, allow_negative_numbers = true, value_parser = user_number)]
+    pub wind: f64,
+    /// Write the JSON report here.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    /// Write the outputs' statistics as CSV here.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Export A (FILE.npy), A_a (FILE.aug.npy), B_n (FILE.b.npy), C (FILE.c.npy) and their
+    /// names with W (FILE.response.json).
+    #[arg(long, value_name = "FILE.npy")]
+    pub export_matrix: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]

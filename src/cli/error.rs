@@ -43,6 +43,12 @@ pub enum CliError {
     /// Standard output could not be written (full disk, closed pipe): exit 1.
     #[error("{}", stdout_message(source))]
     Stdout { source: std::io::Error },
+    /// A response that could not be computed (exit 1).
+    #[error(transparent)]
+    Response(#[from] crate::response::ResponseError),
+    /// No stationary response: a mode is not damped (exit 1), with the report's sentence.
+    #[error("{0}")]
+    NotStationary(String),
     #[error("{failed} of {total} checks failed")]
     ChecksFailed { failed: usize, total: usize },
     /// A case's model that could not be built: a bad case (exit 2), or no passive tether
@@ -68,6 +74,8 @@ impl CliError {
             | Self::Bench(_)
             | Self::Report(_)
             | Self::ChecksFailed { .. }
+            | Self::Response(_)
+            | Self::NotStationary(_)
             | Self::Stdout { .. } => 1,
         }
     }

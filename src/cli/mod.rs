@@ -8,6 +8,7 @@ pub mod check;
 pub mod compare;
 pub mod converge;
 pub mod error;
+pub mod response;
 pub mod scan;
 pub mod simulate;
 pub mod speeds;
@@ -27,6 +28,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         args::Command::Converge(a) => converge::run(a),
         args::Command::Bench(a) => bench::run(a),
         args::Command::Scan(a) => scan::run(a),
+        args::Command::Response(a) => response::run(a),
     }
 }
 

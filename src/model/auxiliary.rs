@@ -71,6 +71,8 @@ pub enum AuxiliaryError {
         parity: Parity,
         state: String,
     },
+    #[error("gust station `{group}`: {why}")]
+    Station { group: String, why: String },
     #[error("auxiliary group `{group}`: a value is not finite or a step is not positive")]
     NotFinite { group: String },
 }

@@ -36,6 +36,10 @@ pub struct Case {
     /// Reference values `aerostab check` verifies (with their sources and tolerances).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub checks: Vec<CheckSpec>,
+    /// Turbulence for the gust response (RESPONSE.md sections 2–3); the defaults of
+    /// [`super::turbulence_case::TurbulenceSpec`] when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turbulence: Option<super::turbulence_case::TurbulenceSpec>,
     /// Default wind speeds of a sweep; 0, 1, …, 20 m/s when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<SweepSpec>,

@@ -8,6 +8,9 @@
 //! In the single-tether case the top element (node n−1 → attachment point) acts on the
 //! aerostat at `r₁` with `−T t̂_n` plus half its drag.
 //!
+//! A gust station's gust velocity ([`super::gust`]) is added to the mean wind wherever
+//! that station's relative velocities are evaluated (a body's c.m., an element's drag).
+//!
 //! [`loads_into`] writes into a [`Loads`] it is given and, once that has been used for the
 //! same model, allocates nothing: the state derivative in the finite-difference state
 //! matrix and the RK4 integrator evaluate f through it.
@@ -94,15 +97,29 @@ pub struct AerostatLoads {
     pub fins: Vec<FinLoad>,
 }
 
+/// In the mean wind (no gust).
 pub fn aerostat_loads(model: &Model, wind_speed: f64, pose: &Pose) -> AerostatLoads {
     let mut out = AerostatLoads::default();
     aerostat_loads_into(model, model.aerostat(), wind_speed, pose, &mut out);
     out
 }
 
-/// [`aerostat_loads`] of aerostat `a` into `out` (its fin list reused).
+/// [`aerostat_loads`] of aerostat `a` into `out` (its fin list reused), in the mean wind.
 pub fn aerostat_loads_into(model: &Model, a: &Aerostat, wind_speed: f64, pose: &Pose, out: &mut AerostatLoads) {
-    let wind = model.wind.velocity(wind_speed, pose.position.z);
+    aerostat_loads_in_gust(model, a, wind_speed, &Vector3::zeros(), pose, out);
+}
+
+/// [`aerostat_loads_into`] with the gust velocity `gust` (inertial [m/s], [`super::gust`])
+/// added to the mean wind at the c.m.
+pub fn aerostat_loads_in_gust(
+    model: &Model,
+    a: &Aerostat,
+    wind_speed: f64,
+    gust: &Vector3<f64>,
+    pose: &Pose,
+    out: &mut AerostatLoads,
+) {
+    let wind = model.wind.velocity(wind_speed, pose.position.z) + gust;
     let v_air = pose.rotation.transpose() * (pose.velocity - wind);
     let (mut force, mut moment) = gravity_buoyancy(a, model.gravity, &pose.rotation);
     let (f_h, m_h) = hull_load(&a.hull, model.rho, &a.nose, &v_air);
@@ -176,9 +193,16 @@ pub fn loads(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64]
 }
 
 /// Gravity, buoyancy and drag of a point mass, inertial [N]; its air-relative velocity
-/// `v_r = ṗ − w(z)` at its own height.
-fn point_loads(model: &Model, p: &PointMass, wind_speed: f64, pose: &Pose, out: &mut AerostatLoads) {
-    let v_air = pose.velocity - model.wind.velocity(wind_speed, pose.position.z);
+/// `v_r = ṗ − w(z) − g` at its own height, g its station's gust ([`super::gust`]).
+fn point_loads(
+    model: &Model,
+    p: &PointMass,
+    wind_speed: f64,
+    gust: &Vector3<f64>,
+    pose: &Pose,
+    out: &mut AerostatLoads,
+) {
+    let v_air = pose.velocity - model.wind.velocity(wind_speed, pose.position.z) - gust;
     out.force = Vector3::new(0.0, 0.0, p.buoyancy - p.lumped_mass * model.gravity);
     if let Some(drag) = &p.drag {
         out.force += drag.force(model.rho, &v_air);
@@ -214,11 +238,13 @@ pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &
         match &body.dynamics {
             BodyDynamics::Rigid(a) => {
                 slot.pose = Pose::of_rigid(k, x);
-                aerostat_loads_into(model, a, wind_speed, &slot.pose, &mut slot.own);
+                let gust = model.gusts().at_body(b, x);
+                aerostat_loads_in_gust(model, a, wind_speed, &gust, &slot.pose, &mut slot.own);
             }
             BodyDynamics::Point(p) => {
                 slot.pose = Pose::of_point(k, x);
-                point_loads(model, p, wind_speed, &slot.pose, &mut slot.own);
+                let gust = model.gusts().at_body(b, x);
+                point_loads(model, p, wind_speed, &gust, &slot.pose, &mut slot.own);
             }
         }
         slot.force = slot.own.force;
@@ -266,11 +292,16 @@ pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &
             } else {
                 mid
             };
-            let wind = ElementWind {
+            let mut wind = ElementWind {
                 bottom: if node_wind { wind_bottom } else { mid },
                 mid,
                 top: wind_top,
             };
+            if let Some(gust) = model.gusts().at_element(l, e, x) {
+                wind.bottom += gust;
+                wind.mid += gust;
+                wind.top += gust;
+            }
             let load = element_load_in(
                 tether,
                 damping.0[first_element + e - 1],

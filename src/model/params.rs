@@ -16,6 +16,7 @@ use super::attachment::attachment_x_for_pitch;
 use super::auxiliary::{AuxiliaryError, LinearAuxiliary, ResolvedAuxiliary};
 use super::case::{AddedInertiaSpec, AddedMassForm, AerostatSpec, Case, DampingRule, DragLumping, TetherSpec};
 use super::error::{clip, CaseError, Problem};
+use super::gust::{GustStation, GustStations, StationPoint};
 use super::state::StateLayout;
 use super::topology::{check_topology, Body, BodyDynamics, End, Line, TopologyError};
 use super::validate;
@@ -31,6 +32,8 @@ pub struct Model {
     bodies: Vec<Body>,
     lines: Vec<Line>,
     auxiliary: Vec<ResolvedAuxiliary>,
+    /// Where gust states enter the mechanics ([`super::gust`]); none unless added.
+    gusts: GustStations,
     layout: StateLayout,
 }
 
@@ -333,7 +336,9 @@ impl Model {
     ) -> Result<Self, TopologyError> {
         check_topology(&bodies, &lines)?;
         let layout = StateLayout::of(&bodies, &lines);
+        let elements: Vec<usize> = lines.iter().map(|l| l.tether.elements).collect();
         Ok(Model {
+            gusts: GustStations::none(bodies.len(), &elements),
             rho,
             gravity,
             wind: wind.into(),
@@ -395,6 +400,60 @@ impl Model {
         self.layout = self.layout.with_auxiliary(&group, &pairs);
         self.auxiliary.push(ResolvedAuxiliary { group, first, reads });
         Ok(self)
+    }
+
+    /// The model with a gust station at `point` ([`super::gust`]): its shaping filter
+    /// `filter` (an auxiliary group named `gust.<name>`, whose states `u1`, `v1`, `w1` are
+    /// the gust velocities along û, v̂, ŵ [m/s]) is appended to the layout, and the
+    /// mechanics at `point` read those three states. `axes` = (û, v̂, ŵ), inertial.
+    pub fn with_gust_station(
+        self,
+        name: &str,
+        point: StationPoint,
+        axes: [Vector3<f64>; 3],
+        filter: LinearAuxiliary,
+    ) -> Result<Self, AuxiliaryError> {
+        let group = format!("gust.{name}");
+        let bad = |why: String| AuxiliaryError::Station {
+            group: group.clone(),
+            why,
+        };
+        let exists = match point {
+            StationPoint::Body(b) => b < self.bodies.len(),
+            StationPoint::Element { line, element } => {
+                line < self.lines.len() && (1..=self.lines[line].tether.elements).contains(&element)
+            }
+        };
+        if !exists {
+            return Err(bad(format!("{point:?} is not a point of the model")));
+        }
+        if self.gusts.has(point) {
+            return Err(bad(format!("{point:?} has a station already")));
+        }
+        if filter.name != group {
+            return Err(bad(format!("its filter group is called `{}`", filter.name)));
+        }
+        let mut model = self.with_auxiliary(filter)?;
+        let index = |suffix: &str| {
+            model
+                .layout
+                .index_of(&format!("{group}.{suffix}"))
+                .ok_or_else(|| bad(format!("its filter has no state `{suffix}`")))
+        };
+        let states = [index("u1")?, index("v1")?, index("w1")?];
+        model.layout = model.layout.with_station_reads(&states, point);
+        model.gusts.push(GustStation {
+            name: name.to_string(),
+            point,
+            axes,
+            states,
+        });
+        Ok(model)
+    }
+
+    /// The gust stations ([`super::gust`]).
+    pub fn gusts(&self) -> &GustStations {
+        &self.gusts
     }
 
     /// The auxiliary groups, in layout order.

@@ -176,6 +176,12 @@ pub struct StateLayout {
     auxiliary: Vec<AuxiliaryBlock>,
     /// (mechanical column, auxiliary row) pairs: the auxiliary rows reading a mechanical state.
     auxiliary_reads: Vec<(usize, usize)>,
+    /// (auxiliary column, mechanical row) pairs: the mechanical rows reading an auxiliary
+    /// state (a gust velocity at a station, [`super::gust`]).
+    mechanics_reads: Vec<(usize, usize)>,
+    /// The end points of each line's elements (element e at entry e − 1; `None` for an
+    /// anchor end).
+    element_points: Vec<Vec<[Option<usize>; 2]>>,
     /// The colouring of `∂f/∂X` from [`Self::pattern`], computed once.
     colouring: Colouring,
 }
@@ -248,6 +254,7 @@ impl StateLayout {
             End::Anchor(_) => None,
             End::Body { body, .. } => Some(body_points[*body]),
         };
+        let mut element_points = vec![];
         for (l, line) in lines.iter().enumerate() {
             let n = line.elements();
             let node_point = |i: usize| -> Option<usize> {
@@ -257,12 +264,15 @@ impl StateLayout {
                     i => Some(line_points[l] + i - 1),
                 }
             };
+            let mut ends = vec![];
             for e in 1..=n {
                 if let (Some(a), Some(b)) = (node_point(e - 1), node_point(e)) {
                     points[a].neighbours.push(b);
                     points[b].neighbours.push(a);
                 }
+                ends.push([node_point(e - 1), node_point(e)]);
             }
+            element_points.push(ends);
         }
         for p in &mut points {
             p.neighbours.sort_unstable();
@@ -286,6 +296,8 @@ impl StateLayout {
             mirror_planes: mirror::topology_mirrors(lines),
             auxiliary: vec![],
             auxiliary_reads: vec![],
+            mechanics_reads: vec![],
+            element_points,
             colouring: Colouring::plain(0, 0),
         };
         layout.colouring = Colouring::of(Pattern::new(layout.pattern(), layout.len()));
@@ -445,6 +457,7 @@ impl StateLayout {
                         .collect(),
                 };
                 rows.extend(self.auxiliary_reads.iter().filter(|(c, _)| *c == j).map(|(_, r)| *r));
+                rows.extend(self.mechanics_reads.iter().filter(|(c, _)| *c == j).map(|(_, r)| *r));
                 rows.sort_unstable();
                 rows.dedup();
                 rows
@@ -480,6 +493,32 @@ impl StateLayout {
         layout
             .auxiliary_reads
             .extend(reads.iter().map(|&(row, state)| (state, first + row)));
+        layout.colouring = Colouring::of(Pattern::new(layout.pattern(), layout.len()));
+        layout
+    }
+
+    /// The layout with the derivatives of a gust station's point(s) reading the auxiliary
+    /// states `columns` ([`super::gust`]): a body station's rows are the body's states, an
+    /// element station's the states of the element's two end points. The colouring is
+    /// rebuilt.
+    pub fn with_station_reads(&self, columns: &[usize], point: super::gust::StationPoint) -> Self {
+        let mut layout = self.clone();
+        let points: Vec<usize> = match point {
+            super::gust::StationPoint::Body(b) => vec![self.body_points[b]],
+            super::gust::StationPoint::Element { line, element } => self.element_points[line][element - 1]
+                .iter()
+                .flatten()
+                .copied()
+                .collect(),
+        };
+        for &c in columns {
+            for &p in &points {
+                let point = &self.points[p];
+                layout
+                    .mechanics_reads
+                    .extend((point.first..point.first + point.len).map(|r| (c, r)));
+            }
+        }
         layout.colouring = Colouring::of(Pattern::new(layout.pattern(), layout.len()));
         layout
     }

@@ -59,6 +59,24 @@ struct Sidecar<'a> {
     blocks: BlockMap<&'a [usize]>,
 }
 
+/// A matrix as the bytes of a `.npy` file (float64, C order).
+pub fn npy_bytes(m: &nalgebra::DMatrix<f64>) -> Result<Vec<u8>, std::io::Error> {
+    let (rows, cols) = m.shape();
+    let mut bytes = vec![];
+    let mut w = npyz::WriteOptions::new()
+        .default_dtype()
+        .shape(&[rows as u64, cols as u64])
+        .writer(&mut bytes)
+        .begin_nd()?;
+    for i in 0..rows {
+        for j in 0..cols {
+            w.push(&m[(i, j)])?;
+        }
+    }
+    w.finish()?;
+    Ok(bytes)
+}
+
 /// The sidecar's path: `a.npy` → `a.states.json`.
 pub fn sidecar_path(npy: &Path) -> PathBuf {
     npy.with_extension("states.json")
@@ -73,27 +91,10 @@ pub fn export_matrix(
     provenance: &Provenance,
     title: &str,
 ) -> Result<Option<PathBuf>, ReportError> {
-    let m = &a.state_matrix.a;
-    let (rows, cols) = m.shape();
-    let mut bytes = vec![];
-    let npy_error = |e: std::io::Error| ReportError::Io {
+    let bytes = npy_bytes(&a.state_matrix.a).map_err(|e| ReportError::Io {
         path: path.display().to_string(),
         source: e,
-    };
-    {
-        let mut w = npyz::WriteOptions::new()
-            .default_dtype()
-            .shape(&[rows as u64, cols as u64])
-            .writer(&mut bytes)
-            .begin_nd()
-            .map_err(npy_error)?;
-        for i in 0..rows {
-            for j in 0..cols {
-                w.push(&m[(i, j)]).map_err(npy_error)?;
-            }
-        }
-        w.finish().map_err(npy_error)?;
-    }
+    })?;
     if write_atomic(path, &bytes)? == Delivery::Stream {
         return Ok(None);
     }

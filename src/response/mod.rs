@@ -2,5 +2,280 @@
 //! gust stations, white-noise covariances (Lyapunov and frequency-domain routes), spectra,
 //! expected maxima, each mode's share of each variance, and harmonic (vortex-shedding)
 //! forcing.
+//!
+//! The chain at one wind speed ([`respond`]): the analysis' trim and modes →
+//! the stations and their turbulence ([`stations`]) → the augmented system
+//! `ż = A_a z + B_n n` with the filters as layout entries ([`augmented`]) → the outputs and
+//! their rows C ([`outputs`]) → the stationary covariance P of `A_a P + P A_aᵀ + B_n B_nᵀ = 0`
+//! ([`covariance`]) → standard deviations `sqrt((C P Cᵀ)_ii)`, rates, expected maxima
+//! ([`maxima`]) and modal shares.
+//!
+//! **Outcomes** ([`Status`]): a stationary response; none, because a mode is unstable or
+//! neutral (statistics need a Hurwitz A_a, section 1: the mode is named with its σ); none,
+//! because there is no turbulence (U = 0: frozen turbulence needs a mean wind).
 
+pub mod augmented;
+pub mod covariance;
+pub mod error;
 pub mod lyapunov;
+pub mod maxima;
+pub mod modal_basis;
+pub mod outputs;
+pub mod stations;
+pub mod transfer;
+
+pub use error::ResponseError;
+
+use serde::Serialize;
+
+use crate::analysis::payload::focal_frame;
+use crate::analysis::Analysis;
+use crate::linearize::BlockKind;
+use crate::model::turbulence::spectrum::SpectrumKind;
+use crate::model::turbulence_case::{Coherence, TurbulenceSpec};
+use crate::model::{Case, Model};
+use crate::modes::Stability;
+use augmented::Augmented;
+use covariance::Covariance;
+use stations::Station;
+
+/// Whether there is a stationary response.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Status {
+    Stationary,
+    /// A mode is unstable (or neutral, or undecided): no stationary response.
+    NotStationary {
+        mode: String,
+        block: BlockKind,
+        stability: Stability,
+        /// Re λ [1/s].
+        sigma: f64,
+        /// Im λ [rad/s].
+        omega: f64,
+    },
+    /// No station has turbulence.
+    NoTurbulence {
+        reason: String,
+    },
+}
+
+impl Status {
+    /// The sentence a report prints for a response without statistics.
+    pub fn message(&self, wind_speed: f64) -> Option<String> {
+        let u = crate::format::fmt_num(wind_speed);
+        match self {
+            Self::Stationary => None,
+            Self::NotStationary {
+                mode,
+                block,
+                stability,
+                sigma,
+                omega,
+            } => Some(format!(
+                "no stationary response at U = {u} m/s: mode {mode} ({} block) is {} (σ = {} 1/s, ω = {} rad/s); the linear statistics need every mode damped",
+                block.as_str(),
+                stability.as_str(),
+                crate::format::fmt_num(*sigma),
+                crate::format::fmt_num(*omega)
+            )),
+            Self::NoTurbulence { reason } => Some(format!("no turbulence at U = {u} m/s: {reason}")),
+        }
+    }
+}
+
+/// One mode's share of an output's variance.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeShare {
+    /// The mode's name, or [`covariance::DIRECT_GUST`].
+    pub mode: String,
+    /// Its block (None for the direct gust share).
+    pub block: Option<BlockKind>,
+    /// Its fraction of the variance (the fractions of all modes sum to 1; a cross term can
+    /// make one negative).
+    pub fraction: f64,
+}
+
+/// The statistics of one scalar output.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OutputStatistics {
+    pub name: String,
+    pub unit: &'static str,
+    /// Its trim (mean) value.
+    pub mean: f64,
+    /// Standard deviation of the fluctuation about the mean.
+    pub rms: f64,
+    /// Standard deviation of its rate [unit/s]; None when infinite.
+    pub rate_rms: Option<f64>,
+    /// ν₀ [1/s].
+    pub zero_crossing_rate: Option<f64>,
+    /// E[max |y − ȳ|] over the duration, when there is an estimate.
+    pub expected_max: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub expected_max_note: Option<String>,
+    /// sqrt(mean² + rms²).
+    pub total_rms: f64,
+    /// The modes' shares of the variance, largest |fraction| first (those ≥ 1 %).
+    pub shares: Vec<ModeShare>,
+}
+
+/// A magnitude of several outputs (`payload.in_plane`, `payload.offset`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MagnitudeStatistics {
+    pub name: String,
+    pub unit: &'static str,
+    pub components: Vec<String>,
+    /// ‖mean‖ of the components.
+    pub mean: f64,
+    /// sqrt(Σ variances of the components).
+    pub rms: f64,
+    /// sqrt(‖mean‖² + rms²).
+    pub total_rms: f64,
+}
+
+/// The response at one wind speed.
+#[derive(Debug, Clone, Serialize)]
+pub struct Response {
+    pub wind_speed: f64,
+    pub status: Status,
+    pub spectrum: SpectrumKind,
+    pub intensity: f64,
+    pub coherence: Coherence,
+    /// T of the expected maxima [s].
+    pub duration: f64,
+    pub stations: Vec<Station>,
+    /// How the covariance was solved, with its residual (None without statistics).
+    pub covariance: Option<covariance::Summary>,
+    pub outputs: Vec<OutputStatistics>,
+    pub magnitudes: Vec<MagnitudeStatistics>,
+    /// The augmented system and output rows (for `--export-matrix` and the spectra).
+    #[serde(skip)]
+    pub system: Option<System>,
+}
+
+/// The linear system behind a response.
+#[derive(Debug, Clone)]
+pub struct System {
+    pub augmented: Augmented,
+    /// C, outputs × (n + m).
+    pub c: nalgebra::DMatrix<f64>,
+    pub solution: Covariance,
+}
+
+/// The first mode that is not damped (largest Re λ among the unstable, undecided and
+/// neutral modes), if any.
+fn undamped_mode(analysis: &Analysis) -> Option<Status> {
+    analysis
+        .modes()
+        .filter(|m| m.metrics.stability != Stability::Stable)
+        .max_by(|a, b| a.eigenvalue[0].total_cmp(&b.eigenvalue[0]).then(b.name.cmp(&a.name)))
+        .map(|m| Status::NotStationary {
+            mode: m.name.clone(),
+            block: m.block,
+            stability: m.metrics.stability,
+            sigma: m.eigenvalue[0],
+            omega: m.eigenvalue[1],
+        })
+}
+
+/// The response of `case` (its `turbulence` section, or the defaults) at the analysis'
+/// wind speed.
+pub fn respond(case: &Case, model: &Model, analysis: &Analysis) -> Result<Response, ResponseError> {
+    let spec = case.turbulence.clone().unwrap_or_default();
+    respond_with(case, model, analysis, &spec)
+}
+
+/// [`respond`] with an explicit turbulence section.
+pub fn respond_with(
+    case: &Case,
+    model: &Model,
+    analysis: &Analysis,
+    spec: &TurbulenceSpec,
+) -> Result<Response, ResponseError> {
+    let u = analysis.wind_speed;
+    let stations = stations::stations(model, spec, u, &analysis.trim.state);
+    let mut response = Response {
+        wind_speed: u,
+        status: Status::Stationary,
+        spectrum: spec.spectrum,
+        intensity: spec.intensity,
+        coherence: spec.coherence,
+        duration: spec.duration,
+        stations,
+        covariance: None,
+        outputs: vec![],
+        magnitudes: vec![],
+        system: None,
+    };
+    if !response.stations.iter().any(Station::turbulent) {
+        response.status = Status::NoTurbulence {
+            reason: if u == 0.0 {
+                "frozen turbulence needs a mean wind (U = 0)".into()
+            } else if spec.intensity == 0.0 {
+                "the turbulence intensity is 0".into()
+            } else {
+                "no station has a mean wind".into()
+            },
+        };
+        return Ok(response);
+    }
+    if let Some(status) = undamped_mode(analysis) {
+        response.status = status;
+        return Ok(response);
+    }
+    if spec.spectrum == SpectrumKind::KaimalIec || spec.coherence == Coherence::Frequency {
+        return Err(ResponseError::FrequencyRouteOnly {
+            spectrum: format!("{:?} with coherence {}", spec.spectrum, spec.coherence.as_str()),
+        });
+    }
+    let settings = &case.settings.linearize;
+    let aug = augmented::augment(
+        model,
+        &analysis.damping,
+        u,
+        &analysis.trim.state,
+        &response.stations,
+        spec,
+        settings,
+    )?;
+    let focal = focal_frame(case);
+    let (list, magnitudes) = outputs::outputs(&aug.model, focal.as_ref());
+    let (means, c) = outputs::linearize_outputs(&aug.model, &analysis.damping, u, &list, &aug.state, settings);
+    let solution = covariance::solve(&aug, analysis)?;
+    let stats = covariance::output_statistics(&solution, &aug, &c)?;
+    for (k, o) in list.iter().enumerate() {
+        let (sigma, rate) = stats.sigma_and_rate(k);
+        let max = maxima::expected_maximum(sigma, rate, spec.duration);
+        response.outputs.push(OutputStatistics {
+            name: o.name.clone(),
+            unit: o.unit,
+            mean: means[k],
+            rms: sigma,
+            rate_rms: rate,
+            zero_crossing_rate: maxima::zero_crossing_rate(sigma, rate),
+            expected_max: max.value(),
+            expected_max_note: max.note(),
+            total_rms: means[k].hypot(sigma),
+            shares: stats.shares(k, analysis, solution.modal.as_ref().map(|(_, b)| b)),
+        });
+    }
+    for m in magnitudes {
+        let mean = m.components.iter().map(|&k| means[k].powi(2)).sum::<f64>().sqrt();
+        let rms = m.components.iter().map(|&k| stats.variance(k)).sum::<f64>().sqrt();
+        response.magnitudes.push(MagnitudeStatistics {
+            name: m.name.clone(),
+            unit: m.unit,
+            components: m.components.iter().map(|&k| list[k].name.clone()).collect(),
+            mean,
+            rms,
+            total_rms: mean.hypot(rms),
+        });
+    }
+    response.covariance = Some(solution.summary());
+    response.system = Some(System {
+        augmented: aug,
+        c,
+        solution,
+    });
+    Ok(response)
+}

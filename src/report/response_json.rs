@@ -1,0 +1,109 @@
+//! The `response` JSON report (RESPONSE.md; `src/response`). Format (SI; angles in deg
+//! where the unit says so; `null` where a quantity is undefined, never NaN):
+//!
+//! ```text
+//! {
+//!   "tool", "provenance", "title", "case", "settings",      as in the analyze report
+//!   "wind_speed": U,                                         m/s
+//!   "stable": bool, "least_damped": { "block", "name", "zeta" } | null,
+//!   "response": {
+//!     "status": { "kind": "stationary" }
+//!             | { "kind": "not_stationary", "mode", "block", "stability", "sigma", "omega" }
+//!             | { "kind": "no_turbulence", "reason" },
+//!     "message": null | the sentence the text report prints instead of statistics,
+//!     "method": "lyapunov_modal" | "lyapunov_sign" | null,
+//!     "spectrum": "dryden" | "von_karman" | "kaimal_iec", "intensity": I_u,
+//!     "coherence": "none" | "full" | "frequency", "duration": T [s],
+//!     "stations": [{ "name", "height" m, "mean_speed" m/s, "sigma": [σ_u, σ_v, σ_w] m/s,
+//!                    "scale_length": [L_u, L_v, L_w] m, "time_constant": [τ_u, τ_v, τ_w] s }],
+//!     "covariance": { "method", "residual", "modal_condition", "fallback_reason"?, "states" } | null,
+//!     "outputs": [{ "name", "unit", "mean" (trim value), "rms" (standard deviation about the
+//!                   mean), "rate_rms" | null (infinite), "zero_crossing_rate" ν₀ 1/s | null,
+//!                   "expected_max": E[max |y − ȳ|] over T | null, "expected_max_note"?,
+//!                   "total_rms": sqrt(mean² + rms²),
+//!                   "shares": [{ "mode", "block", "fraction" }] (≥ 1 % of the variance) }],
+//!                  scalar outputs, in the row order of the exported C
+//!     "magnitudes": [{ "name": "payload.in_plane" | "payload.offset", "unit", "components",
+//!                      "mean", "rms": sqrt(Σ component variances), "total_rms" }]
+//!   }
+//! }
+//! ```
+//!
+//! Names: `aerostat.x|y|z` m, `aerostat.phi|theta|psi` deg, `aerostat.airspeed` m/s,
+//! `aerostat.alpha|beta` deg, `aerostat.fin<k>.alpha` deg, `tether.top_tension` and
+//! `tether.bottom_tension` N (single tether); `payload.x|y|z`, `payload.out_of_plane`,
+//! `payload.in_plane.azimuthal|zenithal` m, `leash.tension`, `tether<j>.tension` N
+//! (network; [`crate::response::outputs`]).
+
+use serde::Serialize;
+
+use super::json::ToolInfo;
+use crate::analysis::Analysis;
+use crate::model::{Case, Provenance};
+use crate::response::Response;
+use crate::settings::Settings;
+
+#[derive(Debug, Serialize)]
+struct LeastDamped<'a> {
+    block: &'static str,
+    name: &'a str,
+    zeta: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+struct ResponseBody<'a> {
+    #[serde(flatten)]
+    response: &'a Response,
+    message: Option<String>,
+    method: Option<crate::response::covariance::Method>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct ResponseReport<'a> {
+    tool: ToolInfo,
+    provenance: &'a Provenance,
+    title: String,
+    case: &'a Case,
+    settings: &'a Settings,
+    wind_speed: f64,
+    stable: bool,
+    least_damped: Option<LeastDamped<'a>>,
+    response: ResponseBody<'a>,
+}
+
+impl<'a> ResponseReport<'a> {
+    pub fn new(case: &'a Case, provenance: &'a Provenance, analysis: &'a Analysis, response: &'a Response) -> Self {
+        let least = analysis.blocks.iter().filter_map(|b| b.least_damped()).min_by(|a, b| {
+            a.metrics
+                .zeta
+                .unwrap_or(f64::INFINITY)
+                .total_cmp(&b.metrics.zeta.unwrap_or(f64::INFINITY))
+                .then_with(|| a.name.cmp(&b.name))
+        });
+        Self {
+            tool: ToolInfo::current(),
+            provenance,
+            title: provenance.title(&case.name),
+            case,
+            settings: &case.settings,
+            wind_speed: response.wind_speed,
+            stable: analysis.stable(),
+            least_damped: least.map(|m| LeastDamped {
+                block: m.block.as_str(),
+                name: &m.name,
+                zeta: m.metrics.zeta,
+            }),
+            response: ResponseBody {
+                response,
+                message: response.status.message(response.wind_speed),
+                method: response.covariance.as_ref().map(|c| c.method),
+            },
+        }
+    }
+
+    pub fn to_json(&self) -> String {
+        let mut text = serde_json::to_string_pretty(self).expect("the response report serializes");
+        text.push('\n');
+        text
+    }
+}

@@ -1,0 +1,124 @@
+//! The `response` text report and CSV table: one row per output (its trim value, standard
+//! deviation, expected maximum over T and the mode that carries most of its variance).
+//!
+//! CSV columns: `name,unit,mean,rms,rate_rms,zero_crossing_rate,expected_max,total_rms,
+//! dominant_mode,dominant_fraction` (empty where undefined); magnitudes follow with their
+//! `mean`, `rms` and `total_rms` only.
+
+use crate::format::fmt_num;
+use crate::response::Response;
+
+fn opt(v: Option<f64>) -> String {
+    v.map(fmt_num).unwrap_or_default()
+}
+
+/// The text report.
+pub fn render_response(title: &str, r: &Response) -> String {
+    let mut t = format!("{title}: gust response at U = {} m/s\n", fmt_num(r.wind_speed));
+    t.push_str(&format!(
+        "  turbulence: {} spectrum, I_u = {}, coherence {}, expected maxima over T = {} s\n",
+        r.spectrum.as_str(),
+        fmt_num(r.intensity),
+        r.coherence.as_str(),
+        fmt_num(r.duration)
+    ));
+    for s in &r.stations {
+        t.push_str(&format!(
+            "  station {:<12} h = {:>8} m  V = {:>6} m/s  σ = ({}, {}, {}) m/s  L = ({}, {}, {}) m\n",
+            s.name,
+            fmt_num(s.height),
+            fmt_num(s.mean_speed),
+            fmt_num(s.sigma[0]),
+            fmt_num(s.sigma[1]),
+            fmt_num(s.sigma[2]),
+            fmt_num(s.scale_length[0]),
+            fmt_num(s.scale_length[1]),
+            fmt_num(s.scale_length[2])
+        ));
+    }
+    if let Some(message) = r.status.message(r.wind_speed) {
+        t.push_str(&format!("  {message}\n"));
+        return t;
+    }
+    if let Some(c) = &r.covariance {
+        t.push_str(&format!(
+            "  covariance: {:?}, {} states, relative residual {:.1e}{}\n",
+            c.method,
+            c.states,
+            c.residual,
+            c.modal_condition
+                .map(|k| format!(", cond(V) {k:.1e}"))
+                .unwrap_or_default()
+        ));
+    }
+    t.push_str(&format!(
+        "\n  {:<28} {:>6} {:>12} {:>12} {:>12}  dominant mode (share of variance)\n",
+        "output", "unit", "mean", "rms", "E[max|dev|]"
+    ));
+    for o in &r.outputs {
+        let dominant = o
+            .shares
+            .first()
+            .map(|s| format!("{} ({:.0} %)", s.mode, 100.0 * s.fraction))
+            .unwrap_or_default();
+        t.push_str(&format!(
+            "  {:<28} {:>6} {:>12} {:>12} {:>12}  {dominant}\n",
+            o.name,
+            o.unit,
+            fmt_num(o.mean),
+            fmt_num(o.rms),
+            o.expected_max.map(fmt_num).unwrap_or_else(|| "-".into()),
+        ));
+    }
+    for m in &r.magnitudes {
+        t.push_str(&format!(
+            "  {:<28} {:>6} {:>12} {:>12} {:>12}  magnitude of {}\n",
+            m.name,
+            m.unit,
+            fmt_num(m.mean),
+            fmt_num(m.rms),
+            "-",
+            m.components.join(", ")
+        ));
+    }
+    t.push_str("  rms: standard deviation about the mean; E[max|dev|]: expected largest |y − mean| over T (Rice), '-' where there is no estimate (see the JSON's expected_max_note)\n");
+    t
+}
+
+/// The CSV table.
+pub fn response_csv(r: &Response) -> String {
+    let mut t = String::from(
+        "name,unit,mean,rms,rate_rms,zero_crossing_rate,expected_max,total_rms,dominant_mode,dominant_fraction\n",
+    );
+    for o in &r.outputs {
+        let (mode, fraction) = o
+            .shares
+            .first()
+            .map(|s| (s.mode.clone(), fmt_num(s.fraction)))
+            .unwrap_or_default();
+        t.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{}\n",
+            o.name,
+            o.unit,
+            fmt_num(o.mean),
+            fmt_num(o.rms),
+            opt(o.rate_rms),
+            opt(o.zero_crossing_rate),
+            opt(o.expected_max),
+            fmt_num(o.total_rms),
+            mode,
+            fraction
+        ));
+    }
+    for m in &r.magnitudes {
+        t.push_str(&format!(
+            "{},{},{},{},,,,{},,\n",
+            m.name,
+            m.unit,
+            fmt_num(m.mean),
+            fmt_num(m.rms),
+            fmt_num(m.total_rms)
+        ));
+    }
+    t
+}

@@ -1,0 +1,23 @@
+//! Why a response could not be computed ("could not start": an unstable trim or a
+//! response without turbulence is an outcome, [`super::Status`], not an error).
+
+use crate::model::auxiliary::AuxiliaryError;
+use crate::model::turbulence::TurbulenceError;
+
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum ResponseError {
+    #[error("gust station `{station}`: {source}")]
+    Station {
+        station: String,
+        #[source]
+        source: AuxiliaryError,
+    },
+    #[error(transparent)]
+    Turbulence(#[from] TurbulenceError),
+    #[error("{what} is not finite ({value})")]
+    NonFinite { what: String, value: f64 },
+    #[error("the covariance could not be solved: {reason}")]
+    Lyapunov { reason: String },
+    #[error("spectrum `{spectrum}` has no rational shaping filter: the frequency route computes it, which this command does not offer yet")]
+    FrequencyRouteOnly { spectrum: String },
+}
