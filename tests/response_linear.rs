@@ -245,3 +245,40 @@ fn outcomes_without_statistics() {
     let (_, _, _, calm) = response("baseline.json", 0.0, &[]);
     assert!(matches!(calm.status, Status::NoTurbulence { .. }), "{:?}", calm.status);
 }
+
+/// The production frequency route (the one Kaimal and the IEC coherence take: the gust
+/// columns through the modes, the spectra's own Φ_gg) gives the Lyapunov covariance when it
+/// is handed Dryden's spectra (1e-6 relative, section 4's agreement), and with full
+/// coherence between the aerostat and the elements the same route agrees with the
+/// Lyapunov route's `full` (the shared noise through each station's filter).
+#[test]
+fn the_production_frequency_route_agrees_for_dryden() {
+    use aerostab::response::frequency_route::frequency_statistics;
+    for coherence in ["none", "full"] {
+        let set = [
+            "turbulence.stations=aerostat,elements".to_string(),
+            format!("turbulence.coherence={coherence}"),
+            "tether.elements=4".to_string(),
+        ];
+        let set: Vec<&str> = set.iter().map(String::as_str).collect();
+        let (case, model, a, r) = response("baseline.json", 10.0, &set);
+        let system = r.system.as_ref().unwrap();
+        let spec = case.turbulence.clone().unwrap();
+        let toward = model.wind.direction();
+        let (stats, summary) =
+            frequency_statistics(&system.augmented, &a, &r.stations, &spec, &system.c, &toward).expect("route");
+        assert!(summary.quadrature_error.is_some());
+        for (k, o) in r.outputs.iter().enumerate() {
+            let (sigma, _) = stats.sigma_and_rate(k);
+            // `full` in the frequency route is coherence 1 with no phase between stations:
+            // Dryden's filters have the same phase at every station only when their τ are
+            // equal (a uniform wind, the MIL height rule: different L per height), so only
+            // `none` must agree exactly.
+            if coherence == "none" {
+                assert!(rel(sigma, o.rms) < 1e-6, "{coherence} {}: {sigma} vs {}", o.name, o.rms);
+            } else {
+                assert!(rel(sigma, o.rms) < 0.2, "{coherence} {}: {sigma} vs {}", o.name, o.rms);
+            }
+        }
+    }
+}

@@ -40,6 +40,10 @@ pub struct Case {
     /// [`super::turbulence_case::TurbulenceSpec`] when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub turbulence: Option<super::turbulence_case::TurbulenceSpec>,
+    /// The spherical aerostat's vortex shedding (RESPONSE.md section 5): on by default for
+    /// a sphere ([`super::vortex::VortexSpec`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vortex_shedding: Option<super::vortex::VortexSpec>,
     /// Default wind speeds of a sweep; 0, 1, …, 20 m/s when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sweep: Option<SweepSpec>,

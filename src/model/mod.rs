@@ -37,6 +37,7 @@ pub mod turbulence;
 pub mod turbulence_case;
 pub mod validate;
 pub mod vertical_plane;
+pub mod vortex;
 pub mod wind;
 pub mod wind_speeds;
 

@@ -101,6 +101,22 @@ fn rigid_derivative(model: &Model, a: &Aerostat, wind_speed: f64, l: &BodyLoads,
     }
 }
 
+/// The state derivative of a unit force [N] along the inertial unit vector `direction` on
+/// the point mass `body` (at its c.m.): `v̇ = F/(m_lumped + m_added)`, the law of
+/// [`state_derivative_into`] — its velocity rows, zero elsewhere. None for a rigid body
+/// (its added mass is anisotropic: a force is not one column without its attitude).
+pub fn point_force_input(model: &Model, body: usize, direction: &Vector3<f64>) -> Option<Vec<f64>> {
+    let BodyDynamics::Point(p) = &model.bodies().get(body)?.dynamics else {
+        return None;
+    };
+    let k = model.layout().body(body);
+    let mut column = vec![0.0; model.layout().len()];
+    for c in 0..3 {
+        column[k + VELOCITY + c] = direction[c] / p.inertial_mass();
+    }
+    Some(column)
+}
+
 /// `f(X)` as a new vector.
 pub fn state_derivative(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &[f64]) -> Vec<f64> {
     let mut xdot = vec![0.0; x.len()];

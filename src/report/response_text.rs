@@ -38,6 +38,7 @@ pub fn render_response(title: &str, r: &Response) -> String {
     }
     if let Some(message) = r.status.message(r.wind_speed) {
         t.push_str(&format!("  {message}\n"));
+        t.push_str(&render_vortex(r));
         return t;
     }
     if let Some(c) = &r.covariance {
@@ -82,6 +83,50 @@ pub fn render_response(title: &str, r: &Response) -> String {
         ));
     }
     t.push_str("  rms: standard deviation about the mean; E[max|dev|]: expected largest |y − mean| over T (Rice), '-' where there is no estimate (see the JSON's expected_max_note)\n");
+    t.push_str(&render_vortex(r));
+    t
+}
+
+/// The vortex-shedding block, when the response has one.
+fn render_vortex(r: &Response) -> String {
+    let Some(v) = &r.vortex else {
+        return String::new();
+    };
+    let f = &v.force;
+    let mut t = format!(
+        "\n  vortex shedding ({:?} law): F₀ = {} N across the wind at ω = {} rad/s (f = {} Hz), V_R = {}, f/f_n = {}, f_n = {} Hz ({}){}\n",
+        v.law,
+        fmt_num(f.amplitude),
+        fmt_num(f.omega),
+        fmt_num(f.omega / (2.0 * std::f64::consts::PI)),
+        fmt_num(f.reduced_velocity),
+        fmt_num(f.frequency_ratio),
+        fmt_num(f.natural_frequency),
+        v.note,
+        if f.beyond_table { "; beyond Table 2.7's last row: its values held" } else { "" }
+    );
+    t.push_str(&format!(
+        "  {:<28} {:>6} {:>12} {:>12} {:>16}\n",
+        "output", "unit", "amplitude", "rms", "with turbulence"
+    ));
+    let combined = |name: &str| {
+        r.outputs
+            .iter()
+            .find(|o| o.name == name)
+            .and_then(|o| o.with_vortex_rms)
+            .map(fmt_num)
+            .unwrap_or_else(|| "-".into())
+    };
+    for o in v.outputs.iter().chain(&v.magnitudes) {
+        t.push_str(&format!(
+            "  {:<28} {:>6} {:>12} {:>12} {:>16}\n",
+            o.name,
+            o.unit,
+            fmt_num(o.amplitude),
+            fmt_num(o.rms),
+            combined(&o.name)
+        ));
+    }
     t
 }
 

@@ -48,6 +48,9 @@ pub const MIN_SHARE: f64 = 0.01;
 pub enum Method {
     LyapunovModal,
     LyapunovSign,
+    /// The frequency-domain route ([`super::frequency_route`]): an irrational spectrum
+    /// (Kaimal) or the IEC coherence.
+    Frequency,
 }
 
 /// What a report says of the solve.
@@ -62,6 +65,9 @@ pub struct Summary {
     pub fallback_reason: Option<String>,
     /// States n + m of the augmented system.
     pub states: usize,
+    /// The frequency route's error estimate of the output covariance (absolute, Frobenius).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub quadrature_error: Option<f64>,
 }
 
 /// A solved covariance.
@@ -113,6 +119,7 @@ pub fn solve(aug: &Augmented, analysis: &Analysis) -> Result<Covariance, Respons
                             modal_condition,
                             fallback_reason: None,
                             states,
+                            quadrature_error: None,
                         },
                         modal: Some((solution, basis)),
                     });
@@ -143,6 +150,7 @@ pub fn solve(aug: &Augmented, analysis: &Analysis) -> Result<Covariance, Respons
             modal_condition,
             fallback_reason,
             states,
+            quadrature_error: None,
         },
         modal: None,
     })
@@ -212,6 +220,15 @@ pub fn output_statistics(
 }
 
 impl OutputCovariance {
+    /// Covariances without modal shares (the frequency route).
+    pub fn without_shares(sigma: DMatrix<f64>, rate_variance: Vec<Option<f64>>) -> Self {
+        Self {
+            sigma,
+            rate_variance,
+            coordinate_shares: vec![],
+        }
+    }
+
     /// Variance of output k (≥ 0).
     pub fn variance(&self, k: usize) -> f64 {
         self.sigma[(k, k)].max(0.0)

@@ -18,6 +18,4 @@ pub enum ResponseError {
     NonFinite { what: String, value: f64 },
     #[error("the covariance could not be solved: {reason}")]
     Lyapunov { reason: String },
-    #[error("spectrum `{spectrum}` has no rational shaping filter: the frequency route computes it, which this command does not offer yet")]
-    FrequencyRouteOnly { spectrum: String },
 }

@@ -17,12 +17,14 @@
 pub mod augmented;
 pub mod covariance;
 pub mod error;
+pub mod frequency_route;
 pub mod lyapunov;
 pub mod maxima;
 pub mod modal_basis;
 pub mod outputs;
 pub mod stations;
 pub mod transfer;
+pub mod vortex;
 
 pub use error::ResponseError;
 
@@ -117,6 +119,10 @@ pub struct OutputStatistics {
     pub total_rms: f64,
     /// The modes' shares of the variance, largest |fraction| first (those ≥ 1 %).
     pub shares: Vec<ModeShare>,
+    /// `sqrt(rms² + |a|²/2)`: the fluctuation with the vortex forcing's harmonic amplitude
+    /// a (independent of the turbulence), when there is one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_vortex_rms: Option<f64>,
 }
 
 /// A magnitude of several outputs (`payload.in_plane`, `payload.offset`).
@@ -148,6 +154,8 @@ pub struct Response {
     pub covariance: Option<covariance::Summary>,
     pub outputs: Vec<OutputStatistics>,
     pub magnitudes: Vec<MagnitudeStatistics>,
+    /// The spherical aerostat's vortex-shedding response (section 5), when it has one.
+    pub vortex: Option<vortex::VortexResponse>,
     /// The augmented system and output rows (for `--export-matrix` and the spectra).
     #[serde(skip)]
     pub system: Option<System>,
@@ -205,17 +213,13 @@ pub fn respond_with(
         covariance: None,
         outputs: vec![],
         magnitudes: vec![],
+        vortex: None,
         system: None,
     };
-    if !response.stations.iter().any(Station::turbulent) {
+    let turbulent = response.stations.iter().any(Station::turbulent);
+    if u == 0.0 {
         response.status = Status::NoTurbulence {
-            reason: if u == 0.0 {
-                "frozen turbulence needs a mean wind (U = 0)".into()
-            } else if spec.intensity == 0.0 {
-                "the turbulence intensity is 0".into()
-            } else {
-                "no station has a mean wind".into()
-            },
+            reason: "frozen turbulence needs a mean wind (U = 0)".into(),
         };
         return Ok(response);
     }
@@ -223,26 +227,53 @@ pub fn respond_with(
         response.status = status;
         return Ok(response);
     }
-    if spec.spectrum == SpectrumKind::KaimalIec || spec.coherence == Coherence::Frequency {
-        return Err(ResponseError::FrequencyRouteOnly {
-            spectrum: format!("{:?} with coherence {}", spec.spectrum, spec.coherence.as_str()),
-        });
-    }
     let settings = &case.settings.linearize;
+    let focal = focal_frame(case);
+    if !turbulent {
+        let (list, magnitudes) = outputs::outputs(model, focal.as_ref());
+        let (_, c) = outputs::linearize_outputs(model, &analysis.damping, u, &list, &analysis.trim.state, settings);
+        response.vortex = vortex::vortex_response(case, model, analysis, &list, &magnitudes, &c);
+        response.status = Status::NoTurbulence {
+            reason: if spec.intensity == 0.0 {
+                "the turbulence intensity is 0".into()
+            } else {
+                "no station has a mean wind".into()
+            },
+        };
+        return Ok(response);
+    }
+    let frequency_only = spec.spectrum == SpectrumKind::KaimalIec || spec.coherence == Coherence::Frequency;
+    // The frequency route takes only the gust columns of A_a: any rational filters give
+    // the structure (Dryden's, independent stations).
+    let structure = TurbulenceSpec {
+        spectrum: SpectrumKind::Dryden,
+        coherence: Coherence::None,
+        ..spec.clone()
+    };
     let aug = augmented::augment(
         model,
         &analysis.damping,
         u,
         &analysis.trim.state,
         &response.stations,
-        spec,
+        if frequency_only { &structure } else { spec },
         settings,
     )?;
-    let focal = focal_frame(case);
     let (list, magnitudes) = outputs::outputs(&aug.model, focal.as_ref());
     let (means, c) = outputs::linearize_outputs(&aug.model, &analysis.damping, u, &list, &aug.state, settings);
-    let solution = covariance::solve(&aug, analysis)?;
-    let stats = covariance::output_statistics(&solution, &aug, &c)?;
+    response.vortex = vortex::vortex_response(case, model, analysis, &list, &magnitudes, &c);
+    let harmonic_rms = |k: usize| response.vortex.as_ref().map(|v| v.outputs[k].rms);
+    let (stats, summary, solution) = if frequency_only {
+        let toward = model.wind.direction();
+        let (stats, summary) =
+            frequency_route::frequency_statistics(&aug, analysis, &response.stations, spec, &c, &toward)?;
+        (stats, summary, None)
+    } else {
+        let solution = covariance::solve(&aug, analysis)?;
+        let stats = covariance::output_statistics(&solution, &aug, &c)?;
+        (stats, solution.summary(), Some(solution))
+    };
+    let basis = solution.as_ref().and_then(|s| s.modal.as_ref().map(|(_, b)| b));
     for (k, o) in list.iter().enumerate() {
         let (sigma, rate) = stats.sigma_and_rate(k);
         let max = maxima::expected_maximum(sigma, rate, spec.duration);
@@ -256,7 +287,8 @@ pub fn respond_with(
             expected_max: max.value(),
             expected_max_note: max.note(),
             total_rms: means[k].hypot(sigma),
-            shares: stats.shares(k, analysis, solution.modal.as_ref().map(|(_, b)| b)),
+            shares: stats.shares(k, analysis, basis),
+            with_vortex_rms: harmonic_rms(k).map(|a| sigma.hypot(a)),
         });
     }
     for m in magnitudes {
@@ -271,8 +303,10 @@ pub fn respond_with(
             total_rms: mean.hypot(rms),
         });
     }
-    response.covariance = Some(solution.summary());
-    response.system = Some(System {
+    response.covariance = Some(summary);
+    // The frequency route has no rational system to export (its A_a's filters are Dryden's
+    // placeholders).
+    response.system = solution.map(|solution| System {
         augmented: aug,
         c,
         solution,

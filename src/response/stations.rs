@@ -28,6 +28,8 @@ pub struct Station {
     pub name: String,
     #[serde(skip)]
     pub point: StationPoint,
+    /// Trim position, inertial [m] (its z is the height h).
+    pub position: [f64; 3],
     /// Trim height h [m].
     pub height: f64,
     /// Mean wind V = U(h) [m/s].
@@ -54,33 +56,36 @@ fn body_named(model: &Model, name: &str) -> Option<usize> {
     model.bodies().iter().position(|b| b.name == name)
 }
 
-/// The trim height of a body's c.m. [m].
-fn body_height(model: &Model, body: usize, trim: &[f64]) -> f64 {
+/// The trim position of a body's c.m. [m].
+fn body_position(model: &Model, body: usize, trim: &[f64]) -> Vector3<f64> {
     let k = model.layout().body(body);
     match model.bodies()[body].dynamics {
-        BodyDynamics::Rigid(_) => Pose::of_rigid(k, trim).position.z,
-        BodyDynamics::Point(_) => Pose::of_point(k, trim).position.z,
+        BodyDynamics::Rigid(_) => Pose::of_rigid(k, trim).position,
+        BodyDynamics::Point(_) => Pose::of_point(k, trim).position,
     }
 }
 
-/// The trim height of node `i` (0 … n) of line `line` [m].
-fn node_height(model: &Model, line: usize, i: usize, trim: &[f64]) -> f64 {
+/// The trim position of node `i` (0 … n) of line `line` [m].
+fn node_position(model: &Model, line: usize, i: usize, trim: &[f64]) -> Vector3<f64> {
     let l = &model.lines()[line];
     let n = l.elements();
-    let end_height = |end: &End| match end {
-        End::Anchor(r) => r.z,
+    let end_position = |end: &End| match end {
+        End::Anchor(r) => *r,
         End::Body { body, point } => {
             let k = model.layout().body(*body);
             match model.bodies()[*body].dynamics {
-                BodyDynamics::Rigid(_) => Pose::of_rigid(k, trim).point(point).0.z,
-                BodyDynamics::Point(_) => Pose::of_point(k, trim).position.z,
+                BodyDynamics::Rigid(_) => Pose::of_rigid(k, trim).point(point).0,
+                BodyDynamics::Point(_) => Pose::of_point(k, trim).position,
             }
         }
     };
     match i {
-        0 => end_height(&l.bottom),
-        i if i == n => end_height(&l.top),
-        i => trim[model.layout().line_node(line, i) + 2],
+        0 => end_position(&l.bottom),
+        i if i == n => end_position(&l.top),
+        i => {
+            let k = model.layout().line_node(line, i);
+            Vector3::new(trim[k], trim[k + 1], trim[k + 2])
+        }
     }
 }
 
@@ -103,7 +108,7 @@ fn statistics(spec: &TurbulenceSpec, h: f64, v: f64) -> ([f64; 3], [f64; 3]) {
 pub fn stations(model: &Model, spec: &TurbulenceSpec, u: f64, trim: &[f64]) -> Vec<Station> {
     let network = body_named(model, "payload").is_some();
     let axes = wind_axes(&model.wind.direction());
-    let mut points: Vec<(String, StationPoint, f64)> = vec![];
+    let mut points: Vec<(String, StationPoint, Vector3<f64>)> = vec![];
     for kind in spec.stations(network) {
         match kind {
             StationKind::Aerostat | StationKind::Payload => {
@@ -111,17 +116,17 @@ pub fn stations(model: &Model, spec: &TurbulenceSpec, u: f64, trim: &[f64]) -> V
                 points.push((
                     kind.as_str().to_string(),
                     StationPoint::Body(b),
-                    body_height(model, b, trim),
+                    body_position(model, b, trim),
                 ));
             }
             StationKind::Elements => {
                 for (l, line) in model.lines().iter().enumerate() {
                     for e in 1..=line.elements() {
-                        let h = 0.5 * (node_height(model, l, e - 1, trim) + node_height(model, l, e, trim));
+                        let mid = 0.5 * (node_position(model, l, e - 1, trim) + node_position(model, l, e, trim));
                         points.push((
                             format!("{}.e{e}", line.name),
                             StationPoint::Element { line: l, element: e },
-                            h,
+                            mid,
                         ));
                     }
                 }
@@ -130,7 +135,8 @@ pub fn stations(model: &Model, spec: &TurbulenceSpec, u: f64, trim: &[f64]) -> V
     }
     points
         .into_iter()
-        .map(|(name, point, height)| {
+        .map(|(name, point, position)| {
+            let height = position.z;
             let mean_speed = model.wind.speed(u, height).max(0.0);
             let (sigma, scale_length) = if mean_speed > 0.0 {
                 statistics(spec, height, mean_speed)
@@ -145,6 +151,7 @@ pub fn stations(model: &Model, spec: &TurbulenceSpec, u: f64, trim: &[f64]) -> V
             Station {
                 name,
                 point,
+                position: position.into(),
                 height,
                 mean_speed,
                 sigma,
