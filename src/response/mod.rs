@@ -4,3 +4,4 @@
 //! forcing.
 
 pub mod lyapunov;
+pub mod monte_carlo;

@@ -1,0 +1,1 @@
+//! Linear Monte Carlo of expected maxima (RESPONSE.md section 9).
