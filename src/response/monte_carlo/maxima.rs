@@ -27,7 +27,8 @@ use super::rng::{Normal, Xoshiro256StarStar};
 pub const DEFAULT_RECORDS: usize = 200;
 
 /// The largest `4 × records × steps × r²` flops (Φz and Lε, a multiply and an add per
-/// entry) a run may take: about 10–20 s on one core of this machine kind.
+/// entry) a run may take: about 4 s on one core of this machine kind (the default run at
+/// r = 60, 200 records × 1600 steps, is 4.6e9 flops and takes 0.95 s).
 pub const WORK_CAP_FLOPS: f64 = 2e10;
 
 /// A duration within this many steps above a whole number of steps counts as that number
