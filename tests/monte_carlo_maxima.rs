@@ -450,6 +450,19 @@ fn bad_magnitudes_and_inputs_are_refused() {
         }),
         Err(MonteCarloError::Shape { what: "C", .. })
     ));
+    let empty = DMatrix::<f64>::zeros(0, 0);
+    let none = DMatrix::<f64>::zeros(1, 0);
+    let err = run(&MonteCarloProblem {
+        a: &empty,
+        p: &empty,
+        c: &none,
+        ..base.clone()
+    })
+    .unwrap_err();
+    assert!(
+        matches!(err, MonteCarloError::Shape { what: "A", rows: 0, .. }),
+        "{err}"
+    );
     let mut asymmetric = p.clone();
     asymmetric[(0, 1)] += 1e-3;
     let err = run(&MonteCarloProblem { p: &asymmetric, ..base }).unwrap_err();

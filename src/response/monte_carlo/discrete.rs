@@ -48,6 +48,14 @@ pub struct DiscreteSystem {
 pub fn discrete_system(a: &DMatrix<f64>, p: &DMatrix<f64>, dt: f64) -> Result<DiscreteSystem, MonteCarloError> {
     let r = a.nrows();
     check_shape("A", a, r, r, "a square matrix")?;
+    if r == 0 {
+        return Err(MonteCarloError::Shape {
+            what: "A",
+            rows: 0,
+            columns: 0,
+            expected: "at least one state".into(),
+        });
+    }
     check_shape("P", p, r, r, &format!("{r}×{r}, the shape of A"))?;
     check_finite("A", a)?;
     check_finite("P", p)?;

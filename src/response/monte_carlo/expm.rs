@@ -73,6 +73,16 @@ pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, MonteCarloError> {
         return Ok(DMatrix::zeros(0, 0));
     }
     let norm = one_norm(a);
+    if !norm.is_finite() {
+        // Finite entries whose column sum overflows: e^A overflows too (and the halving
+        // below would never end).
+        return Err(MonteCarloError::NonFiniteResult {
+            what: "‖A‖₁",
+            row: 0,
+            column: 0,
+            value: norm,
+        });
+    }
     let ident = DMatrix::<f64>::identity(n, n);
     let a2 = mul(a, a);
     for &(m, theta) in &THETA[..4] {
