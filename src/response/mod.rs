@@ -21,6 +21,7 @@ pub mod frequency_route;
 pub mod lyapunov;
 pub mod maxima;
 pub mod modal_basis;
+pub mod monte_carlo;
 pub mod outputs;
 pub mod stations;
 pub mod transfer;
