@@ -9,7 +9,9 @@
 //!   "scale_lengths": "mil",        // "mil" (MIL-F-8785C height rule) or [L_u, L_v, L_w] [m]
 //!   "stations": ["aerostat", "payload"],   // + "elements" (every line element's midpoint)
 //!   "coherence": "none",           // none | full | frequency (IEC exponential; frequency route only)
-//!   "duration": 80.0               // T of the expected maxima [s]
+//!   "duration": 80.0,              // T of the expected maxima [s]
+//!   "maxima_records": 200,         // records of the linear Monte Carlo of the maxima
+//!   "maxima_seed": 1               // its seed
 //! }
 //! ```
 //!
@@ -115,6 +117,17 @@ fn default_duration() -> f64 {
     80.0
 }
 
+fn default_records() -> usize {
+    200
+}
+
+fn default_seed() -> u64 {
+    1
+}
+
+/// The most Monte Carlo records of the maxima.
+pub const MAX_RECORDS: usize = 5000;
+
 /// The `turbulence` section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -135,6 +148,12 @@ pub struct TurbulenceSpec {
     /// T of the expected maxima [s] (default 80).
     #[serde(default = "default_duration")]
     pub duration: f64,
+    /// Records of the linear Monte Carlo of the maxima (default 200 [choice of section 9]).
+    #[serde(default = "default_records")]
+    pub maxima_records: usize,
+    /// Its seed (default 1): the same seed gives the same maxima on any machine.
+    #[serde(default = "default_seed")]
+    pub maxima_seed: u64,
 }
 
 impl Default for TurbulenceSpec {
@@ -146,6 +165,8 @@ impl Default for TurbulenceSpec {
             stations: None,
             coherence: default_coherence(),
             duration: default_duration(),
+            maxima_records: default_records(),
+            maxima_seed: default_seed(),
         }
     }
 }
@@ -220,6 +241,12 @@ pub fn problems(t: &TurbulenceSpec, network: bool, c: &mut Rules<Problem>) {
                 );
             }
         }
+    }
+    if t.maxima_records == 0 || t.maxima_records > MAX_RECORDS {
+        c.fail(
+            &at("maxima_records"),
+            format!("must be in 1..={MAX_RECORDS}, got {}", t.maxima_records),
+        );
     }
     let stations = t.stations(network);
     if stations.is_empty() {

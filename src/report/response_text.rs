@@ -73,16 +73,30 @@ pub fn render_response(title: &str, r: &Response) -> String {
     }
     for m in &r.magnitudes {
         t.push_str(&format!(
-            "  {:<28} {:>6} {:>12} {:>12} {:>12}  magnitude of {}\n",
+            "  {:<28} {:>6} {:>12} {:>12} {:>12}  magnitude of {} (its max: of ‖mean + fluctuation‖)\n",
             m.name,
             m.unit,
             fmt_num(m.mean),
             fmt_num(m.rms),
-            "-",
+            m.expected_max.map(|b| fmt_num(b.median)).unwrap_or_else(|| "-".into()),
             m.components.join(", ")
         ));
     }
-    t.push_str("  rms: standard deviation about the mean; E[max|dev|]: expected largest |y − mean| over T (Rice), '-' where there is no estimate (see the JSON's expected_max_note)\n");
+    t.push_str("  rms: standard deviation about the mean; E[max|dev|]: expected largest |y − mean| over T — Rice/Davenport where 2ν₀T ≥ 10, else the median of the linear Monte Carlo; '-' where there is none (the JSON's expected_max_note)\n");
+    if let Some(m) = &r.maxima {
+        match &m.skipped {
+            None => t.push_str(&format!(
+                "  Monte Carlo of the maxima: {} records of {} steps of Δt = {} s (seed {}), {} modes kept (they carry ≥ {:.4} of every output's variance)\n",
+                m.records,
+                m.steps,
+                fmt_num(m.dt),
+                m.seed,
+                m.modes_kept,
+                m.least_retained
+            )),
+            Some(why) => t.push_str(&format!("  Monte Carlo of the maxima did not run: {why}\n")),
+        }
+    }
     t.push_str(&render_vortex(r));
     t
 }

@@ -229,6 +229,19 @@ impl OutputCovariance {
         }
     }
 
+    /// Per output, each complex modal coordinate's share as a fraction of its variance
+    /// (empty without the modal route; zeros for an output that does not move).
+    pub fn share_fractions(&self) -> Vec<Vec<f64>> {
+        self.coordinate_shares
+            .iter()
+            .enumerate()
+            .map(|(k, s)| {
+                let total = self.variance(k);
+                s.iter().map(|v| if total > 0.0 { v / total } else { 0.0 }).collect()
+            })
+            .collect()
+    }
+
     /// Variance of output k (≥ 0).
     pub fn variance(&self, k: usize) -> f64 {
         self.sigma[(k, k)].max(0.0)

@@ -23,6 +23,7 @@ pub mod maxima;
 pub mod modal_basis;
 pub mod monte_carlo;
 pub mod outputs;
+pub mod reduced;
 pub mod stations;
 pub mod transfer;
 pub mod vortex;
@@ -112,10 +113,15 @@ pub struct OutputStatistics {
     pub rate_rms: Option<f64>,
     /// ν₀ [1/s].
     pub zero_crossing_rate: Option<f64>,
-    /// E[max |y − ȳ|] over the duration, when there is an estimate.
+    /// E[max |y − ȳ|] over the duration: Rice's where 2ν₀T ≥ 10, else the linear Monte
+    /// Carlo's median (`expected_max_method` says which).
     pub expected_max: Option<f64>,
+    /// `rice` | `monte_carlo` | null.
+    pub expected_max_method: Option<&'static str>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub expected_max_note: Option<String>,
+    /// The linear Monte Carlo's band of max |y − ȳ| over the duration (section 9).
+    pub monte_carlo: Option<monte_carlo::Band>,
     /// sqrt(mean² + rms²).
     pub total_rms: f64,
     /// The modes' shares of the variance, largest |fraction| first (those ≥ 1 %).
@@ -138,6 +144,9 @@ pub struct MagnitudeStatistics {
     pub rms: f64,
     /// sqrt(‖mean‖² + rms²).
     pub total_rms: f64,
+    /// The linear Monte Carlo's band of max_t ‖mean + fluctuation‖ over the duration (the
+    /// thesis' e_max for `payload.offset`).
+    pub expected_max: Option<monte_carlo::Band>,
 }
 
 /// The response at one wind speed.
@@ -153,6 +162,8 @@ pub struct Response {
     pub stations: Vec<Station>,
     /// How the covariance was solved, with its residual (None without statistics).
     pub covariance: Option<covariance::Summary>,
+    /// How the maxima's Monte Carlo ran (None without one).
+    pub maxima: Option<MaximaRun>,
     pub outputs: Vec<OutputStatistics>,
     pub magnitudes: Vec<MagnitudeStatistics>,
     /// The spherical aerostat's vortex-shedding response (section 5), when it has one.
@@ -160,6 +171,23 @@ pub struct Response {
     /// The augmented system and output rows (for `--export-matrix` and the spectra).
     #[serde(skip)]
     pub system: Option<System>,
+}
+
+/// The linear Monte Carlo of the maxima (section 9): the exact discrete system of the
+/// modes that matter ([`reduced`]) with every filter state.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MaximaRun {
+    pub records: usize,
+    pub seed: u64,
+    /// Δt = min(0.05 s, 0.2/ω_max) over the modes carrying ≥ 1 % of an output's variance [s].
+    pub dt: f64,
+    pub steps: usize,
+    /// Modes kept in the subsystem, and the least variance fraction it keeps of an output.
+    pub modes_kept: usize,
+    pub least_retained: f64,
+    /// Why it did not run, when it did not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub skipped: Option<String>,
 }
 
 /// The linear system behind a response.
@@ -212,6 +240,7 @@ pub fn respond_with(
         duration: spec.duration,
         stations,
         covariance: None,
+        maxima: None,
         outputs: vec![],
         magnitudes: vec![],
         vortex: None,
@@ -286,7 +315,9 @@ pub fn respond_with(
             rate_rms: rate,
             zero_crossing_rate: maxima::zero_crossing_rate(sigma, rate),
             expected_max: max.value(),
+            expected_max_method: max.value().map(|_| "rice"),
             expected_max_note: max.note(),
+            monte_carlo: None,
             total_rms: means[k].hypot(sigma),
             shares: stats.shares(k, analysis, basis),
             with_vortex_rms: harmonic_rms(k).map(|a| sigma.hypot(a)),
@@ -302,7 +333,11 @@ pub fn respond_with(
             mean,
             rms,
             total_rms: mean.hypot(rms),
+            expected_max: None,
         });
+    }
+    if let Some(solution) = &solution {
+        run_maxima(&mut response, &aug, &c, solution, &stats, spec, &means);
     }
     response.covariance = Some(summary);
     // The frequency route has no rational system to export (its A_a's filters are Dryden's
@@ -314,3 +349,90 @@ pub fn respond_with(
     });
     Ok(response)
 }
+
+/// Run the linear Monte Carlo of the maxima and fill in the outputs' bands (and the
+/// expected maxima Rice's formula cannot give).
+fn run_maxima(
+    response: &mut Response,
+    aug: &Augmented,
+    c: &nalgebra::DMatrix<f64>,
+    solution: &Covariance,
+    stats: &covariance::OutputCovariance,
+    spec: &TurbulenceSpec,
+    means: &[f64],
+) {
+    let skipped = |why: String| MaximaRun {
+        records: spec.maxima_records,
+        seed: spec.maxima_seed,
+        dt: 0.0,
+        steps: 0,
+        modes_kept: 0,
+        least_retained: 0.0,
+        skipped: Some(why),
+    };
+    let Some((_, basis)) = &solution.modal else {
+        response.maxima = Some(skipped("the modal route did not run: no modal subsystem".into()));
+        return;
+    };
+    let reduced = match reduced::reduce(aug, &solution.p, c, basis, &stats.share_fractions()) {
+        Ok(r) => r,
+        Err(e) => {
+            response.maxima = Some(skipped(e.to_string()));
+            return;
+        }
+    };
+    let dt = if reduced.fastest > 0.0 {
+        (0.2 / reduced.fastest).min(MAX_MONTE_CARLO_STEP)
+    } else {
+        MAX_MONTE_CARLO_STEP
+    };
+    let index = |name: &str| response.outputs.iter().position(|o| o.name == name);
+    let magnitudes: Vec<monte_carlo::Magnitude> = response
+        .magnitudes
+        .iter()
+        .map(|m| {
+            let rows: Vec<usize> = m.components.iter().filter_map(|n| index(n)).collect();
+            monte_carlo::Magnitude {
+                mean: rows.iter().map(|&k| means[k]).collect(),
+                rows,
+            }
+        })
+        .collect();
+    let problem = monte_carlo::MonteCarloProblem {
+        a: &reduced.a,
+        p: &reduced.p,
+        c: &reduced.c,
+        magnitudes: &magnitudes,
+        dt,
+        duration: spec.duration,
+        records: spec.maxima_records,
+        seed: spec.maxima_seed,
+    };
+    match monte_carlo::run(&problem) {
+        Ok(mc) => {
+            for (o, band) in response.outputs.iter_mut().zip(&mc.outputs) {
+                o.monte_carlo = Some(*band);
+                if o.expected_max.is_none() && o.rms > 0.0 {
+                    o.expected_max = Some(band.median);
+                    o.expected_max_method = Some("monte_carlo");
+                }
+            }
+            for (m, band) in response.magnitudes.iter_mut().zip(&mc.magnitudes) {
+                m.expected_max = Some(*band);
+            }
+            response.maxima = Some(MaximaRun {
+                records: mc.records,
+                seed: spec.maxima_seed,
+                dt: mc.dt,
+                steps: mc.steps,
+                modes_kept: reduced.kept.len(),
+                least_retained: reduced.retained.iter().copied().fold(1.0, f64::min),
+                skipped: None,
+            });
+        }
+        Err(e) => response.maxima = Some(skipped(e.to_string())),
+    }
+}
+
+/// The Monte Carlo's largest step [s] (section 9's choice).
+pub const MAX_MONTE_CARLO_STEP: f64 = 0.05;
