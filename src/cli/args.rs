@@ -111,6 +111,11 @@ pub struct SweepArgs {
     /// Replace the output folder even if it does not look like an aerostab report.
     #[arg(long)]
     pub force: bool,
+    /// Also compute the gust response at every speed (the case's `turbulence` section):
+    /// response.json, response.csv and rms.svg in the folder (expected maxima by Rice's
+    /// formula only; `aerostab response` adds the Monte Carlo's).
+    #[arg(long)]
+    pub response: bool,
 }
 
 #[derive(Debug, Args)]

@@ -51,11 +51,20 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("reports").join(folder));
     let shapes = SweepShapes::of(&model, &sweep);
-    write_folder(
-        &dir,
-        &sweep_files_with_shapes(&report, &shapes, args.all_modes)?,
-        args.force,
-    )?;
+    let mut files = sweep_files_with_shapes(&report, &shapes, args.all_modes)?;
+    let responses = if args.response {
+        let responses = with_jobs(args.jobs, || {
+            crate::sweep::responses::sweep_responses(&case, &model, &sweep, crate::response::Maxima::RiceOnly)
+        })?;
+        files.extend(crate::report::response_sweep::response_sweep_files(
+            &report.title,
+            &responses,
+        )?);
+        Some(responses)
+    } else {
+        None
+    };
+    write_folder(&dir, &files, args.force)?;
     let mut text = format!(
         "case {}: {} wind speeds from {} to {} m/s\n",
         report.title,
@@ -74,6 +83,9 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         text.push_str(&least_damped_line("  ", l));
     }
     text.push_str(&added_mass_lines(&report));
+    if let Some(responses) = &responses {
+        text.push_str(&response_lines(responses));
+    }
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
     out(&text)?;
     Ok(())
@@ -162,4 +174,36 @@ fn least_damped_line(indent: &str, l: &crate::report::sweep_json::LeastDampedRec
         l.mode,
         l.zeta
     )
+}
+
+/// One line per speed of `sweep --response`: the status, or the largest displacement rms.
+fn response_lines(responses: &[crate::sweep::responses::SweepResponse]) -> String {
+    let mut t = String::from("gust response (response.csv, rms.svg):\n");
+    for s in responses {
+        let u = crate::format::fmt_num(s.wind_speed);
+        match &s.response {
+            Some(r) => match r.status.message(s.wind_speed) {
+                Some(m) => t.push_str(&format!("  {m}\n")),
+                None => {
+                    let top = r
+                        .outputs
+                        .iter()
+                        .filter(|o| o.unit == "m")
+                        .max_by(|a, b| a.rms.total_cmp(&b.rms).then_with(|| b.name.cmp(&a.name)));
+                    if let Some(o) = top {
+                        t.push_str(&format!(
+                            "  U = {u} m/s: largest displacement rms {} = {} m\n",
+                            o.name,
+                            crate::format::fmt_num(o.rms)
+                        ));
+                    }
+                }
+            },
+            None => t.push_str(&format!(
+                "  U = {u} m/s: {}\n",
+                s.reason.as_deref().unwrap_or("no response")
+            )),
+        }
+    }
+    t
 }

@@ -26,6 +26,7 @@ pub mod plot;
 pub mod resolve;
 pub mod response_export;
 pub mod response_json;
+pub mod response_sweep;
 pub mod response_text;
 pub mod scan_files;
 pub mod simulation_files;

@@ -219,15 +219,25 @@ fn undamped_mode(analysis: &Analysis) -> Option<Status> {
 /// wind speed.
 pub fn respond(case: &Case, model: &Model, analysis: &Analysis) -> Result<Response, ResponseError> {
     let spec = case.turbulence.clone().unwrap_or_default();
-    respond_with(case, model, analysis, &spec)
+    respond_with(case, model, analysis, &spec, Maxima::MonteCarlo)
 }
 
-/// [`respond`] with an explicit turbulence section.
+/// Which expected maxima a response computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Maxima {
+    /// Rice's formula where it holds, the linear Monte Carlo for the rest (section 9).
+    MonteCarlo,
+    /// Rice's formula only (a sweep's quick response: the covariance alone).
+    RiceOnly,
+}
+
+/// [`respond`] with an explicit turbulence section and choice of maxima.
 pub fn respond_with(
     case: &Case,
     model: &Model,
     analysis: &Analysis,
     spec: &TurbulenceSpec,
+    maxima: Maxima,
 ) -> Result<Response, ResponseError> {
     let u = analysis.wind_speed;
     let stations = stations::stations(model, spec, u, &analysis.trim.state);
@@ -336,7 +346,7 @@ pub fn respond_with(
             expected_max: None,
         });
     }
-    if let Some(solution) = &solution {
+    if let (Some(solution), Maxima::MonteCarlo) = (&solution, maxima) {
         run_maxima(&mut response, &aug, &c, solution, &stats, spec, &means);
     }
     response.covariance = Some(summary);

@@ -10,6 +10,7 @@
 
 mod crossing;
 mod queries;
+pub mod responses;
 mod tracks;
 
 use serde::Serialize;
