@@ -87,6 +87,10 @@ pub struct ResponseArgs {
     /// names with W (FILE.response.json).
     #[arg(long, value_name = "FILE.npy")]
     pub export_matrix: Option<PathBuf>,
+    /// Write the report folder here: index.html, response.json, outputs.csv, psd.svg and
+    /// transfer.svg (an existing folder is replaced only if it is an aerostab report).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]

@@ -1,7 +1,7 @@
-//! `aerostab response CASE --wind U [--json FILE] [--csv FILE] [--export-matrix FILE.npy] [--set k=v]…`
+//! `aerostab response CASE --wind U [--json FILE] [--csv FILE] [--export-matrix FILE.npy] [--out DIR] [--set k=v]…`
 //!
 //! Exit 1 when there is no stationary response (a mode is not damped): the message names
-//! the mode and its σ; the JSON report is written first, with that status.
+//! the mode and its σ; the JSON report and the folder are written first, with that status.
 
 use super::args::ResponseArgs;
 use super::error::CliError;
@@ -9,6 +9,8 @@ use super::out;
 use crate::analysis::analyze;
 use crate::budget::Estimate;
 use crate::model::load_case_recorded;
+use crate::report::folder::write_folder;
+use crate::report::response_files::response_files;
 use crate::report::response_json::ResponseReport;
 use crate::report::response_text::{render_response, response_csv};
 use crate::report::{npy, response_export, write::write_atomic};
@@ -48,6 +50,10 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
                 r.status.message(r.wind_speed).unwrap_or_default()
             ))?,
         }
+    }
+    if let Some(dir) = &args.out {
+        write_folder(dir, &response_files(&case, &provenance, &a, &r)?, false)?;
+        out(&format!("report: {}\n", dir.join("index.html").display()))?;
     }
     if let Status::NotStationary { .. } = r.status {
         return Err(CliError::NotStationary(

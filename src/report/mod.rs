@@ -7,6 +7,7 @@
 //!   folder with its plots and page ([`sweep_files`]); both added-mass forms of a network's
 //!   streamlined aerostat side by side ([`added_mass_forms`]);
 //! - `compare`: [`compare_files`]; `scan`: [`scan_files`]; `simulate`: [`simulation_files`];
+//!   `response --out`: [`response_files`];
 //! - the pieces: one JSON object per block ([`block_map`]), SVG plots ([`plot`]), self-contained HTML pages ([`html`]);
 //! - writing: every single file atomically ([`write`]), every report folder as a whole
 //!   ([`folder`], with [`resolve`] (output paths), [`lock`] (the writers' lock), [`stale`]
@@ -25,6 +26,7 @@ pub mod npy;
 pub mod plot;
 pub mod resolve;
 pub mod response_export;
+pub mod response_files;
 pub mod response_json;
 pub mod response_text;
 pub mod scan_files;

@@ -8,7 +8,8 @@
 //! - [`lines`]: plain quantities against one variable ([`trim_plot`]: the trim against U);
 //! - [`tether_shape`]: the tether at each trim; [`mode_shape`]: the named modes' shapes,
 //!   from the data of [`shapes`];
-//! - [`heatmap`]: stability maps of a design scan; [`response`]: time responses.
+//! - [`heatmap`]: stability maps of a design scan; [`response`]: time responses;
+//! - [`spectra`]: a gust response's output PSDs and gust transfer functions (log–log).
 //!
 //! Conventions every plot keeps (the tests read them from the SVG): the plotting (data)
 //! area is filled with [`DATA_AREA_FILL`]; legends are boxes filled with [`LEGEND_FILL`]
@@ -27,6 +28,7 @@ pub mod network;
 pub mod response;
 pub mod root_locus;
 pub mod shapes;
+pub mod spectra;
 pub mod style;
 pub mod tether_shape;
 pub mod ticks;
