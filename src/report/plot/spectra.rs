@@ -574,3 +574,37 @@ pub fn draw_transfer(title: &str, s: &Spectra) -> PlotResult {
         .collect();
     draw_panels(title, &s.frequencies, &panels)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The dense route (used when the modes do not span the state) gives the modal route's
+    /// PSDs and gust transfer functions on the baseline at 10 m/s, to 1e-8 relative (both
+    /// are exact: the modal one carries cond(V) ≈ 8e3 times round-off).
+    #[test]
+    fn the_dense_route_agrees_with_the_modal_route() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/baseline.json");
+        let case = crate::model::load_case(&path, &[]).expect("case");
+        let model = crate::trim::system::model_of(&case).expect("model");
+        let a = crate::analysis::analyze(&model, 10.0, &case.settings).expect("analysis");
+        let r = crate::response::respond(&case, &model, &a).expect("response");
+        let system = r.system.as_ref().expect("stationary");
+        let basis = modal_basis(&a).expect("a modal basis");
+        let modal = Transfer::Modal(Box::new(
+            ModalTransfer::new(&system.augmented, &system.c, &basis.eigenvalues, &basis.eigenvectors).unwrap(),
+        ));
+        let dense = Transfer::Dense {
+            aug: &system.augmented,
+            c: &system.c,
+        };
+        for w in [1e-3, 0.1, 0.17, 1.0, 5.0] {
+            for (p, q) in modal.psd(w).iter().zip(dense.psd(w)) {
+                assert!((p - q).abs() <= 1e-8 * q.abs().max(1e-300), "ω = {w}: {p} vs {q}");
+            }
+            let (hm, hd) = (modal.gusts(w), dense.gusts(w));
+            let scale = hd.iter().map(|v| v.norm()).fold(0.0, f64::max);
+            assert!((hm - hd).iter().all(|v| v.norm() <= 1e-8 * scale), "ω = {w}");
+        }
+    }
+}
