@@ -26,6 +26,7 @@
 //! tether) from its trim, has diverged: it stops there and
 //! says when and how ([`SimulateError::Diverged`]).
 
+pub mod turbulence;
 pub mod variables;
 
 use nalgebra::{DMatrix, DVector};

@@ -175,8 +175,23 @@ pub struct SimulateArgs {
     pub wind: f64,
     /// Aerostat perturbation, e.g. x=0.1,y=0.1,z=0.1,phi=0.01,theta=0.01,psi=0.01 (the
     /// default, the thesis' one); metres and radians.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "turbulence")]
     pub perturb: Option<String>,
+    /// Instead: a Monte Carlo of the nonlinear model in turbulence against the linear
+    /// covariance, at each of --intensities (src/simulate/turbulence.rs); --duration is each
+    /// record's length after the burn-in, --interval the sampling interval.
+    #[arg(long)]
+    pub turbulence: bool,
+    /// With --turbulence: records per intensity (at least 2) [default: 4].
+    #[arg(long, value_name = "N", requires = "turbulence")]
+    pub records: Option<usize>,
+    /// With --turbulence: the noise's seed (the same seed gives the same numbers) [default: 1].
+    #[arg(long, value_name = "S", requires = "turbulence")]
+    pub seed: Option<u64>,
+    /// With --turbulence: turbulence intensities I_u, increasing, comma separated
+    /// [default: 0.01,0.04,0.08].
+    #[arg(long, value_name = "I,…", requires = "turbulence")]
+    pub intensities: Option<String>,
     /// Simulated time [s].
     #[arg(long, default_value_t = 60.0, allow_negative_numbers = true, value_parser = user_number)]
     pub duration: f64,

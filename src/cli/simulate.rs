@@ -1,5 +1,7 @@
 //! `aerostab simulate CASE --wind U [--perturb x=0.1,y=0.1,z=0.1,phi=0.01,theta=0.01,psi=0.01]
-//! [--duration 60] [--interval 0.1] [--out DIR] [--set k=v]…`
+//! [--duration 60] [--interval 0.1] [--out DIR] [--set k=v]…`, and with `--turbulence
+//! [--records N] [--seed S] [--intensities 0.01,0.04,0.08]` the Monte Carlo in turbulence
+//! ([`crate::simulate::turbulence`]).
 
 use std::path::PathBuf;
 
@@ -84,6 +86,9 @@ pub fn large_perturbation(p: &Perturbation, (what, length): (&str, f64)) -> Opti
 
 pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
+    if args.turbulence {
+        return run_turbulence(args, &case, &provenance);
+    }
     let bad = |what: &str, v: f64| {
         CliError::BadArgument(format!("--{what}: must be a finite number > 0 s, got {}", fmt_num(v)))
     };
@@ -178,5 +183,61 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
     }
     text.push_str(&format!("report: {}/response.svg\n", dir.display()));
     out(&text)?;
+    Ok(())
+}
+
+/// `--intensities 0.01,0.04` → the list (the rules are the settings').
+fn parse_intensities(text: &str) -> Result<Vec<f64>, CliError> {
+    text.split(',')
+        .map(|p| super::args::user_number(p).map_err(|e| CliError::BadArgument(format!("--intensities {text}: {e}"))))
+        .collect()
+}
+
+/// `simulate --turbulence`: the Monte Carlo, its report folder and table.
+fn run_turbulence(
+    args: &SimulateArgs,
+    case: &crate::model::Case,
+    provenance: &crate::model::Provenance,
+) -> Result<(), CliError> {
+    use crate::report::turbulence_files::{render_turbulence, turbulence_files};
+    use crate::simulate::turbulence::{monte_carlo, MonteCarloSettings, TurbulenceError};
+    super::speeds::single("--wind", args.wind)?;
+    let defaults = MonteCarloSettings::defaults();
+    let settings = MonteCarloSettings {
+        records: args.records.unwrap_or(defaults.records),
+        duration: args.duration,
+        interval: args.interval,
+        seed: args.seed.unwrap_or(defaults.seed),
+        intensities: match &args.intensities {
+            Some(t) => parse_intensities(t)?,
+            None => defaults.intensities,
+        },
+    };
+    settings.validate().map_err(|e| CliError::BadArgument(e.to_string()))?;
+    Estimate::sequential(case.budget_elements(), 1.0 + settings.intensities.len() as f64)
+        .plus(crate::budget::SIMULATE_SECONDS, 0.0)
+        .check("simulate", args.case.allow_long)?;
+    let model = crate::trim::system::model_of(case)?;
+    let a = analyze(&model, args.wind, &case.settings)?;
+    let mc = monte_carlo(case, &model, &a, &settings).map_err(|e| match e {
+        TurbulenceError::Response(r) => CliError::Response(r),
+        TurbulenceError::NotStationary { message } => CliError::NotStationary(message),
+        e if e.is_limit() => CliError::BadArgument(e.to_string()),
+        e => CliError::NotStationary(e.to_string()),
+    })?;
+    let dir = args.out.clone().unwrap_or_else(|| {
+        PathBuf::from("reports").join(format!(
+            "{}-turbulence-U{}",
+            provenance.folder_name(&case.name),
+            args.wind
+        ))
+    });
+    let title = provenance.title(&case.name);
+    write_folder(&dir, &turbulence_files(case, provenance, &mc), args.force)?;
+    out(&format!(
+        "{}report: {}/turbulence.txt\n",
+        render_turbulence(&title, &mc),
+        dir.display()
+    ))?;
     Ok(())
 }

@@ -34,6 +34,7 @@ pub mod swap;
 pub mod sweep_files;
 pub mod sweep_json;
 pub mod text;
+pub mod turbulence_files;
 pub mod write;
 
 #[derive(Debug, thiserror::Error)]
