@@ -17,7 +17,9 @@
 //! transient is left). Then `--records` records of `--duration` T each, sampled every Δt.
 //!
 //! **Common random numbers**: beside each nonlinear record the linear system
-//! `δż = A_a δz + B_n n_k` is stepped by the same RK4 on the same noise. Per output
+//! `δż = A_a δz + B_n n_k` is stepped by the same RK4 on the same noise; and each record
+//! is an **antithetic pair** (the nonlinear model on n_k and on −n_k, [`record`]), which
+//! cancels the first-order sampling noise of the nonlinear/linear comparison. Per output
 //! ([`crate::response::outputs`]; y about its trim value h(z*), nonlinear `h(z) − h(z*)`,
 //! linear `C δz`):
 //! - the **Lyapunov rms** `sqrt(C P Cᵀ)` of the response;
@@ -29,9 +31,9 @@
 //! - the **paired difference** `rms_nl/rms_lin − 1` over the same noise: the sampling noise
 //!   common to both cancels. Its expectation is second order in I_u (a quadratic term q of
 //!   the response adds `2⟨y_lin q⟩ + ⟨q²⟩` to the mean square, and `E[y_lin q] = 0` for
-//!   Gaussian y_lin), but its sampling error is first order: `2⟨y_lin q⟩` over a finite
-//!   run is not zero. Measured on the baseline at 10 m/s (5 elements): a standard error of
-//!   about 1.2 % × (I_u/0.01) for N·T = 240 s, falling as 1/sqrt(N·T);
+//!   Gaussian y_lin). Without the antithetic member its sampling error would be first
+//!   order (`2⟨y_lin q⟩` over a finite run is not zero: measured on the baseline at 10 m/s,
+//!   5 elements, 0.1–0.7 % at I_u = 0.01 for N·T = 4800 s); the pair removes that term;
 //! - the **paired mean difference** `⟨y_nl − y_lin⟩` (the nonlinear mean shift, second
 //!   order in I_u, with a second-order error) and the **normalized rms difference**
 //!   `sqrt(⟨(y_nl − y_lin)²⟩/⟨y_lin²⟩)` (the nonlinear part of the response against the
@@ -49,11 +51,14 @@
 //! [`crate::response::Status`]), or without turbulence; bad settings (the option and its
 //! rule); a job past [`MAX_WORK`] state-steps (records × intensities × steps × states).
 //!
-//! **Cost** (2-core machine, release): one state-step costs about [`SECONDS_PER_STATE_STEP`]
-//! of one core; the baseline at 10 m/s (10 elements, 71 augmented states, |λ|max ≈ 440 1/s,
-//! h = 2.27 ms, burn-in 5 × 95 s of the lateral pendulum) runs the defaults (4 records of 60 s
-//! at 3 intensities) in about 40 s; with `--set tether.elements=5` (41 states,
-//! h = 4.5 ms) in about 10 s.
+//! **Cost** (the shared 2-core machine, release, measured): the baseline at 10 m/s
+//! (10 elements, 71 augmented states, |λ|max = 439 1/s, h = 2.27 ms, burn-in 5 × 95.4 s
+//! of the lateral pendulum, which dominates the cost: 477 s per record against T = 60 s)
+//! runs the defaults (4 antithetic records of 60 s at 3 intensities, 4.0e8 state-steps)
+//! in 37 s (33 s of CPU); with `--set tether.elements=5` (41 states, h = 4.5 ms) 12
+//! records × 300 s at one intensity (2.2e8 state-steps) take about 25 s. Longer records
+//! are cheap next to the burn-in: more T per record is the efficient way to more
+//! precision. [`MAX_WORK`] is about three minutes of one core.
 
 pub mod discrete;
 pub mod noise;
@@ -75,11 +80,13 @@ pub use statistics::Estimate;
 pub const BURN_IN_TIME_CONSTANTS: f64 = 5.0;
 /// The longest burn-in [s].
 pub const MAX_BURN_IN: f64 = 1200.0;
-/// At most this much work: intensities × records × RK4 steps × augmented states.
+/// At most this much work: intensities × records × 2 (the antithetic pair) × RK4 steps ×
+/// augmented states.
 pub const MAX_WORK: f64 = 2e9;
-/// Measured cost of one state-step (one RK4 step of one state, nonlinear and linear) on
-/// one core [s] (the baseline at 10 m/s, 5 elements: 9e-8).
-pub const SECONDS_PER_STATE_STEP: f64 = 9e-8;
+/// Measured cost of one state-step (one RK4 step of one state of one member of a pair,
+/// with its share of the linear step) on one core [s] (the baseline at 10 m/s: 33 s of
+/// CPU for 4.0e8 at 10 elements).
+pub const SECONDS_PER_STATE_STEP: f64 = 8e-8;
 /// At most this many records.
 pub const MAX_RECORDS: usize = 100_000;
 /// At most this many intensities.
@@ -287,7 +294,7 @@ pub struct MonteCarlo {
     pub samples_per_record: usize,
     /// Augmented states (mechanics + filters).
     pub states: usize,
-    /// intensities × records × steps × states.
+    /// intensities × records × 2 × steps × states.
     pub work: f64,
     pub runs: Vec<IntensityRun>,
 }
@@ -399,7 +406,7 @@ pub fn monte_carlo(
     let samples = (settings.duration / dt).round().max(1.0);
     let steps = (burn_in_samples + samples) * substeps_f;
     let jobs = (settings.records * settings.intensities.len()) as f64;
-    let work = jobs * steps * states as f64;
+    let work = 2.0 * jobs * steps * states as f64;
     if work.is_nan() || work > MAX_WORK {
         return Err(TurbulenceError::TooMuchWork {
             steps,
