@@ -362,9 +362,12 @@ fn psd_panels(response: &Response, analysis: &Analysis) -> Vec<PsdPanel> {
     for (p, found) in panels.iter_mut().zip(found) {
         // A name two blocks share (the single tether's two pendulums) gets its block.
         let shared = |name: &str| {
-            let mut blocks = found.iter().filter(|m| m.0 == name).map(|m| m.1);
-            let first = blocks.next();
-            blocks.any(|b| Some(b) != first)
+            analysis
+                .blocks
+                .iter()
+                .filter(|b| b.named(name).next().is_some())
+                .count()
+                > 1
         };
         p.markers = found
             .iter()
@@ -486,17 +489,12 @@ fn draw_panels(title: &str, frequencies: &[f64], panels: &[Drawn]) -> PlotResult
                 let row = (1.2 * super::labels::pixel_size(LABEL_FONT)) as i32 + 2;
                 let width = (0.6 * super::labels::pixel_size(LABEL_FONT) * m.label.chars().count() as f64) as i32;
                 let rows = ((py.end - py.start) / row).max(1);
+                let y = |k: i32| py.start + 4 + k * row;
+                // Beside the line in some row, else centred on it as far as the area allows.
+                let centred = (sx - width / 2).clamp(px.start + 3, (px.end - width - 3).max(px.start + 3));
                 let candidates: Vec<(i32, i32)> = (0..rows)
-                    .flat_map(|k| {
-                        let y = py.start + 4 + k * row;
-                        // Beside the line, else as near it as the area allows.
-                        [
-                            (sx + 3, y),
-                            (sx - width - 3, y),
-                            (px.end - width - 3, y),
-                            (px.start + 3, y),
-                        ]
-                    })
+                    .flat_map(|k| [(sx + 3, y(k)), (sx - width - 3, y(k))])
+                    .chain((0..rows).map(|k| (centred, y(k))))
                     .collect();
                 if let Some(at) = placer.place(&m.label, LABEL_FONT, &candidates) {
                     full.draw(&Text::new(
