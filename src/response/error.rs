@@ -18,4 +18,6 @@ pub enum ResponseError {
     NonFinite { what: String, value: f64 },
     #[error("the covariance could not be solved: {reason}")]
     Lyapunov { reason: String },
+    #[error("`freeze_rotation` leaves the aerostat's angle and rate states undamped (their rows are zero): the linear gust response needs every state damped; run it with the rotation free")]
+    FrozenRotation,
 }

@@ -267,6 +267,9 @@ pub fn respond_with(
         response.status = status;
         return Ok(response);
     }
+    if model.frozen_rotation() {
+        return Err(ResponseError::FrozenRotation);
+    }
     let settings = &case.settings.linearize;
     let focal = focal_frame(case);
     if !turbulent {

@@ -355,7 +355,7 @@ pub fn monte_carlo(
             intensity,
             ..base.clone()
         };
-        let response = respond_with(case, model, analysis, &spec)?;
+        let response = respond_with(case, model, analysis, &spec, crate::response::Maxima::RiceOnly)?;
         match &response.status {
             Status::Stationary => {}
             Status::NotStationary { .. } => {
