@@ -30,4 +30,20 @@ $bin compare cases/lar-c-symmetric.json --set-variant relative:aerostat.added_ma
 $bin simulate cases/lar-c-symmetric.json --wind 3 --duration 120 --interval 0.1 \
   --out reports/simulate-lar-c-U3 > reports/simulate-lar-c-U3.txt
 $bin converge cases/lar-c-symmetric.json --wind 3 > reports/converge-lar-c-U3.txt
+# Gust response (issue 14): where the thesis' inertial added-mass form is unstable at the
+# speed (exit 1, the mode named), the relative form's response beside it, labelled.
+$bin response cases/baseline.json --wind 10 --out reports/response-baseline-U10 > reports/response-baseline-U10.txt
+$bin response cases/tether-100m.json --wind 6 --out reports/response-tether-100m-U6 \
+  > reports/response-tether-100m-U6.txt || [ $? -eq 1 ]
+$bin response cases/tether-100m.json --wind 6 --set aerostat.added_mass.form=relative \
+  --out reports/response-tether-100m-U6-relative > reports/response-tether-100m-U6-relative.txt
+$bin response cases/lar-b-symmetric.json --wind 6 --out reports/response-lar-b-symmetric-U6 \
+  > reports/response-lar-b-symmetric-U6.txt
+$bin response cases/lar-c-symmetric.json --wind 6 --out reports/response-lar-c-symmetric-U6 \
+  > reports/response-lar-c-symmetric-U6.txt || [ $? -eq 1 ]
+$bin response cases/lar-c-symmetric.json --wind 6 --set aerostat.added_mass.form=relative \
+  --out reports/response-lar-c-symmetric-U6-relative > reports/response-lar-c-symmetric-U6-relative.txt
+$bin sweep cases/baseline.json --response --out reports/response-sweep-baseline > reports/response-sweep-baseline.txt
+$bin simulate cases/baseline.json --wind 10 --turbulence --out reports/turbulence-mc-baseline-U10 \
+  > reports/turbulence-mc-baseline-U10.txt
 echo "reports regenerated"
