@@ -282,3 +282,32 @@ fn the_production_frequency_route_agrees_for_dryden() {
         }
     }
 }
+
+/// RESPONSE.md section 5.3 on the symmetric set B (θ_w = 0): the vortex force across the
+/// wind is antisymmetric, so the leash and tether-1 tensions (on the mirror plane) respond
+/// only at second order — zero in the linear model (below 1e-6 of tether 2's amplitude:
+/// finite-difference noise of the block coupling) — and tethers 2 and 3 respond equally and
+/// in opposition (amplitudes equal to 1e-9, phases 180° apart to 1e-6 deg); the force is
+/// the law's F₀ at ω = 2π f_n (f/f_n = 1 at 6 m/s).
+#[test]
+fn the_vortex_response_of_the_symmetric_sphere_network() {
+    let (_, _, _, r) = response("lar-b-symmetric.json", 6.0, &[]);
+    let v = r.vortex.as_ref().expect("the sphere sheds at 6 m/s");
+    assert!((v.force.omega - 2.0 * std::f64::consts::PI * v.force.natural_frequency).abs() < 1e-12);
+    assert!(rel(v.force.amplitude, 415.0) < 0.01, "{}", v.force.amplitude);
+    let out = |name: &str| v.outputs.iter().find(|o| o.name == name).unwrap();
+    let (t1, t2, t3, leash) = (
+        out("tether1.tension"),
+        out("tether2.tension"),
+        out("tether3.tension"),
+        out("leash.tension"),
+    );
+    assert!(t1.amplitude < 1e-6 * t2.amplitude && leash.amplitude < 1e-6 * t2.amplitude);
+    assert!(rel(t2.amplitude, t3.amplitude) < 1e-9);
+    let dphase = (t2.phase_deg.unwrap() - t3.phase_deg.unwrap()).rem_euclid(360.0);
+    assert!((dphase - 180.0).abs() < 1e-6, "{dphase}");
+    // Combined with turbulence: sqrt(σ² + |a|²/2).
+    let y = r.outputs.iter().find(|o| o.name == "aerostat.y").unwrap();
+    let a = out("aerostat.y");
+    assert!(rel(y.with_vortex_rms.unwrap(), y.rms.hypot(a.rms)) < 1e-14);
+}

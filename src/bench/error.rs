@@ -27,4 +27,7 @@ pub enum BenchError {
         elements: usize,
         source: Box<crate::trim::system::SystemError>,
     },
+    /// The response timing's set-up (the model, the analysis, the response) failed.
+    #[error("response bench: {0}")]
+    Setup(String),
 }

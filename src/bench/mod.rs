@@ -4,6 +4,7 @@
 
 pub mod error;
 pub mod network;
+pub mod response;
 
 pub use error::BenchError;
 pub use network::{bench_network, NetworkBenchRow};

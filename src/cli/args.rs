@@ -252,6 +252,10 @@ pub struct BenchArgs {
     /// Time the whole 0…20 m/s sweep for counts up to this.
     #[arg(long, default_value_t = 100)]
     pub sweep_up_to: usize,
+    /// Time the gust response instead (at 10 m/s: A_a, C, the covariance against the
+    /// eigen-analysis, the sign route, the maxima, the 0…20 m/s response sweep).
+    #[arg(long)]
+    pub response: bool,
 }
 
 #[derive(Debug, Args)]

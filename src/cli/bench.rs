@@ -22,6 +22,27 @@ pub fn run(args: &BenchArgs) -> Result<(), CliError> {
             &args.overrides,
         )?,
     };
+    if args.response {
+        let b = crate::bench::response::bench_response(&case, crate::bench::response::RESPONSE_WIND)?;
+        return out(&format!(
+            "gust response of {} at U = {} m/s ({} states, {} with the filters), median of {} runs:\n  eigen-analysis (every block) {:.2} ms\n  A_a {:.2} ms, C {:.2} ms\n  covariance (modal route + output statistics) {:.2} ms = {:.2} × the eigen-analysis\n  sign route on the whole A_a {:.2} ms\n  Monte Carlo of the maxima {:.1} ms\n  sweep 0…20 m/s: {:.3} s, with the response at every speed {:.3} s (+{:.3} s)\n",
+            case.name,
+            b.wind_speed,
+            b.states,
+            b.augmented_states,
+            crate::bench::response::RUNS,
+            b.eigen_ms,
+            b.augmented_matrix_ms,
+            b.output_rows_ms,
+            b.covariance_ms,
+            b.covariance_over_eigen,
+            b.sign_route_ms,
+            b.maxima_ms,
+            b.sweep_s,
+            b.sweep_with_response_s,
+            b.sweep_with_response_s - b.sweep_s
+        ));
+    }
     let network = case.network.as_ref().map(|n| n.tether_elements);
     let elements = match (&args.elements, network) {
         (Some(e), _) => e.clone(),
