@@ -85,13 +85,32 @@ impl Coherence {
 }
 
 /// The scale lengths.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum ScaleLengths {
     /// `"mil"`: the height rule of the spectrum's standard at each station's trim height.
     Rule(ScaleRule),
     /// [L_u, L_v, L_w] [m] for every station.
     Given([f64; 3]),
+}
+
+impl<'de> Deserialize<'de> for ScaleLengths {
+    /// `"mil"` or three lengths; anything else is refused with what was expected (not
+    /// serde's "did not match any variant").
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let value = serde_json::Value::deserialize(d)?;
+        if value.as_str() == Some("mil") {
+            return Ok(Self::Rule(ScaleRule::Mil));
+        }
+        serde_json::from_value::<[f64; 3]>(value.clone())
+            .map(Self::Given)
+            .map_err(|_| {
+                serde::de::Error::custom(format!(
+                    "expected \"mil\" (the height rule) or three lengths [L_u, L_v, L_w] in m, got {}",
+                    crate::model::error::clip(&value.to_string())
+                ))
+            })
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -265,5 +284,53 @@ pub fn problems(t: &TurbulenceSpec, network: bool, c: &mut Rules<Problem>) {
             &at("stations"),
             "`payload`: a single-tether case has no payload (use `aerostat`, `elements`)",
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(json: &str) -> Result<TurbulenceSpec, String> {
+        serde_json::from_str(json).map_err(|e| e.to_string())
+    }
+
+    /// The defaults of RESPONSE.md (Dryden, I_u = 0.08, MIL scales, coherence none, 80 s),
+    /// and the two forms of `stations` and `scale_lengths`.
+    #[test]
+    fn defaults_and_forms() {
+        let t = parse("{}").unwrap();
+        assert_eq!(t, TurbulenceSpec::default());
+        assert_eq!((t.intensity, t.duration, t.coherence), (0.08, 80.0, Coherence::None));
+        assert_eq!(t.stations(true), vec![StationKind::Aerostat, StationKind::Payload]);
+        assert_eq!(t.stations(false), vec![StationKind::Aerostat]);
+        let t = parse(r#"{"stations": "aerostat, elements", "scale_lengths": [300, 300, 150]}"#).unwrap();
+        assert_eq!(t.stations(false), vec![StationKind::Aerostat, StationKind::Elements]);
+        assert_eq!(t.scale_lengths, ScaleLengths::Given([300.0, 300.0, 150.0]));
+        assert_eq!(
+            parse(r#"{"coherence": "iec"}"#).unwrap().coherence,
+            Coherence::Frequency
+        );
+    }
+
+    /// Refusals name what was expected.
+    #[test]
+    fn refusals_say_what_was_expected() {
+        let e = parse(r#"{"scale_lengths": "abc"}"#).unwrap_err();
+        assert!(e.contains("\"mil\"") && e.contains("three lengths"), "{e}");
+        let e = parse(r#"{"scale_lengths": [1, 2]}"#).unwrap_err();
+        assert!(e.contains("three lengths"), "{e}");
+        let e = parse(r#"{"stations": "aerostat,mast"}"#).unwrap_err();
+        assert!(e.contains("unknown station `mast`"), "{e}");
+        let mut c = Rules::<Problem>::new();
+        let t = TurbulenceSpec {
+            intensity: 0.9,
+            stations: Some(vec![StationKind::Payload]),
+            ..TurbulenceSpec::default()
+        };
+        problems(&t, false, &mut c);
+        let fields: Vec<String> = c.problems.iter().map(|p| p.field.clone()).collect();
+        assert!(fields.contains(&"turbulence.intensity".to_string()), "{fields:?}");
+        assert!(fields.contains(&"turbulence.stations".to_string()), "{fields:?}");
     }
 }

@@ -27,6 +27,7 @@ pub mod kronecker;
 pub mod modal;
 pub mod modal_blocks;
 pub mod modal_solution;
+pub mod product;
 pub mod quadrature;
 pub mod residual;
 pub mod resolvent;

@@ -98,8 +98,8 @@ pub fn modal_lyapunov(problem: &ModalProblem) -> Result<ModalSolution, LyapunovE
     finite("eigenvectors", v)?;
     check_blocks(a_aug, n, problem.filter_blocks)?;
 
-    let v_inv = match v.clone().lu().try_inverse() {
-        Some(inverse) if inverse.iter().all(|c| c.re.is_finite() && c.im.is_finite()) => inverse,
+    let v_inv = match super::product::inverse(v) {
+        Some(inverse) => inverse,
         _ => {
             return Err(LyapunovError::Singular {
                 what: "the eigenvector matrix V",
@@ -109,8 +109,8 @@ pub fn modal_lyapunov(problem: &ModalProblem) -> Result<ModalSolution, LyapunovE
     };
     let condition = v.norm() * v_inv.norm();
     let lambda = problem.eigenvalues;
-    let m_t = &v_inv * complex(&a_aug.view((0, n), (n, m)).clone_owned());
-    let bx_t = &v_inv * complex(&noise.rows(0, n).clone_owned());
+    let m_t = super::product::product(&v_inv, &complex(&a_aug.view((0, n), (n, m)).clone_owned()));
+    let bx_t = super::product::product(&v_inv, &complex(&noise.rows(0, n).clone_owned()));
     let b_xi = noise.rows(n, m).clone_owned();
 
     // (ξξ)
@@ -171,7 +171,8 @@ pub fn modal_lyapunov(problem: &ModalProblem) -> Result<ModalSolution, LyapunovE
     // P = Re(T P̃ Tᴴ).
     let vp = v * &p_qx;
     let mut full = DMatrix::<Complex<f64>>::zeros(total, total);
-    full.view_mut((0, 0), (n, n)).copy_from(&(v * &p_qq * v.adjoint()));
+    full.view_mut((0, 0), (n, n))
+        .copy_from(&super::product::congruence(v, &p_qq));
     full.view_mut((0, n), (n, m)).copy_from(&vp);
     full.view_mut((n, 0), (m, n)).copy_from(&vp.adjoint());
     full.view_mut((n, n), (m, m)).copy_from(&p_xx_c);

@@ -55,7 +55,7 @@ impl ModalSolution {
     /// `C P Cᵀ` (p×p, symmetrized) as `Re((CT) P̃ (CT)ᴴ)`, C real p×(n+m).
     pub fn output_covariance(&self, c: &DMatrix<f64>) -> Result<DMatrix<f64>, LyapunovError> {
         let ct = self.ct(c)?;
-        Ok(symmetrized(&(&ct * &self.w_cov * ct.adjoint()).map(|z| z.re)))
+        Ok(symmetrized(&super::product::congruence(&ct, &self.w_cov).map(|z| z.re)))
     }
 
     /// The share of each w-coordinate i in the variance `c P cᵀ` of a scalar output c (n+m

@@ -1,0 +1,61 @@
+//! Dense complex matrix products through faer's matrix multiply (nalgebra's generic complex
+//! product does not vectorize: at n = 394 two products V P_qq Vᴴ took most of the modal
+//! route's time). Same values to round-off; the order of summation is faer's.
+
+use faer::Mat;
+use nalgebra::{Complex, DMatrix};
+
+type C64 = Complex<f64>;
+
+fn to_faer(m: &DMatrix<C64>) -> Mat<C64> {
+    Mat::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)])
+}
+
+/// `a · b`.
+pub fn product(a: &DMatrix<C64>, b: &DMatrix<C64>) -> DMatrix<C64> {
+    assert_eq!(a.ncols(), b.nrows(), "product: inner dimensions");
+    let c = to_faer(a) * to_faer(b);
+    DMatrix::from_fn(c.nrows(), c.ncols(), |i, j| c[(i, j)])
+}
+
+/// `a⁻¹` by faer's partially pivoted LU; None when a value is not finite (singular).
+pub fn inverse(a: &DMatrix<C64>) -> Option<DMatrix<C64>> {
+    use faer::linalg::solvers::DenseSolveCore;
+    assert_eq!(a.nrows(), a.ncols(), "inverse: square");
+    let inv = to_faer(a).partial_piv_lu().inverse();
+    let out = DMatrix::from_fn(inv.nrows(), inv.ncols(), |i, j| inv[(i, j)]);
+    out.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(out)
+}
+
+/// `a · b · aᴴ`.
+pub fn congruence(a: &DMatrix<C64>, b: &DMatrix<C64>) -> DMatrix<C64> {
+    assert_eq!(a.ncols(), b.nrows(), "congruence: inner dimensions");
+    let fa = to_faer(a);
+    let c = &fa * to_faer(b) * fa.adjoint();
+    DMatrix::from_fn(c.nrows(), c.ncols(), |i, j| c[(i, j)])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against nalgebra's product on a small random-like matrix, to 1e-13 relative.
+    #[test]
+    fn same_as_nalgebra() {
+        let a = DMatrix::from_fn(7, 5, |i, j| {
+            C64::new((i * 3 + j) as f64 * 0.1 - 1.0, (i as f64 - j as f64) * 0.2)
+        });
+        let b = DMatrix::from_fn(5, 5, |i, j| {
+            C64::new((i + 2 * j) as f64 * 0.3, (i * j) as f64 * 0.05 - 0.4)
+        });
+        let d = (product(&a, &b) - &a * &b).norm() / (&a * &b).norm();
+        assert!(d < 1e-13, "{d}");
+        let e = (congruence(&a, &b) - &a * &b * a.adjoint()).norm() / (&a * &b * a.adjoint()).norm();
+        assert!(e < 1e-13, "{e}");
+        // A well-conditioned matrix (b is of rank 2 in its real part): b + 3I.
+        let g = &b + DMatrix::<C64>::identity(5, 5) * C64::new(3.0, 0.0);
+        let inv = inverse(&g).unwrap();
+        let r = (&g * inv - DMatrix::<C64>::identity(5, 5)).norm();
+        assert!(r < 1e-12, "{r}");
+    }
+}
