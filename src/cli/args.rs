@@ -91,6 +91,9 @@ pub struct ResponseArgs {
     /// transfer.svg (an existing folder is replaced only if it is an aerostab report).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Replace the output folder even if it does not look like an aerostab report.
+    #[arg(long)]
+    pub force: bool,
 }
 
 #[derive(Debug, Args)]

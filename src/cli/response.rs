@@ -52,7 +52,7 @@ pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
         }
     }
     if let Some(dir) = &args.out {
-        write_folder(dir, &response_files(&case, &provenance, &a, &r)?, false)?;
+        write_folder(dir, &response_files(&case, &provenance, &a, &r)?, args.force)?;
         out(&format!("report: {}\n", dir.join("index.html").display()))?;
     }
     if let Status::NotStationary { .. } = r.status {
