@@ -80,7 +80,7 @@ pub enum NaturalFrequencyRule {
 }
 
 /// The `vortex_shedding` section of a case.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VortexSpec {
     /// Leave the vortex forcing out (default false: a sphere sheds).
@@ -90,6 +90,26 @@ pub struct VortexSpec {
     pub law: VortexLaw,
     #[serde(default)]
     pub natural_frequency: NaturalFrequencyRule,
+    /// The `response` report's sensitivity of the vortex response to the tethers' C_dn and
+    /// n_t (RESPONSE.md section 5.3; a few extra trims and linearizations; default true,
+    /// `--set vortex_shedding.sensitivity=false` leaves it out).
+    #[serde(default = "default_sensitivity")]
+    pub sensitivity: bool,
+}
+
+fn default_sensitivity() -> bool {
+    true
+}
+
+impl Default for VortexSpec {
+    fn default() -> Self {
+        Self {
+            disabled: false,
+            law: VortexLaw::default(),
+            natural_frequency: NaturalFrequencyRule::default(),
+            sensitivity: default_sensitivity(),
+        }
+    }
 }
 
 /// The sphere on its leash, as eq. 2.5 sees it.
@@ -277,6 +297,19 @@ mod tests {
         assert_eq!((calm.amplitude, calm.omega), (0.0, 0.0));
         let ramp = vortex_force(&SET_B, 1.229, 9.81, 4.5, VortexLaw::Table, NaturalFrequencyRule::Mass).unwrap();
         assert_eq!(ramp.amplitude, 35.0);
+    }
+
+    /// The sensitivity option: on by default (an empty section, and no section), off when
+    /// asked; a value that is not a boolean, or an unknown field, is refused.
+    #[test]
+    fn the_sensitivity_option_defaults_on() {
+        let empty: VortexSpec = serde_json::from_str("{}").unwrap();
+        assert!(empty.sensitivity && VortexSpec::default().sensitivity);
+        assert_eq!(empty, VortexSpec::default());
+        let off: VortexSpec = serde_json::from_str(r#"{"sensitivity": false}"#).unwrap();
+        assert!(!off.sensitivity);
+        assert!(serde_json::from_str::<VortexSpec>(r#"{"sensitivity": "no"}"#).is_err());
+        assert!(serde_json::from_str::<VortexSpec>(r#"{"sensitivities": false}"#).is_err());
     }
 
     /// A shorter leash raises f_n, lowers V_R at the same U, and so moves the forcing to

@@ -5,7 +5,9 @@
 //!   the turbulence and its stations, how the covariance was solved, the table of every
 //!   output (unit, trim value, rms about it, its rate's rms, ν₀, the expected largest
 //!   excursion over T or why there is none, the total rms and the modes' shares of the
-//!   variance), the magnitudes, and the two plots;
+//!   variance), the magnitudes, the two plots and, for a spherical aerostat, the vortex
+//!   shedding (the force, each output's harmonic amplitude, and the table of its
+//!   sensitivity to the tethers' C_dn and n_t: [`crate::response::vortex_sensitivity`]);
 //! - `response.json`: the JSON report ([`super::response_json`]);
 //! - `outputs.csv`: the CSV table ([`super::response_text::response_csv`]);
 //! - `psd.svg`, `transfer.svg`: the output PSDs and the gust transfer functions
@@ -19,7 +21,7 @@ use super::folder::Files;
 use super::html::{esc, Page};
 use super::plot::spectra::{draw_psd, draw_transfer, spectra, MARKER_SHARE};
 use super::response_json::ResponseReport;
-use super::response_text::response_csv;
+use super::response_text::{nearest_mode_text, response_csv, SENSITIVITY_NOTE};
 use super::ReportError;
 use crate::analysis::Analysis;
 use crate::format::fmt_num;
@@ -138,6 +140,7 @@ pub fn response_files(
         files.push(("psd.svg".into(), psd.into_bytes()));
         files.push(("transfer.svg".into(), transfer.into_bytes()));
     }
+    vortex_section(&mut page, r);
     let json = ResponseReport::new(case, provenance, analysis, r).to_json();
     let mut all: Files = vec![
         ("index.html".into(), page.finish().into_bytes()),
@@ -220,4 +223,111 @@ fn statistics(page: &mut Page, r: &Response) {
             &rows,
         );
     }
+}
+
+/// The vortex-shedding section: the force, the harmonic amplitudes and their sensitivity.
+fn vortex_section(page: &mut Page, r: &Response) {
+    let Some(v) = &r.vortex else {
+        return;
+    };
+    let f = &v.force;
+    page.h2("Vortex shedding");
+    page.p(&format!(
+        "{:?} law: F₀ = {} N across the wind at ω = {} rad/s (f = {} Hz), V_R = {}, f/f_n = {}, f_n = {} Hz ({}){}. Harmonic amplitude |a| and rms |a|/√2 of each output (a vector's peak sqrt((‖a‖² + |aᵀa|)/2)); with turbulence: sqrt(σ² + |a|²/2).",
+        v.law,
+        fmt_num(f.amplitude),
+        fmt_num(f.omega),
+        fmt_num(f.omega / (2.0 * std::f64::consts::PI)),
+        fmt_num(f.reduced_velocity),
+        fmt_num(f.frequency_ratio),
+        fmt_num(f.natural_frequency),
+        v.note,
+        if f.beyond_table { "; beyond Table 2.7's last row: its values held" } else { "" }
+    ));
+    let combined = |name: &str| {
+        r.outputs
+            .iter()
+            .find(|o| o.name == name)
+            .and_then(|o| o.with_vortex_rms)
+    };
+    let rows: Vec<Vec<String>> = v
+        .outputs
+        .iter()
+        .chain(&v.magnitudes)
+        .map(|o| {
+            vec![
+                o.name.clone(),
+                o.unit.to_string(),
+                fmt_num(o.amplitude),
+                fmt_num(o.rms),
+                opt(o.phase_deg),
+                opt(combined(&o.name)),
+            ]
+        })
+        .collect();
+    page.table(
+        &[
+            "output",
+            "unit",
+            "amplitude",
+            "rms",
+            "phase [deg]",
+            "rms with turbulence",
+        ],
+        &rows,
+    );
+    let Some(rows) = &v.sensitivity else {
+        return;
+    };
+    page.raw("<h3 id=\"vortex-sensitivity\">Sensitivity to the tethers' C_dn and n_t</h3>");
+    page.p(&format!("RESPONSE.md section 5.3: {SENSITIVITY_NOTE}."));
+    let tensions: Vec<String> = rows
+        .iter()
+        .find(|x| !x.tensions.is_empty())
+        .map(|x| x.tensions.iter().map(|t| t.name.clone()).collect())
+        .unwrap_or_default();
+    let mut header: Vec<String> = [
+        "variant",
+        "C_dn",
+        "n_t",
+        "ω [rad/s]",
+        "F₀ [N]",
+        "|aerostat.y| [m]",
+        "|payload.out_of_plane| [m]",
+        "payload.in_plane peak [m]",
+    ]
+    .iter()
+    .map(|h| h.to_string())
+    .collect();
+    header.extend(tensions.iter().map(|t| format!("|{t}| [N]")));
+    header.push("nearest mode to ω".into());
+    let table: Vec<Vec<String>> = rows
+        .iter()
+        .map(|x| {
+            let variant = &x.variant;
+            let mut row = vec![
+                variant.label(),
+                fmt_num(variant.c_dn),
+                variant.tether_elements.to_string(),
+                opt(x.omega),
+                opt(x.force),
+                opt(x.aerostat_y),
+                opt(x.payload_out_of_plane),
+                opt(x.payload_in_plane_peak),
+            ];
+            row.extend(
+                tensions
+                    .iter()
+                    .map(|name| opt(x.tensions.iter().find(|t| &t.name == name).map(|t| t.amplitude))),
+            );
+            row.push(match (&x.failure, &x.nearest_mode) {
+                (Some(why), _) => format!("failed: {why}"),
+                (None, Some(m)) => nearest_mode_text(m),
+                (None, None) => "–".into(),
+            });
+            row
+        })
+        .collect();
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    page.table(&header, &table);
 }

@@ -24,10 +24,31 @@
 //!                   "shares": [{ "mode", "block", "fraction" }] (≥ 1 % of the variance) }],
 //!                  scalar outputs, in the row order of the exported C
 //!     "magnitudes": [{ "name": "payload.in_plane" | "payload.offset", "unit", "components",
-//!                      "mean", "rms": sqrt(Σ component variances), "total_rms" }]
+//!                      "mean", "rms": sqrt(Σ component variances), "total_rms" }],
+//!     "vortex": null | {                                    a sphere's shedding (section 5)
+//!       "force": { "amplitude" F₀ N, "omega" rad/s, "natural_frequency" f_n Hz,
+//!                  "reduced_velocity", "force_coefficient", "frequency_ratio", "beyond_table" },
+//!       "law": "force_coefficient" | "table", "natural_frequency_rule": "mass" | "with_added_mass",
+//!       "note": which mass and length eq. 2.5 took,
+//!       "outputs": [{ "name", "unit", "amplitude" |a|, "rms" |a|/√2, "phase_deg" arg a }],
+//!       "magnitudes": [{ "name", "unit", "amplitude" (peak), "rms", "phase_deg": null }],
+//!       "sensitivity"?: [{                                  `response` only, unless
+//!                                                           vortex_shedding.sensitivity = false
+//!         "varied": "nominal" | "normal_drag" | "tether_elements",
+//!         "c_dn_factor", "c_dn", "tether_elements",         the variant (n_t; the leash's kept)
+//!         "omega" rad/s, "force" F₀ N,                      U and f_n alone: equal in every row
+//!         "aerostat_y", "payload_out_of_plane" |a| m, "payload_in_plane_peak" m,
+//!         "tensions": [{ "name": "tether<j>.tension", "unit", "amplitude", "rms", "phase_deg" }],
+//!         "nearest_mode": { "name", "block", "omega_d", "omega_n", "zeta", "detuning" (ω − ω_d)/ω_d } | null,
+//!         "failure": null | why the variant has no response (its values null, tensions [])
+//!       }]                                                  nominal first (its values are the
+//!     }                                                     nominal response's), then C_dn, n_t
 //!   }
 //! }
 //! ```
+//!
+//! The outputs' `with_vortex_rms` (sqrt(rms² + |a|²/2)) is present when there is a vortex
+//! response. The sensitivity's variants: [`crate::response::vortex_sensitivity`].
 //!
 //! Names: `aerostat.x|y|z` m, `aerostat.phi|theta|psi` deg, `aerostat.airspeed` m/s,
 //! `aerostat.alpha|beta` deg, `aerostat.fin<k>.alpha` deg, `tether.top_tension` and

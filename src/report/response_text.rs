@@ -4,8 +4,14 @@
 //! CSV columns: `name,unit,mean,rms,rate_rms,zero_crossing_rate,expected_max,total_rms,
 //! dominant_mode,dominant_fraction` (empty where undefined); magnitudes follow with their
 //! `mean`, `rms` and `total_rms` only.
+//!
+//! With vortex shedding the text ends with the harmonic amplitudes and, for `response`, the
+//! table of their sensitivity to the tethers' C_dn and n_t
+//! ([`crate::response::vortex_sensitivity`]): one row per variant, a failed variant with its
+//! reason.
 
 use crate::format::fmt_num;
+use crate::response::vortex_sensitivity::{NearestMode, SensitivityRow};
 use crate::response::Response;
 
 fn opt(v: Option<f64>) -> String {
@@ -141,8 +147,74 @@ fn render_vortex(r: &Response) -> String {
             combined(&o.name)
         ));
     }
+    if let Some(rows) = &v.sensitivity {
+        t.push_str(&render_sensitivity(rows));
+    }
     t
 }
+
+/// A value of a sensitivity row, '-' where the variant has none.
+fn cell(v: Option<f64>) -> String {
+    v.map(fmt_num).unwrap_or_else(|| "-".into())
+}
+
+/// The mode nearest ω, `name (ω_d 1.31 rad/s, ζ 0.34)`.
+pub fn nearest_mode_text(m: &NearestMode) -> String {
+    format!(
+        "{} ({} block, ω_d = {} rad/s, ω_n = {} rad/s, ζ = {}, detuning {:+.1} %)",
+        m.name,
+        m.block.as_str(),
+        fmt_num(m.omega_d),
+        fmt_num(m.omega_n),
+        cell(m.zeta),
+        100.0 * m.detuning
+    )
+}
+
+/// The sensitivity table (RESPONSE.md section 5.3).
+fn render_sensitivity(rows: &[SensitivityRow]) -> String {
+    let mut t = format!("\n  vortex response's sensitivity to the tethers' C_dn and n_t: {SENSITIVITY_NOTE}\n");
+    let tensions: Vec<String> = rows
+        .iter()
+        .find(|r| !r.tensions.is_empty())
+        .map(|r| r.tensions.iter().map(|x| x.name.clone()).collect())
+        .unwrap_or_default();
+    t.push_str(&format!(
+        "  {:<16} {:>8} {:>5} {:>10} {:>10} {:>12} {:>12} {:>12}",
+        "variant", "C_dn", "n_t", "ω [rad/s]", "F₀ [N]", "|y| [m]", "|e_out| [m]", "e_in pk [m]"
+    ));
+    for name in &tensions {
+        t.push_str(&format!(" {:>22}", format!("|{name}| [N]")));
+    }
+    t.push_str("  nearest mode to ω\n");
+    for r in rows {
+        let v = &r.variant;
+        t.push_str(&format!(
+            "  {:<16} {:>8} {:>5} {:>10} {:>10} {:>12} {:>12} {:>12}",
+            v.label(),
+            fmt_num(v.c_dn),
+            v.tether_elements,
+            cell(r.omega),
+            cell(r.force),
+            cell(r.aerostat_y),
+            cell(r.payload_out_of_plane),
+            cell(r.payload_in_plane_peak)
+        ));
+        for name in &tensions {
+            let a = r.tensions.iter().find(|x| &x.name == name).map(|x| x.amplitude);
+            t.push_str(&format!(" {:>22}", cell(a)));
+        }
+        match (&r.failure, &r.nearest_mode) {
+            (Some(why), _) => t.push_str(&format!("  failed: {why}\n")),
+            (None, Some(m)) => t.push_str(&format!("  {}\n", nearest_mode_text(m))),
+            (None, None) => t.push_str("  -\n"),
+        }
+    }
+    t
+}
+
+/// What the sensitivity table varies and keeps (the text and the page).
+pub const SENSITIVITY_NOTE: &str = "each variant re-trimmed and re-linearized; C_dn is the case's rope normal drag (the ground tethers' and the leash's), n_t the ground tethers' element count (the leash's kept); F₀ and ω depend on U and f_n alone (eq. 2.5: the sphere and the leash length), so they are the same in every row; amplitudes |a| of aerostat.y and payload.out_of_plane, the peak of payload.in_plane, the ground tethers' tension amplitudes; the nearest mode: the oscillatory mode of an excited block with ω_d closest to ω (--set vortex_shedding.sensitivity=false leaves the table out)";
 
 /// The CSV table.
 pub fn response_csv(r: &Response) -> String {

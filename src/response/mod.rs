@@ -27,6 +27,7 @@ pub mod reduced;
 pub mod stations;
 pub mod transfer;
 pub mod vortex;
+pub mod vortex_sensitivity;
 
 pub use error::ResponseError;
 
@@ -216,10 +217,13 @@ fn undamped_mode(analysis: &Analysis) -> Option<Status> {
 }
 
 /// The response of `case` (its `turbulence` section, or the defaults) at the analysis'
-/// wind speed.
+/// wind speed, with the vortex response's sensitivity ([`vortex_sensitivity`]) unless the
+/// case leaves it out (a sweep's [`respond_with`] never computes it).
 pub fn respond(case: &Case, model: &Model, analysis: &Analysis) -> Result<Response, ResponseError> {
     let spec = case.turbulence.clone().unwrap_or_default();
-    respond_with(case, model, analysis, &spec, Maxima::MonteCarlo)
+    let mut response = respond_with(case, model, analysis, &spec, Maxima::MonteCarlo)?;
+    vortex_sensitivity::attach(case, model, analysis, &mut response);
+    Ok(response)
 }
 
 /// Which expected maxima a response computes.

@@ -13,6 +13,10 @@
 //! `σ_combined² = σ² + |a|²/2` (section 9).
 //!
 //! The streamlined aerostat has no vortex forcing; a sphere at U = 0 none either.
+//!
+//! `aerostab response` adds the response's sensitivity to the tethers' C_dn and n_t
+//! (`sensitivity`, [`super::vortex_sensitivity`]; `vortex_shedding.sensitivity = false`
+//! leaves it out); a sweep's responses never compute it.
 
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
@@ -47,6 +51,10 @@ pub struct VortexResponse {
     pub note: String,
     pub outputs: Vec<HarmonicOutput>,
     pub magnitudes: Vec<HarmonicOutput>,
+    /// The response re-trimmed and re-linearized with the tethers' C_dn and n_t varied
+    /// (the `response` command only; [`super::vortex_sensitivity`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensitivity: Option<Vec<super::vortex_sensitivity::SensitivityRow>>,
 }
 
 /// The sphere of a network case flying on its leash, as eq. 2.5 sees it.
@@ -65,6 +73,14 @@ fn sphere_of(case: &Case, model: &Model) -> Option<(usize, SphereOnLeash)> {
     ))
 }
 
+/// B_F: the state derivative of a unit force along v̂ (horizontal, across the mean wind) on
+/// the sphere of `case` (None: no sphere flying on a leash).
+pub fn forcing_input(case: &Case, model: &Model) -> Option<Vec<f64>> {
+    let (body, _) = sphere_of(case, model)?;
+    let across = crate::model::gust::wind_axes(&model.wind.direction())[1];
+    crate::model::rhs::point_force_input(model, body, &across)
+}
+
 /// The vortex response of `case` at the analysis' trim (None: no sphere, U = 0, disabled,
 /// or no force at this speed).
 pub fn vortex_response(
@@ -79,7 +95,7 @@ pub fn vortex_response(
     if spec.disabled || analysis.wind_speed <= 0.0 {
         return None;
     }
-    let (body, sphere) = sphere_of(case, model)?;
+    let (_, sphere) = sphere_of(case, model)?;
     let force = vortex_force(
         &sphere,
         model.rho,
@@ -93,8 +109,7 @@ pub fn vortex_response(
     }
     let a = &analysis.state_matrix.a;
     let n = a.nrows();
-    let across = crate::model::gust::wind_axes(&model.wind.direction())[1];
-    let b_f = crate::model::rhs::point_force_input(model, body, &across)?;
+    let b_f = forcing_input(case, model)?;
     let jw = Complex::new(0.0, force.omega);
     let shifted = DMatrix::from_fn(n, n, |i, j| {
         let d = if i == j { jw } else { Complex::new(0.0, 0.0) };
@@ -146,5 +161,6 @@ pub fn vortex_response(
         ),
         outputs: harmonic,
         magnitudes: vectors,
+        sensitivity: None,
     })
 }
