@@ -279,3 +279,113 @@ fn a_point_without_statistics_says_so() {
     assert!(page.contains("no turbulence at U = 0 m/s"), "{page}");
     assert_eq!(files.len(), 3);
 }
+
+/// The polylines of the first line of the first panel of an rms plot (series colour 0,
+/// inside the first data area: the legend's samples are outside it).
+fn first_series_pieces(svg: &str) -> usize {
+    let area = rects(svg, &hex(&DATA_AREA_FILL))[0];
+    let stroke = hex(&aerostab::report::plot::color(0));
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(stroke.as_str()))
+        .filter(|n| {
+            n.attribute("points").is_some_and(|p| {
+                p.split_whitespace().all(|xy| {
+                    let (x, y) = xy.split_once(',').unwrap();
+                    let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+                    x >= area.0 && x <= area.2 && y >= area.1 && y <= area.3
+                })
+            })
+        })
+        .count()
+}
+
+/// `sweep --response`'s rms plot breaks every line at a speed without a stationary
+/// response: with the middle one of five speeds unstable, the first series is two pieces
+/// (one without it), and the speed is shaded ([`UNSTABLE_FILL`]) with a legend entry; the
+/// bands run halfway to the neighbouring speeds.
+#[test]
+fn the_rms_plot_breaks_at_an_unstable_speed() {
+    use aerostab::linearize::BlockKind;
+    use aerostab::modes::Stability;
+    use aerostab::report::plot::UNSTABLE_FILL;
+    use aerostab::report::response_sweep::{missing_bands, rms_plot};
+    use aerostab::sweep::responses::SweepResponse;
+    let (_, _, r) = response("baseline.json", 10.0);
+    let at = |u: f64, unstable: bool| {
+        let mut r = r.clone();
+        r.wind_speed = u;
+        for o in &mut r.outputs {
+            o.rms *= u / 10.0;
+        }
+        if unstable {
+            r.status = Status::NotStationary {
+                mode: "pendulum".into(),
+                block: BlockKind::Lateral,
+                stability: Stability::Unstable,
+                sigma: 0.01,
+                omega: 0.3,
+            };
+            r.outputs.clear();
+            r.magnitudes.clear();
+        }
+        SweepResponse {
+            wind_speed: u,
+            response: Some(r),
+            reason: None,
+        }
+    };
+    let gapped: Vec<SweepResponse> = (6..=10).map(|u| at(u as f64, u == 8)).collect();
+    let whole: Vec<SweepResponse> = (6..=10).map(|u| at(u as f64, false)).collect();
+    let svg = rms_plot("gapped", &gapped).unwrap();
+    assert_eq!(first_series_pieces(&svg), 2, "two pieces around the unstable speed");
+    assert_eq!(first_series_pieces(&rms_plot("whole", &whole).unwrap()), 1);
+    assert!(
+        !rects(&svg, &hex(&UNSTABLE_FILL)).is_empty(),
+        "the unstable speed is shaded"
+    );
+    assert!(texts(&svg).iter().any(|t| t == "no response: a mode not damped"));
+    let bands = missing_bands(&gapped).unwrap();
+    assert_eq!(bands.ranges, [(7.5, 8.5)]);
+    assert!(missing_bands(&whole).is_none());
+    // An unstable last speed, and a failed one beside it: one band, to the last speed.
+    let mut end = whole.clone();
+    end[3] = at(9.0, true);
+    end[4].response = None;
+    let bands = missing_bands(&end).unwrap();
+    assert_eq!(bands.ranges, [(8.5, 10.0)]);
+    assert_eq!(bands.label, "no response: unstable, or no trim");
+}
+
+/// `sweep --response --out DIR`: the sweep's page shows rms.svg (inlined, with its link),
+/// and the folder holds it with response.json and response.csv.
+#[test]
+fn the_sweep_page_shows_the_rms_plot() {
+    let tmp = TempDir::new("response-sweep-index");
+    let dir = tmp.path("out");
+    let case = common::case_path("baseline.json");
+    let (code, out, err) = run_binary(
+        &[
+            "sweep",
+            case.to_str().unwrap(),
+            "--wind",
+            "8,10",
+            "--response",
+            "--out",
+            &dir,
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{out}\n{err}");
+    let dir = std::path::Path::new(&dir);
+    let files = listing(dir);
+    for f in ["rms.svg", "response.json", "response.csv", "index.html"] {
+        assert!(files.contains(&f.to_string()), "{files:?}");
+    }
+    let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(
+        page.contains("id=\"fig-rms\"") && page.contains("href=\"rms.svg\""),
+        "the page lacks rms.svg"
+    );
+    assert!(page.contains("Gust response against wind speed"));
+}

@@ -11,7 +11,7 @@ use crate::model::load_case_recorded;
 use crate::report::added_mass_forms::{form_name, other_form};
 use crate::report::folder::write_folder;
 use crate::report::plot::shapes::SweepShapes;
-use crate::report::sweep_files::{stability_summary, sweep_files_with_shapes};
+use crate::report::sweep_files::{stability_summary, sweep_files_with_figures};
 use crate::report::sweep_json::SweepReport;
 use crate::sweep::run_sweep;
 
@@ -51,19 +51,23 @@ pub fn run(args: &SweepArgs) -> Result<(), CliError> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("reports").join(folder));
     let shapes = SweepShapes::of(&model, &sweep);
-    let mut files = sweep_files_with_shapes(&report, &shapes, args.all_modes)?;
     let responses = if args.response {
-        let responses = with_jobs(args.jobs, || {
+        Some(with_jobs(args.jobs, || {
             crate::sweep::responses::sweep_responses(&case, &model, &sweep, crate::response::Maxima::RiceOnly)
-        })?;
-        files.extend(crate::report::response_sweep::response_sweep_files(
-            &report.title,
-            &responses,
-        )?);
-        Some(responses)
+        })?)
     } else {
         None
     };
+    let figures = match &responses {
+        Some(r) => crate::report::response_sweep::rms_figure(&report.title, r)?
+            .into_iter()
+            .collect(),
+        None => vec![],
+    };
+    let mut files = sweep_files_with_figures(&report, &shapes, args.all_modes, figures)?;
+    if let Some(r) = &responses {
+        files.extend(crate::report::response_sweep::response_sweep_files(r));
+    }
     write_folder(&dir, &files, args.force)?;
     let mut text = format!(
         "case {}: {} wind speeds from {} to {} m/s\n",

@@ -4,7 +4,8 @@
 //! `index.html`; with the sweep's [`SweepShapes`] also `tether-shapes.svg` and
 //! `mode-shapes-longitudinal.svg`, `mode-shapes-lateral.svg`. The page inlines every SVG
 //! with its caption and lists the trims' validity warnings (per speed, with their kind)
-//! near the top.
+//! near the top; other reports' figures follow the sweep's own ([`sweep_files_with_figures`]:
+//! `sweep --response`'s `rms.svg`).
 //!
 //! A network case (its points carry `payload` and `lines`) also gets [`FOCAL_ERROR_FILE`]
 //! (P's focal-plane errors against U), [`LINE_TENSIONS_FILE`] (every line's tensions and
@@ -140,18 +141,21 @@ pub const SHAPE_FILES: [&str; 3] = [
     "mode-shapes-lateral.svg",
 ];
 
-/// A figure of the page: its section, file, SVG and caption.
-struct Figure {
-    section: &'static str,
-    file: String,
-    svg: String,
-    caption: String,
+/// A figure of the page: its section, file, SVG and caption (the figures another report
+/// adds, e.g. `sweep --response`'s rms plot, [`sweep_files_with_figures`]).
+pub struct SweepFigure {
+    pub section: &'static str,
+    pub file: String,
+    pub svg: String,
+    pub caption: String,
 }
+
+type Figure = SweepFigure;
 
 /// The report folder from the record alone: every figure but the tether and mode shapes,
 /// which need the analyses ([`sweep_files_with_shapes`]); for a report read back from JSON.
 pub fn sweep_files(report: &SweepReport, all_modes: bool) -> Result<Files, ReportError> {
-    build(report, None, all_modes)
+    build(report, None, all_modes, vec![])
 }
 
 /// The full report folder: [`sweep_files`] plus the tether's trim shapes and the named
@@ -161,10 +165,26 @@ pub fn sweep_files_with_shapes(
     shapes: &SweepShapes,
     all_modes: bool,
 ) -> Result<Files, ReportError> {
-    build(report, Some(shapes), all_modes)
+    build(report, Some(shapes), all_modes, vec![])
 }
 
-fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) -> Result<Files, ReportError> {
+/// [`sweep_files_with_shapes`] with `extra` figures after the sweep's own (each written
+/// as its file and shown on the page).
+pub fn sweep_files_with_figures(
+    report: &SweepReport,
+    shapes: &SweepShapes,
+    all_modes: bool,
+    extra: Vec<SweepFigure>,
+) -> Result<Files, ReportError> {
+    build(report, Some(shapes), all_modes, extra)
+}
+
+fn build(
+    report: &SweepReport,
+    shapes: Option<&SweepShapes>,
+    all_modes: bool,
+    extra: Vec<SweepFigure>,
+) -> Result<Files, ReportError> {
     let blocks = report.blocks();
     let series: Vec<Vec<Series>> = blocks.iter().map(|&b| block_series(report, b, all_modes)).collect();
     let name = &report.title;
@@ -270,6 +290,7 @@ fn build(report: &SweepReport, shapes: Option<&SweepShapes>, all_modes: bool) ->
             )?;
         }
     }
+    figures.extend(extra);
     let mut files: Files = vec![
         ("report.json".into(), report.to_json().into_bytes()),
         ("modes.csv".into(), modes_csv(report).into_bytes()),

@@ -3,7 +3,9 @@
 //! legend at the right of the panel (outside the data area), an optional [`Floor`] (a
 //! dashed line at a limit with the region below it shaded with [`UNSTABLE_FILL`], e.g.
 //! safety factor 1 or ζ = 0) and optional [`Mark`]s (a black × with its label, placed by
-//! [`labels::Placer`] inside the data area).
+//! [`labels::Placer`] inside the data area). [`draw_with_bands`] adds [`Bands`]: ranges of x
+//! shaded with [`UNSTABLE_FILL`] between dashed [`BAND_EDGE`] edges in every panel (one legend
+//! entry), across which every line is broken (drawn in separate pieces, never bridged).
 
 use plotters::prelude::*;
 
@@ -40,6 +42,37 @@ pub struct LinePanel {
     pub marks: Vec<Mark>,
 }
 
+/// Ranges of x where the lines' quantities do not exist (e.g. the wind speeds without a
+/// stationary response), shaded in every panel with one legend entry.
+pub struct Bands {
+    /// (from, to) in x data units.
+    pub ranges: Vec<(f64, f64)>,
+    pub label: String,
+}
+
+/// The colour of a band's edges and of its legend entry.
+pub const BAND_EDGE: RGBColor = RGBColor(200, 90, 80);
+
+/// The pieces of a line: a new piece starts wherever a band overlaps the span between two
+/// consecutive points.
+pub fn pieces(points: &[(f64, f64)], bands: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = vec![];
+    let mut current: Vec<(f64, f64)> = vec![];
+    for &p in points {
+        if let Some(&last) = current.last() {
+            let (lo, hi) = if last.0 <= p.0 { (last.0, p.0) } else { (p.0, last.0) };
+            if bands.iter().any(|&(a, b)| a.min(b) <= hi && a.max(b) >= lo) {
+                out.push(std::mem::take(&mut current));
+            }
+        }
+        current.push(p);
+    }
+    if !current.is_empty() {
+        out.push(current);
+    }
+    out
+}
+
 const PLOT_W: u32 = 540;
 const LABEL_FONT: f64 = 15.0;
 
@@ -65,15 +98,40 @@ fn finite(points: &[(f64, f64)]) -> impl Iterator<Item = (f64, f64)> + '_ {
 
 /// Draw the panels in `columns` columns; every panel shares the x axis label.
 pub fn draw(title: &str, x_label: &str, panels: &[LinePanel], columns: usize) -> PlotResult {
+    draw_with_bands(title, x_label, panels, columns, None)
+}
+
+/// [`draw`] with `bands` shaded in every panel and the lines broken across them.
+pub fn draw_with_bands(
+    title: &str,
+    x_label: &str,
+    panels: &[LinePanel],
+    columns: usize,
+    bands: Option<&Bands>,
+) -> PlotResult {
+    let ranges: &[(f64, f64)] = bands.map(|b| b.ranges.as_slice()).unwrap_or(&[]);
     let columns = columns.clamp(1, panels.len().max(1));
     let rows = panels.len().div_ceil(columns).max(1);
+    let band_label = bands.filter(|b| !b.ranges.is_empty()).map(|b| b.label.as_str());
     let legend_w = panels
         .iter()
-        .map(|p| legend::width(&p.lines.iter().map(|l| l.label.as_str()).collect::<Vec<_>>()))
+        .map(|p| {
+            legend::width(
+                &p.lines
+                    .iter()
+                    .map(|l| l.label.as_str())
+                    .chain(band_label)
+                    .collect::<Vec<_>>(),
+            )
+        })
         .max()
         .unwrap_or(0);
     let panel_w = PLOT_W + legend_w + 20;
-    let most = panels.iter().map(|p| p.lines.len()).max().unwrap_or(0) as u32;
+    let most = panels
+        .iter()
+        .map(|p| p.lines.len() + usize::from(band_label.is_some()))
+        .max()
+        .unwrap_or(0) as u32;
     let panel_h = 380.max(22 * most + 80);
     let (w, h) = (panel_w * columns as u32, 60 + panel_h * rows as u32);
     let mut svg = String::new();
@@ -85,7 +143,8 @@ pub fn draw(title: &str, x_label: &str, panels: &[LinePanel], columns: usize) ->
         for (panel, area) in panels.iter().zip(areas.iter()) {
             let (area, legend_area) = area.split_horizontally(PLOT_W);
             let all = || panel.lines.iter().flat_map(|l| finite(&l.points));
-            let (x0, x1) = range(all().map(|p| p.0), None);
+            let band_x = ranges.iter().flat_map(|&(a, b)| [a, b]);
+            let (x0, x1) = range(all().map(|p| p.0).chain(band_x), None);
             let (y0, y1) = range(all().map(|p| p.1), panel.floor.as_ref().map(|f| f.value));
             let mut chart = ChartBuilder::on(&area)
                 .caption(&panel.title, ("sans-serif", 20))
@@ -134,9 +193,37 @@ pub fn draw(title: &str, x_label: &str, panels: &[LinePanel], columns: usize) ->
                     marker: false,
                 });
             }
+            if let Some(b) = bands.filter(|b| !b.ranges.is_empty()) {
+                for &(a, c) in &b.ranges {
+                    chart
+                        .draw_series(std::iter::once(Rectangle::new(
+                            [(a, y0), (c, y1)],
+                            UNSTABLE_FILL.filled(),
+                        )))
+                        .map_err(err)?;
+                    for x in [a, c] {
+                        chart
+                            .draw_series(DashedLineSeries::new(
+                                vec![(x, y0), (x, y1)],
+                                4,
+                                4,
+                                BAND_EDGE.stroke_width(1),
+                            ))
+                            .map_err(err)?;
+                    }
+                }
+                entries.push(Entry {
+                    label: &b.label,
+                    color: BAND_EDGE,
+                    dash: Dash::Dashed,
+                    marker: false,
+                });
+            }
             for l in &panel.lines {
                 let points: Vec<(f64, f64)> = finite(&l.points).collect();
-                draw_line(&mut chart, points.clone(), l.dash, l.color)?;
+                for piece in pieces(&points, ranges) {
+                    draw_line(&mut chart, piece, l.dash, l.color)?;
+                }
                 draw_markers(&mut chart, &points, 3, l.dash, l.color)?;
                 entries.push(Entry {
                     label: &l.label,
