@@ -154,7 +154,7 @@ pub fn response_files(
 /// The rms table, the expected maxima's notes and the magnitudes.
 fn statistics(page: &mut Page, r: &Response) {
     page.h2("Outputs");
-    page.p("rms: the standard deviation about the trim (mean) value; E[max |y − ȳ|]: the expected largest excursion over T (Rice/Davenport), – where there is no estimate (the reason follows the table); total rms: sqrt(mean² + rms²); shares: each mode's fraction of the variance (≥ 1 %; a cross term can make one negative).");
+    page.p("rms: the standard deviation about the trim (mean) value; E[max |y − ȳ|]: the expected largest excursion over T (Rice/Davenport), – where there is no estimate (the reason follows the table); total rms: sqrt(mean² + rms²); shares: each mode's fraction of the variance (≥ 1 %; a cross term can make one negative). Where E[max] is a Monte Carlo median, its own 95 % confidence interval (order statistics of the records) follows it: mirror images and other seeds differ within it.");
     let rows: Vec<Vec<String>> = r
         .outputs
         .iter()
@@ -167,6 +167,12 @@ fn statistics(page: &mut Page, r: &Response) {
                 o.rate_rms.map(fmt_num).unwrap_or_else(|| "infinite".into()),
                 opt(o.zero_crossing_rate),
                 opt(o.expected_max),
+                match (o.expected_max_method, &o.monte_carlo) {
+                    (Some("monte_carlo"), Some(b)) => {
+                        format!("[{}, {}]", fmt_num(b.median_low), fmt_num(b.median_high))
+                    }
+                    _ => String::new(),
+                },
                 fmt_num(o.total_rms),
                 shares(o),
             ]
@@ -181,6 +187,7 @@ fn statistics(page: &mut Page, r: &Response) {
             "rate rms [unit/s]",
             "ν₀ [1/s]",
             "E[max |y − ȳ|]",
+            "Monte Carlo median, 95 % CI",
             "total rms",
             "modes (share of the variance)",
         ],
@@ -208,6 +215,13 @@ fn statistics(page: &mut Page, r: &Response) {
                     fmt_num(m.mean),
                     fmt_num(m.rms),
                     fmt_num(m.total_rms),
+                    m.expected_max.map(|b| fmt_num(b.median)).unwrap_or_else(|| "–".into()),
+                    m.expected_max
+                        .map(|b| format!("[{}, {}]", fmt_num(b.p5), fmt_num(b.p95)))
+                        .unwrap_or_default(),
+                    m.expected_max
+                        .map(|b| format!("[{}, {}]", fmt_num(b.median_low), fmt_num(b.median_high)))
+                        .unwrap_or_default(),
                 ]
             })
             .collect();
@@ -219,6 +233,9 @@ fn statistics(page: &mut Page, r: &Response) {
                 "‖mean‖",
                 "rms (sqrt Σ variances)",
                 "total rms",
+                "max over T of ‖mean + fluctuation‖ (Monte Carlo median)",
+                "5–95 % of the records",
+                "median, 95 % CI",
             ],
             &rows,
         );

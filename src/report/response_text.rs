@@ -59,8 +59,8 @@ pub fn render_response(title: &str, r: &Response) -> String {
         ));
     }
     t.push_str(&format!(
-        "\n  {:<28} {:>6} {:>12} {:>12} {:>12}  dominant mode (share of variance)\n",
-        "output", "unit", "mean", "rms", "E[max|dev|]"
+        "\n  {:<28} {:>6} {:>12} {:>12} {:>12} {:>23}  dominant mode (share of variance)\n",
+        "output", "unit", "mean", "rms", "E[max|dev|]", "MC median 95 % CI"
     ));
     for o in &r.outputs {
         let dominant = o
@@ -68,27 +68,34 @@ pub fn render_response(title: &str, r: &Response) -> String {
             .first()
             .map(|s| format!("{} ({:.0} %)", s.mode, 100.0 * s.fraction))
             .unwrap_or_default();
+        let interval = match (o.expected_max_method, &o.monte_carlo) {
+            (Some("monte_carlo"), Some(b)) => median_interval(b),
+            _ => String::new(),
+        };
         t.push_str(&format!(
-            "  {:<28} {:>6} {:>12} {:>12} {:>12}  {dominant}\n",
+            "  {:<28} {:>6} {:>12} {:>12} {:>12} {:>23}  {dominant}\n",
             o.name,
             o.unit,
             fmt_num(o.mean),
             fmt_num(o.rms),
             o.expected_max.map(fmt_num).unwrap_or_else(|| "-".into()),
+            interval,
         ));
     }
     for m in &r.magnitudes {
         t.push_str(&format!(
-            "  {:<28} {:>6} {:>12} {:>12} {:>12}  magnitude of {} (its max: of ‖mean + fluctuation‖)\n",
+            "  {:<28} {:>6} {:>12} {:>12} {:>12} {:>23}  magnitude of {} (its max: of ‖mean + fluctuation‖)\n",
             m.name,
             m.unit,
             fmt_num(m.mean),
             fmt_num(m.rms),
             m.expected_max.map(|b| fmt_num(b.median)).unwrap_or_else(|| "-".into()),
+            m.expected_max.as_ref().map(median_interval).unwrap_or_default(),
             m.components.join(", ")
         ));
     }
     t.push_str("  rms: standard deviation about the mean; E[max|dev|]: expected largest |y − mean| over T — Rice/Davenport where 2ν₀T ≥ 10, else the median of the linear Monte Carlo; '-' where there is none (the JSON's expected_max_note)\n");
+    t.push_str("  MC median 95 % CI: the Monte Carlo median's own sampling error (order statistics of the records; its exact coverage is the JSON's monte_carlo.median_coverage) — mirror images and reruns with other seeds differ within it\n");
     if let Some(m) = &r.maxima {
         match &m.skipped {
             None => t.push_str(&format!(
@@ -252,4 +259,9 @@ pub fn response_csv(r: &Response) -> String {
         ));
     }
     t
+}
+
+/// `[low, high]` of a Monte Carlo median's 95 % confidence interval.
+fn median_interval(b: &crate::response::monte_carlo::Band) -> String {
+    format!("[{}, {}]", fmt_num(b.median_low), fmt_num(b.median_high))
 }
