@@ -40,6 +40,10 @@ pub struct Case {
     /// [`super::turbulence_case::TurbulenceSpec`] when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub turbulence: Option<super::turbulence_case::TurbulenceSpec>,
+    /// The winch controller of a network case (RESPONSE.md sections 6–7,
+    /// [`super::control_case::ControlSpec`]); passive when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control: Option<super::control_case::ControlSpec>,
     /// The spherical aerostat's vortex shedding (RESPONSE.md section 5): on by default for
     /// a sphere ([`super::vortex::VortexSpec`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -8,6 +8,9 @@
 //! In the single-tether case the top element (node n−1 → attachment point) acts on the
 //! aerostat at `r₁` with `−T t̂_n` plus half its drag.
 //!
+//! Element 1 of a line (its bottom, the winch end) takes the line's static pay-out and a
+//! winch controller's ΔL(x) ([`super::control`], [`super::Model::element_rest`]).
+//!
 //! A gust station's gust velocity ([`super::gust`]) is added to the mean wind wherever
 //! that station's relative velocities are evaluated (a body's c.m., an element's drag).
 //!
@@ -24,7 +27,7 @@ use super::hull::hull_load;
 use super::params::{Aerostat, Model};
 use super::state::{EULER, POSITION, RATES, VELOCITY};
 use super::statics::gravity_buoyancy;
-use super::tether::{element_load_in, ElementDamping, ElementLoad, ElementWind};
+use super::tether::{element_load_rest, ElementDamping, ElementLoad, ElementWind};
 use super::topology::{BodyDynamics, End, PointMass};
 
 /// The aerostat's kinematic state, unpacked.
@@ -275,6 +278,8 @@ pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &
         slot.node_forces
             .resize(n.saturating_sub(1), Vector3::new(0.0, 0.0, -tether.node_mass * g));
         slot.elements.clear();
+        // Element 1's rest length and stiffness: the winch's pay-out ([`super::control`]).
+        let rest_bottom = model.element_rest(l, 1, x);
         let mut bottom = node(0);
         let node_wind = tether.drag_lumping == DragLumping::Node;
         let mut wind_bottom = if node_wind {
@@ -302,8 +307,9 @@ pub fn loads_into(model: &Model, damping: &ElementDamping, wind_speed: f64, x: &
                 wind.mid += gust;
                 wind.top += gust;
             }
-            let load = element_load_in(
+            let load = element_load_rest(
                 tether,
+                if e == 1 { rest_bottom } else { tether.rest(e, 0.0) },
                 damping.0[first_element + e - 1],
                 model.rho,
                 (&bottom.0, &top.0),

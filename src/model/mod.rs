@@ -11,6 +11,8 @@ pub mod attachment;
 pub mod auxiliary;
 pub mod case;
 pub mod check_spec;
+pub mod control;
+pub mod control_case;
 pub mod error;
 pub mod fins;
 pub mod frames;

@@ -34,6 +34,8 @@ pub struct Model {
     auxiliary: Vec<ResolvedAuxiliary>,
     /// Where gust states enter the mechanics ([`super::gust`]); none unless added.
     gusts: GustStations,
+    /// The winch controller ([`super::control`]); none unless added.
+    control: Option<Box<super::control::Controller>>,
     layout: StateLayout,
 }
 
@@ -230,6 +232,10 @@ pub struct Tether {
     pub break_strength: f64,
     /// Strain beyond which the linear elastic law does not hold [-].
     pub strain_limit: f64,
+    /// Static winch pay-out ΔL [m] of the bottom element (element 1, the winch end;
+    /// NETWORK.md section 6.1): `ℓ₀,1 = L/n + ΔL`, `k₁ = EA/ℓ₀,1`, element masses fixed.
+    /// 0 for every line a case builds; see [`Self::rest`].
+    pub bottom_payout: f64,
 }
 
 impl Tether {
@@ -256,7 +262,34 @@ impl Tether {
             tangential_drag: t.tangential_drag,
             break_strength: t.break_strength,
             strain_limit: t.strain_limit,
+            bottom_payout: 0.0,
         }
+    }
+
+    /// Rest length ℓ₀ [m] and stiffness k [N/m] of element `e` (1 … n) with the extra
+    /// pay-out `extra` [m] on element 1 on top of [`Self::bottom_payout`] (a winch
+    /// controller's ΔL(x)); other elements ignore `extra`. With a total pay-out of exactly 0
+    /// the stored `element_length` and `element_stiffness` (bit-identical to a line
+    /// without pay-out).
+    #[inline]
+    pub fn rest(&self, e: usize, extra: f64) -> (f64, f64) {
+        let payout = if e == 1 { self.bottom_payout + extra } else { 0.0 };
+        if payout == 0.0 {
+            (self.element_length, self.element_stiffness)
+        } else {
+            let l0 = self.element_length + payout;
+            (l0, self.axial_stiffness / l0)
+        }
+    }
+
+    /// ℓ₀ of element `e` (1 … n) with the static pay-out [m].
+    pub fn rest_length(&self, e: usize) -> f64 {
+        self.rest(e, 0.0).0
+    }
+
+    /// k of element `e` (1 … n) with the static pay-out [N/m].
+    pub fn stiffness(&self, e: usize) -> f64 {
+        self.rest(e, 0.0).1
     }
 }
 
@@ -345,8 +378,88 @@ impl Model {
             bodies,
             lines,
             auxiliary: vec![],
+            control: None,
             layout,
         })
+    }
+
+    /// The model with the winch controller `controller` appended to its layout
+    /// ([`super::control`]): one group per winch, right after the mechanics (so the model
+    /// must have no auxiliary state yet); P's x at layout index `controller.payload`.
+    pub fn with_controller(mut self, mut controller: super::control::Controller) -> Result<Self, AuxiliaryError> {
+        let refuse = |why: &str| AuxiliaryError::Station {
+            group: "control".into(),
+            why: why.into(),
+        };
+        if self.layout.len() != controller.mechanical || self.control.is_some() {
+            return Err(refuse("the controller goes on the mechanical model, before any auxiliary state"));
+        }
+        if controller.payload + 6 > controller.mechanical {
+            return Err(refuse("its payload is not a point of the model"));
+        }
+        let payload: Vec<usize> = (controller.payload..controller.payload + 6).collect();
+        let states: Vec<(String, String, String, f64)> = controller
+            .slots
+            .names()
+            .into_iter()
+            .map(|(stem, tail, unit)| (stem, tail, unit, super::control::CONTROL_STEP))
+            .collect();
+        for winch in &mut controller.winches {
+            if winch.line >= self.lines.len() {
+                return Err(refuse("a winch's line is not a line of the model"));
+            }
+            let writes = self.layout.element_end_states(winch.line, 1);
+            let (layout, first) = self.layout.with_line_group(
+                winch.line,
+                &winch.number.to_string(),
+                &states,
+                &payload,
+                &writes,
+                &payload,
+            );
+            self.layout = layout;
+            winch.first = first;
+        }
+        self.control = Some(Box::new(controller));
+        Ok(self)
+    }
+
+    /// The winch controller, if the model has one.
+    pub fn control(&self) -> Option<&super::control::Controller> {
+        self.control.as_deref()
+    }
+
+    /// The mechanical model without its controller (nor any auxiliary state), each line's
+    /// static bottom pay-out [`Tether::bottom_payout`] set from `payouts` (per line; a
+    /// missing entry keeps the line's own).
+    pub fn passive(&self, payouts: &[f64]) -> Model {
+        let mut lines = self.lines.clone();
+        for (line, &p) in lines.iter_mut().zip(payouts) {
+            line.tether.bottom_payout = p;
+        }
+        let elements: Vec<usize> = lines.iter().map(|l| l.tether.elements).collect();
+        Model {
+            rho: self.rho,
+            gravity: self.gravity,
+            wind: self.wind,
+            gusts: GustStations::none(self.bodies.len(), &elements),
+            layout: StateLayout::of(&self.bodies, &lines),
+            bodies: self.bodies.clone(),
+            lines,
+            auxiliary: vec![],
+            control: None,
+        }
+    }
+
+    /// Rest length ℓ₀ [m] and stiffness k [N/m] of element `e` (1 … n) of line `line` at
+    /// state `x`: the static pay-out and the controller's ΔL(x) on element 1.
+    #[inline]
+    pub fn element_rest(&self, line: usize, e: usize, x: &[f64]) -> (f64, f64) {
+        let extra = match (&self.control, e) {
+            (Some(c), 1) => c.payout(line, x),
+            _ => 0.0,
+        };
+        self.lines[line].tether.rest(e, extra)
     }
 
     /// The model with an auxiliary group of states appended to its layout

@@ -4,6 +4,7 @@
 //! - free node i of every line: `ṙ_i = v_i`, `v̇_i = F_i / (μ ℓ₀)` (inertial);
 //! - a point mass: `ṙ = v`, `v̇ = F / (m_lumped + m_added)` (inertial);
 //! - auxiliary states (after the mechanics): their linear law ([`super::auxiliary`]);
+//!   a winch controller's states: its law ([`super::control`]);
 //! - a rigid aerostat's translation, body components of the c.m.'s inertial acceleration:
 //!   `inertial` form `M_e (Rᵀ r̈) = F_B`;
 //!   `relative` form `M_e (Rᵀ r̈) = F_B + M_A (ω × v_r) − ω × (M_A v_r) + M_A Rᵀ (dw/dz) ż`,
@@ -69,6 +70,9 @@ pub fn state_derivative_into(
     }
     for group in model.auxiliary() {
         group.derivative_into(x, xdot);
+    }
+    if let Some(control) = model.control() {
+        control.derivative_into(x, xdot);
     }
 }
 

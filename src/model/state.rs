@@ -184,6 +184,21 @@ pub struct StateLayout {
     element_points: Vec<Vec<[Option<usize>; 2]>>,
     /// The colouring of `∂f/∂X` from [`Self::pattern`], computed once.
     colouring: Colouring,
+    /// Auxiliary states that belong to one line (a winch controller's, [`super::control`]):
+    /// under a mirror plane they follow their line.
+    line_states: Vec<LineState>,
+}
+
+/// An auxiliary state owned by a line: named `{stem}{number}{tail}` (`control.delay2.s1`),
+/// where `number` is its line's, so that the state of an image line is the one with the
+/// same stem and tail.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineState {
+    pub index: usize,
+    pub line: usize,
+    pub stem: String,
+    pub number: String,
+    pub tail: String,
 }
 
 impl StateLayout {
@@ -299,6 +314,7 @@ impl StateLayout {
             mechanics_reads: vec![],
             element_points,
             colouring: Colouring::plain(0, 0),
+            line_states: vec![],
         };
         layout.colouring = Colouring::of(Pattern::new(layout.pattern(), layout.len()));
         layout
@@ -521,6 +537,74 @@ impl StateLayout {
         }
         layout.colouring = Colouring::of(Pattern::new(layout.pattern(), layout.len()));
         layout
+    }
+
+    /// The layout with a group of auxiliary states of line `line` appended (a winch
+    /// controller, [`super::control`]): the states are `{stem}{number}{tail}` for each
+    /// `(stem, tail, unit, step)`, even under the plane y = 0, following their line under
+    /// a mirror plane. Their rows read every state of the group and the layout states
+    /// `reads`; the rows `writes` (layout indices) read every state of the group and the
+    /// layout states `write_reads`. Returns the layout and the group's first index. The
+    /// colouring is rebuilt.
+    pub fn with_line_group(
+        &self,
+        line: usize,
+        number: &str,
+        states: &[(String, String, String, f64)],
+        reads: &[usize],
+        writes: &[usize],
+        write_reads: &[usize],
+    ) -> (Self, usize) {
+        let mut layout = self.clone();
+        let first = layout.entries.len();
+        let index = layout.auxiliary.len();
+        let m = states.len();
+        for (k, (stem, tail, unit, step)) in states.iter().enumerate() {
+            layout.entries.push(Entry {
+                name: format!("{stem}{number}{tail}"),
+                kind: StateKind::Auxiliary,
+                owner: Owner::Auxiliary { group: index, state: k },
+                component: 0,
+                parity: Parity::Even,
+                unit: unit.clone(),
+                step: Some(*step),
+            });
+            layout.line_states.push(LineState {
+                index: first + k,
+                line,
+                stem: stem.clone(),
+                number: number.to_string(),
+                tail: tail.clone(),
+            });
+        }
+        layout.auxiliary.push(AuxiliaryBlock {
+            first,
+            rows_of_column: vec![(0..m).collect(); m],
+        });
+        for &c in reads {
+            layout.auxiliary_reads.extend((0..m).map(|r| (c, first + r)));
+        }
+        for &r in writes {
+            layout.mechanics_reads.extend((0..m).map(|c| (first + c, r)));
+            layout.mechanics_reads.extend(write_reads.iter().map(|&c| (c, r)));
+        }
+        layout.colouring = Colouring::of(Pattern::new(layout.pattern(), layout.len()));
+        (layout, first)
+    }
+
+    /// The states of the points at the ends of element `element` (1 … n) of line `line`
+    /// (none for an anchor end).
+    pub fn element_end_states(&self, line: usize, element: usize) -> Vec<usize> {
+        self.element_points[line][element - 1]
+            .iter()
+            .flatten()
+            .flat_map(|&p| self.points[p].first..self.points[p].first + self.points[p].len)
+            .collect()
+    }
+
+    /// The auxiliary states owned by a line ([`Self::with_line_group`]).
+    pub fn line_states(&self) -> &[LineState] {
+        &self.line_states
     }
 
     /// The sparsity of a Jacobian whose columns are the states `columns` and whose rows are

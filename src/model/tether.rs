@@ -1,7 +1,8 @@
 //! One tether element of the lumped-mass chain (MODEL.md section 4), inertial frame.
 //!
 //! - stretch `l = |r_top − r_bot|`, unit vector `t̂ = (r_top − r_bot)/l`;
-//! - tension-only: `T = k (l − ℓ₀) + b l̇` for `l > ℓ₀`, else 0, with `k = E A_t/ℓ₀`,
+//! - tension-only: `T = k (l − ℓ₀) + b l̇` for `l > ℓ₀`, else 0, with `k = E A_t/ℓ₀`
+//!   (ℓ₀ = L/n, or L/n + ΔL on a winched line's bottom element: [`Tether::rest`]),
 //!   `l̇ = t̂·(v_top − v_bot)`; b comes from [`ElementDamping`];
 //! - drag, `F_n = −½ ρ C_dn d_t l' |v_n| v_n`, `F_t = −½ ρ C_dt π d_t l' |v_t| v_t`, with
 //!   `v_t = (v_rel·t̂) t̂`, `v_n = v_rel − v_t`, lumped by the tether's [`DragLumping`]:
@@ -93,6 +94,21 @@ pub fn element_load_in(
     tether: &Tether,
     damping: f64,
     rho: f64,
+    ends: (&Vector3<f64>, &Vector3<f64>),
+    velocities: (&Vector3<f64>, &Vector3<f64>),
+    wind: &ElementWind,
+) -> ElementLoad {
+    let rest = (tether.element_length, tether.element_stiffness);
+    element_load_rest(tether, rest, damping, rho, ends, velocities, wind)
+}
+
+/// [`element_load_in`] with the element's own rest length ℓ₀ [m] and stiffness k [N/m]
+/// (`rest`, from [`Tether::rest`]: the bottom element of a winched line).
+pub fn element_load_rest(
+    tether: &Tether,
+    (l0, stiffness): (f64, f64),
+    damping: f64,
+    rho: f64,
     (r_bot, r_top): (&Vector3<f64>, &Vector3<f64>),
     (v_bot, v_top): (&Vector3<f64>, &Vector3<f64>),
     wind: &ElementWind,
@@ -100,11 +116,10 @@ pub fn element_load_in(
     let chord = r_top - r_bot;
     let length = chord.norm();
     let tangent = if length > 0.0 { chord / length } else { Vector3::zeros() };
-    let l0 = tether.element_length;
     let tension = if length > l0 {
         let stretch_rate = tangent.dot(&(v_top - v_bot));
         // Tension only: a fast-closing taut element cannot push.
-        (tether.element_stiffness * (length - l0) + damping * stretch_rate).max(0.0)
+        (stiffness * (length - l0) + damping * stretch_rate).max(0.0)
     } else {
         0.0
     };
@@ -168,13 +183,14 @@ impl ElementDamping {
         if let Some(b) = tether.constant_damping {
             return Self(vec![b; trim_tensions.len()]);
         }
-        let k = tether.element_stiffness;
         let zeta = tether.damping_ratio;
         let element_mass = tether.node_mass;
         Self(
             trim_tensions
                 .iter()
-                .map(|&t| match tether.damping_rule {
+                .enumerate()
+                .map(|(i, &t)| (tether.stiffness(i + 1), t))
+                .map(|(k, t)| match tether.damping_rule {
                     DampingRule::TrimTension => 2.0 * zeta * (k * t.max(0.0) / gravity).sqrt(),
                     DampingRule::ElementMass => 2.0 * zeta * (k * element_mass).sqrt(),
                     DampingRule::Moordyn => zeta * (k * element_mass).sqrt(),

@@ -183,6 +183,9 @@ pub fn problems(case: &Case) -> Vec<Problem> {
     if let Some(t) = &case.turbulence {
         super::turbulence_case::problems(t, case.network.is_some(), &mut c);
     }
+    if let Some(control) = &case.control {
+        super::control_case::problems(control, case.network.is_some(), &mut c);
+    }
     c.problems.extend(super::check_spec::problems(&case.checks));
     if let Some(sweep) = &case.sweep {
         use super::wind_speeds::{WindSpeeds, WindSpeedsError};

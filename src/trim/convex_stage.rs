@@ -101,8 +101,8 @@ pub fn network_of(model: &Model) -> Result<PlaneNetwork, String> {
                 } else {
                     NetworkEnd::Point(node_points[l][e - 1])
                 },
-                stiffness: line.tether.element_stiffness,
-                length: line.tether.element_length,
+                stiffness: line.tether.stiffness(e),
+                length: line.tether.rest_length(e),
             });
         }
     }

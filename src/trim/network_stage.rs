@@ -202,8 +202,8 @@ pub fn network_stage(
             elements.push(NetworkElement {
                 bottom: node(e - 1),
                 top: node(e),
-                stiffness: line.tether.element_stiffness,
-                length: line.tether.element_length,
+                stiffness: line.tether.stiffness(e),
+                length: line.tether.rest_length(e),
             });
         }
     }

@@ -157,11 +157,14 @@ impl TrimSummary {
             };
             let tensions: Vec<f64> = loads.elements.iter().map(|e| e.tension).collect();
             let max_tension = crate::numeric::max_abs(tensions.iter().copied());
-            let l0 = tether.element_length;
             let max_strain = loads
                 .elements
                 .iter()
-                .map(|e| (e.length - l0) / l0)
+                .enumerate()
+                .map(|(i, e)| {
+                    let l0 = tether.rest_length(i + 1);
+                    (e.length - l0) / l0
+                })
                 .fold(f64::NEG_INFINITY, f64::max);
             let safety_factor = tether.break_strength / max_tension.max(f64::MIN_POSITIVE);
             let slack: Vec<usize> = (0..tensions.len()).filter(|&e| tensions[e] <= 0.0).collect();

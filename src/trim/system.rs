@@ -78,8 +78,16 @@ pub fn network_of(case: &Case) -> Result<Network, SystemError> {
             })?
             .lengths;
     }
-    Network::build(&spec).map_err(|source| SystemError::Network {
+    let network = Network::build(&spec).map_err(|source| SystemError::Network {
         case: case.name.clone(),
         source,
-    })
+    })?;
+    match &case.control {
+        None => Ok(network),
+        Some(control) => crate::model::control::attach(network, control).map_err(|e| SystemError::Spec {
+            case: case.name.clone(),
+            field: "control".into(),
+            rule: e.to_string(),
+        }),
+    }
 }

@@ -239,9 +239,12 @@ impl StateLayout {
     }
 
     /// The mirror map and bases of `plane`; `None` when the layout has auxiliary states
-    /// (their parity is defined for the plane y = 0 only).
+    /// that no line owns (their parity is defined for the plane y = 0 only). A line's
+    /// states ([`StateLayout::line_states`], scalars) follow the line: a self-mapped line's
+    /// are symmetric, a swapped pair's combine to `(c_j ± c_σ(j))/√2`.
     pub fn mirror_map(&self, plane: &TopologyMirror) -> Option<MirrorMap> {
-        if self.entries.iter().any(|e| e.kind == StateKind::Auxiliary) {
+        let owned = |i: usize| self.line_states.iter().any(|s| s.index == i);
+        if (0..self.len()).any(|i| self.entries[i].kind == StateKind::Auxiliary && !owned(i)) {
             return None;
         }
         let n = self.len();
@@ -307,6 +310,25 @@ impl StateLayout {
                     let (columns, suffix) = if even { (&mut sym, "sym") } else { (&mut anti, "anti") };
                     columns.push(format!("{name}.{state}.{suffix}"), vec![(k, 1.0)]);
                 }
+            }
+        }
+        for a in &self.line_states {
+            let image = plane.line_image[a.line];
+            if image < a.line {
+                continue;
+            }
+            let b = self
+                .line_states
+                .iter()
+                .find(|b| b.line == image && b.stem == a.stem && b.tail == a.tail)?;
+            pi[(a.index, b.index)] = 1.0;
+            pi[(b.index, a.index)] = 1.0;
+            if image == a.line {
+                sym.push(format!("{}.sym", self.entries[a.index].name), vec![(a.index, 1.0)]);
+            } else {
+                let name = format!("{}{}+{}{}", a.stem, a.number, b.number, a.tail);
+                sym.push(format!("{name}.sym"), vec![(a.index, r), (b.index, r)]);
+                anti.push(format!("{name}.anti"), vec![(a.index, r), (b.index, -r)]);
             }
         }
         Some(MirrorMap {
