@@ -236,7 +236,10 @@ pub fn problems(s: &ControlSpec, network: bool, c: &mut Rules<Problem>) {
     if !(1..=2).contains(&s.pade_order) {
         c.fail(
             &at("pade_order"),
-            format!("must be 1 or 2 (the (1,1) or (2,2) Padé approximant), got {}", s.pade_order),
+            format!(
+                "must be 1 or 2 (the (1,1) or (2,2) Padé approximant), got {}",
+                s.pade_order
+            ),
         );
     }
     if s.delay_model == DelayModel::Sampled {
@@ -301,7 +304,10 @@ mod tests {
             vec!["control.kp", "control.latency"]
         );
         assert_eq!(
-            fields(&spec(r#"{"gains": "g_base", "update_rate_hz": 0, "pade_order": 3}"#), true),
+            fields(
+                &spec(r#"{"gains": "g_base", "update_rate_hz": 0, "pade_order": 3}"#),
+                true
+            ),
             vec!["control.update_rate_hz", "control.pade_order"]
         );
         assert!(serde_json::from_str::<ControlSpec>(r#"{"gain": "g_base"}"#).is_err());

@@ -392,7 +392,9 @@ impl Model {
             why: why.into(),
         };
         if self.layout.len() != controller.mechanical || self.control.is_some() {
-            return Err(refuse("the controller goes on the mechanical model, before any auxiliary state"));
+            return Err(refuse(
+                "the controller goes on the mechanical model, before any auxiliary state",
+            ));
         }
         if controller.payload + 6 > controller.mechanical {
             return Err(refuse("its payload is not a point of the model"));

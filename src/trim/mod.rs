@@ -18,12 +18,16 @@
 //! Newton on the layout's trim unknowns (every mirror-even position and angle; all of them
 //! without a mirror plane) and the full residual.
 //!
+//! A model with a winch controller: the closed-loop trim of [`controlled`] (Broyden on the
+//! static pay-outs over passive trims), from every entry here.
+//!
 //! A continuation trim ([`trim_from`]) starts Newton from a neighbouring trim and falls
 //! back to the full path if that fails.
 
 pub mod banded;
 pub mod banded_lu;
 pub mod conic;
+pub mod controlled;
 pub mod convex_stage;
 pub mod error;
 pub mod network_lengths;
@@ -80,6 +84,9 @@ fn check_wind(wind_speed: f64) -> Result<(), TrimError> {
 /// ([`network_stage`]).
 pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<Trim, TrimError> {
     check_wind(wind_speed)?;
+    if model.control().is_some() {
+        return controlled::trim_controlled(model, wind_speed, settings, None);
+    }
     let layout = model.layout();
     let stage = if model.is_single_tether() {
         convex_stage::convex_stage(model, wind_speed, settings, &ClarabelBackend).map(|s| (s.unknowns, s.record))
@@ -101,6 +108,10 @@ pub fn trim(model: &Model, wind_speed: f64, settings: &TrimSettings) -> Result<T
 /// Continuation: Newton from a neighbouring trim `seed`; the full path if that fails.
 pub fn trim_from(model: &Model, wind_speed: f64, settings: &TrimSettings, seed: &Trim) -> Result<Trim, TrimError> {
     check_wind(wind_speed)?;
+    if model.control().is_some() {
+        let from = seed.converged().then_some(&seed.state[..]);
+        return controlled::trim_controlled(model, wind_speed, settings, from);
+    }
     if seed.converged() {
         let layout = model.layout();
         let t = polish(
@@ -135,6 +146,9 @@ pub fn trim_from_state(
             expected: layout.len(),
             found: guess.len(),
         });
+    }
+    if model.control().is_some() {
+        return controlled::trim_controlled(model, wind_speed, settings, Some(guess));
     }
     Ok(polish(
         model,

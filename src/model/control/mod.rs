@@ -168,7 +168,9 @@ impl Controller {
         let slots = Slots::of(
             delay.as_ref(),
             gains.ki != 0.0,
-            spec.derivative_filter > 0.0, spec.winch_lag > 0.0);
+            spec.derivative_filter > 0.0,
+            spec.winch_lag > 0.0,
+        );
         let mut winch_of_line = vec![None; lines];
         let winches = winches
             .iter()
