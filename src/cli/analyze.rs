@@ -21,9 +21,13 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     Estimate::sequential(case.budget_elements(), count).check("analyze", args.case.allow_long)?;
     let model = crate::trim::system::model_of(&case)?;
     let a = analyze(&model, args.wind, &case.settings)?;
-    out(&text::render_analysis(&provenance.title(&case.name), &a))?;
+    let mut rendered = text::render_analysis(&provenance.title(&case.name), &a);
+    if let (Some(line), Some(end)) = (text::closed_loop_line(&model, &a), rendered.find('\n')) {
+        rendered.insert_str(end + 1, &line);
+    }
+    out(&rendered)?;
     if let Some(path) = &args.json {
-        let mut report = AnalyzeReport::recorded(&case, &a, provenance.clone());
+        let mut report = AnalyzeReport::recorded(&case, &a, provenance.clone()).with_control(&model, &a);
         if let Some(state) = payload_state(&case, &a) {
             let compliance = payload_compliance_at(&case, &model, &a);
             report = report.with_payload(PayloadReport::new(&state, compliance.as_ref()), &a);

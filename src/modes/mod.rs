@@ -5,6 +5,7 @@
 pub mod assignment;
 pub mod balance;
 pub mod classify;
+pub mod control;
 pub mod deadline;
 pub mod discretization;
 pub mod eigen;
@@ -61,6 +62,10 @@ pub struct Mode {
     pub resolved: bool,
     /// The matching analytic reference, when there is one.
     pub reference: Option<Reference>,
+    /// The fraction of the eigenvector in the winch controller's states ([`control`]);
+    /// absent without a controller.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control_share: Option<f64>,
     /// Eigenvector over the block's states (unit norm, largest entry real positive).
     #[serde(skip)]
     pub vector: DVector<Complex<f64>>,
@@ -88,6 +93,24 @@ pub fn analyze_block(
             let d = energy::modal_displacement(model, groups, geometry, &full);
             let energy = energy::modal_energy(model, groups, geometry, &d);
             let (shares, total) = (energy::shares_of(groups, &energy), energy.total);
+            let share = control::control_share(model, &full);
+            let controller_mode = share.is_some_and(|s| s >= control::CONTROL_DOMINANCE);
+            if controller_mode {
+                let c = classify::Classification {
+                    name: "control".into(),
+                    confidence: share.unwrap_or(1.0),
+                    harmonic: None,
+                    runner_up: "control".into(),
+                    heading_participation: 0.0,
+                    oscillatory: p.value.im != 0.0,
+                    rate: p.value.norm(),
+                    yaw_share: 0.0,
+                    pendulum: false,
+                    out_of_plane: false,
+                    weathervane: None,
+                };
+                return Ok((p, shares, c, share));
+            }
             if !(total.is_finite() && total > 0.0) {
                 return Err(ModesError::NonFiniteEnergy {
                     re: p.value.re,
@@ -106,16 +129,25 @@ pub fn analyze_block(
                 },
                 settings.dominance,
             );
-            Ok((p, shares, c))
+            Ok((p, shares, c, share))
         })
         .collect::<Result<_, _>>()?;
+    let is_control = |e: &(eigen::EigenTriple, EnergyShares, classify::Classification, Option<f64>)| {
+        e.3.is_some_and(|s| s >= control::CONTROL_DOMINANCE)
+    };
+    let mechanical: Vec<usize> = (0..evidence.len()).filter(|&i| !is_control(&evidence[i])).collect();
     let mut classes: Vec<classify::Classification> = evidence.iter().map(|e| e.2.clone()).collect();
-    classify::resolve_duplicates(&mut classes, block.kind);
+    let mut mechanical_classes: Vec<classify::Classification> =
+        mechanical.iter().map(|&i| classes[i].clone()).collect();
+    classify::resolve_duplicates(&mut mechanical_classes, block.kind);
+    for (&i, c) in mechanical.iter().zip(mechanical_classes) {
+        classes[i] = c;
+    }
     let mut modes: Vec<Mode> = evidence
         .into_iter()
         .zip(classes)
         .zip(fd_uncertainties)
-        .map(|(((p, shares, _), c), fd_uncertainty)| {
+        .map(|(((p, shares, _, control_share), c), fd_uncertainty)| {
             let rule = StabilityRule::new(settings.neutral_rate, fd_uncertainty, settings.max_neutral_uncertainty);
             let metrics = ModeMetrics::of(p.value, &rule);
             let reference = references
@@ -137,10 +169,18 @@ pub fn analyze_block(
                 discretization_error,
                 resolved,
                 reference,
+                control_share,
                 vector: p.vector,
             }
         })
         .collect();
     modes.sort_by(|a, b| a.metrics.omega_n.total_cmp(&b.metrics.omega_n));
+    let mut k = 0;
+    for m in &mut modes {
+        if m.control_share.is_some_and(|s| s >= control::CONTROL_DOMINANCE) {
+            k += 1;
+            m.name = control::control_name(k, block.kind);
+        }
+    }
     Ok((modes, eigenvalues))
 }

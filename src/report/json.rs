@@ -239,6 +239,43 @@ pub struct AnalyzeReport<'a> {
     pub stable: bool,
     pub verdict: crate::modes::Verdict,
     pub references: &'a [Reference],
+    /// A controlled network case ([`AnalyzeReport::with_control`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub closed_loop: Option<ClosedLoopReport>,
+}
+
+/// The winch controller of a closed-loop analysis (RESPONSE.md sections 6–7).
+#[derive(Debug, Serialize)]
+pub struct ClosedLoopReport {
+    /// "closed loop: k_p … k_i … k_d …, delay pade(2) τ = … s".
+    pub header: String,
+    pub kp: f64,
+    pub ki: f64,
+    pub kd: f64,
+    /// `none` or `pade`.
+    pub delay_model: &'static str,
+    pub pade_order: Option<usize>,
+    /// τ = τ_L + T_s/2 [s] (Padé), else null.
+    pub delay: Option<f64>,
+    /// ΔL_j* = L_j* − L_j⁰ at the trim [m], per winch.
+    pub payouts: Vec<f64>,
+}
+
+impl ClosedLoopReport {
+    /// The report of `model`'s controller at the trim state `x`; None without one.
+    pub fn of(model: &crate::model::Model, x: &[f64]) -> Option<Self> {
+        let c = model.control()?;
+        Some(Self {
+            header: c.describe(),
+            kp: c.gains.kp,
+            ki: c.gains.ki,
+            kd: c.gains.kd,
+            delay_model: if c.delay.is_some() { "pade" } else { "none" },
+            pade_order: c.delay.as_ref().map(|p| p.order),
+            delay: c.delay.as_ref().map(|p| p.delay),
+            payouts: crate::trim::controlled::payouts(model, x).unwrap_or_default(),
+        })
+    }
 }
 
 fn block_report(b: &crate::analysis::BlockAnalysis) -> BlockReport<'_> {
@@ -289,7 +326,14 @@ impl<'a> AnalyzeReport<'a> {
             stable: a.stable(),
             verdict: a.verdict(),
             references: &a.references,
+            closed_loop: None,
         }
+    }
+
+    /// The report with the winch controller of `model` (none: unchanged).
+    pub fn with_control(mut self, model: &crate::model::Model, a: &Analysis) -> Self {
+        self.closed_loop = ClosedLoopReport::of(model, &a.trim.state);
+        self
     }
 
     /// The report with the payload quantities of a network case and its every line

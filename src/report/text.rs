@@ -263,3 +263,15 @@ pub fn duplicate_names(b: &BlockAnalysis) -> Vec<&str> {
     }
     names
 }
+
+/// The closed-loop header line of a controlled model's analysis (with the trim's pay-outs
+/// ΔL_j* = L_j* − L_j⁰), None for a passive model.
+pub fn closed_loop_line(model: &crate::model::Model, a: &Analysis) -> Option<String> {
+    let c = model.control()?;
+    let payouts = crate::trim::controlled::payouts(model, &a.trim.state).unwrap_or_default();
+    Some(format!(
+        "{}; pay-outs ΔL* = [{}] m\n",
+        c.describe(),
+        payouts.iter().map(|v| format!("{v:.4}")).collect::<Vec<_>>().join(", ")
+    ))
+}

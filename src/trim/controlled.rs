@@ -217,7 +217,7 @@ fn closed_loop(
         ..at.trim
     };
     let tolerance = scale.tolerance(settings.residual_tolerance);
-    if trim.converged() && !(residual <= tolerance) {
+    if trim.converged() && (!residual.is_finite() || residual > tolerance) {
         trim.status = TrimStatus::NewtonStalled;
         trim.message = Some(format!(
             "the controlled trim: with the controller in place the scaled static residual is {} (tolerance {})",
