@@ -86,6 +86,7 @@ pub fn analyze_block(
     let fd_uncertainties =
         sensitivity::fd_uncertainties(&block.matrix, half_step_matrix, &pairs.iter().collect::<Vec<_>>())?;
     let full_len = model.layout().len();
+    let control_coordinates = control::control_coordinates(model, &block.basis);
     let evidence: Vec<_> = pairs
         .into_iter()
         .map(|p| -> Result<_, ModesError> {
@@ -93,7 +94,7 @@ pub fn analyze_block(
             let d = energy::modal_displacement(model, groups, geometry, &full);
             let energy = energy::modal_energy(model, groups, geometry, &d);
             let (shares, total) = (energy::shares_of(groups, &energy), energy.total);
-            let share = control::control_share(model, &full);
+            let share = control::control_share(control_coordinates.as_deref(), &p.vector, &p.left);
             let controller_mode = share.is_some_and(|s| s >= control::CONTROL_DOMINANCE);
             if controller_mode {
                 let c = classify::Classification {
