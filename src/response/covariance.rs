@@ -6,7 +6,14 @@
 //! of V is at most [`MAX_MODAL_CONDITION`] and its relative residual
 //! `‖A_aP + PA_aᵀ + B_nB_nᵀ‖_F/(2‖A_a‖_F‖P‖_F + ‖B_nB_nᵀ‖_F)` at most [`MAX_RESIDUAL`];
 //! otherwise the matrix-sign-function route ([`super::lyapunov::sign`]) on the whole A_a.
-//! Both report the residual.
+//! Both report the residual: the sign route's exact, the modal route's estimated on 16
+//! Gaussian probes ([`super::lyapunov::probe`]: outside a probability < 3e-7 the true
+//! residual is at most 8× the estimate, far inside the margin between round-off, ≈ 1e-14,
+//! and [`MAX_RESIDUAL`]).
+//!
+//! The modal route keeps P in modal coordinates, P̃ ([`super::lyapunov::modal_covariance`]):
+//! the outputs' statistics are read from it in O(p n²); P itself (O(n³)) is formed only when
+//! a caller asks for it ([`Covariance::p`]).
 //!
 //! **Outputs**: `Σ_y = C P Cᵀ`. The rate `ẏ = C A_a z + C B_n n` has a finite variance
 //! `(C A_a) P (C A_a)ᵀ` only when `C B_n = 0` (the output reads no noise-driven state);
@@ -18,12 +25,14 @@
 //! two shares are one mode's, and each is reported as a fraction of the variance; the
 //! filter coordinates' shares together are [`DIRECT_GUST`].
 
+use std::sync::OnceLock;
+
 use nalgebra::DMatrix;
 use serde::Serialize;
 
 use super::augmented::Augmented;
 use super::error::ResponseError;
-use super::lyapunov::{modal_lyapunov, sign_lyapunov, ModalProblem, ModalSolution, SignSettings};
+use super::lyapunov::{modal_covariance, sign_lyapunov, ModalCovariance, ModalProblem, SignSettings};
 use super::modal_basis::{modal_basis, ModalBasis};
 use super::ModeShare;
 use crate::analysis::Analysis;
@@ -73,16 +82,24 @@ pub struct Summary {
 /// A solved covariance.
 #[derive(Debug, Clone)]
 pub struct Covariance {
-    /// P, (n + m)².
-    pub p: DMatrix<f64>,
+    /// P, (n + m)²: the sign route's, or the modal route's formed on first use.
+    p: OnceLock<DMatrix<f64>>,
     pub summary: Summary,
-    /// The modal solution and basis, when the modal route was accepted.
-    pub modal: Option<(ModalSolution, ModalBasis)>,
+    /// The modal solution (P̃, factored) and basis, when the modal route was accepted.
+    pub modal: Option<(ModalCovariance, ModalBasis)>,
 }
 
 impl Covariance {
     pub fn summary(&self) -> Summary {
         self.summary.clone()
+    }
+
+    /// P, (n + m)², symmetric; the modal route's is formed from P̃ on the first call (O(n³)).
+    pub fn p(&self) -> &DMatrix<f64> {
+        self.p.get_or_init(|| match &self.modal {
+            Some((m, _)) => m.full().0,
+            None => unreachable!("the sign route's P is set when it is solved"),
+        })
     }
 }
 
@@ -100,7 +117,7 @@ pub fn solve(aug: &Augmented, analysis: &Analysis) -> Result<Covariance, Respons
             eigenvectors: &basis.eigenvectors,
             noise: &aug.noise,
         };
-        match modal_lyapunov(&problem) {
+        match modal_covariance(&problem) {
             Ok(solution) => {
                 modal_condition = Some(solution.condition);
                 if solution.condition > MAX_MODAL_CONDITION {
@@ -112,7 +129,7 @@ pub fn solve(aug: &Augmented, analysis: &Analysis) -> Result<Covariance, Respons
                     fallback_reason = Some(format!("modal residual {:.1e} > {MAX_RESIDUAL:.0e}", solution.residual));
                 } else {
                     return Ok(Covariance {
-                        p: solution.p.clone(),
+                        p: OnceLock::new(),
                         summary: Summary {
                             method: Method::LyapunovModal,
                             residual: solution.residual,
@@ -143,7 +160,7 @@ pub fn solve(aug: &Augmented, analysis: &Analysis) -> Result<Covariance, Respons
         });
     }
     Ok(Covariance {
-        p: solution.p,
+        p: OnceLock::from(solution.p),
         summary: Summary {
             method: Method::LyapunovSign,
             residual: solution.residual,
@@ -181,15 +198,16 @@ pub fn output_statistics(
     let rates = c * &aug.a;
     let feed = c * &aug.noise;
     let scale = crate::numeric::max_abs(aug.noise.iter().copied()).max(f64::MIN_POSITIVE);
-    let (sigma, rate_sigma) = match &solution.modal {
-        Some((m, _)) => (
-            m.output_covariance(c).map_err(lyapunov)?,
-            m.output_covariance(&rates).map_err(lyapunov)?,
-        ),
-        None => (
-            c * &solution.p * c.transpose(),
-            &rates * &solution.p * rates.transpose(),
-        ),
+    let (sigma, rate_sigma, coordinate_shares) = match &solution.modal {
+        Some((m, _)) => {
+            let outputs = m.output_shares(c).map_err(lyapunov)?;
+            let rate_sigma = m.output_covariance(&rates).map_err(lyapunov)?;
+            (outputs.covariance, rate_sigma, outputs.shares)
+        }
+        None => {
+            let p = solution.p();
+            (c * p * c.transpose(), &rates * p * rates.transpose(), vec![])
+        }
     };
     let rate_variance = (0..c.nrows())
         .map(|i| {
@@ -205,13 +223,6 @@ pub fn output_statistics(
             (!feeds).then(|| rate_sigma[(i, i)].max(0.0))
         })
         .collect();
-    let coordinate_shares = match &solution.modal {
-        Some((m, _)) => (0..c.nrows())
-            .map(|i| m.shares(c.row(i).iter().copied().collect::<Vec<_>>().as_slice()))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(lyapunov)?,
-        None => vec![],
-    };
     Ok(OutputCovariance {
         sigma,
         rate_variance,

@@ -387,7 +387,7 @@ fn run_maxima(
         response.maxima = Some(skipped("the modal route did not run: no modal subsystem".into()));
         return;
     };
-    let reduced = match reduced::reduce(aug, &solution.p, c, basis, &stats.share_fractions()) {
+    let reduced = match reduced::reduce(aug, solution.p(), c, basis, &stats.share_fractions()) {
         Ok(r) => r,
         Err(e) => {
             response.maxima = Some(skipped(e.to_string()));

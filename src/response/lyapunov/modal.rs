@@ -17,15 +17,20 @@
 //!   `(λ_i I + F_b) p = −r` with p, r the block's part of row i, transposed;
 //! - (qq) `P_qq,ij = −R_ij/(λ_i + conj λ_j)`, `R = M̃ P_ξq + P_qξ M̃ᴴ + B̃_x B̃_xᴴ`.
 //!
-//! Then `P = Re(T P̃ Tᴴ)`, symmetrized. Cost O(n³) (V⁻¹ by complex LU, V P_qq Vᴴ, and the
-//! residual), no iteration.
+//! [`modal_covariance`] stops there: P̃ in factored form ([`super::modal_covariance`]), with
+//! the relative residual and the imaginary part estimated on random probes
+//! ([`super::probe`]: P applied to 2k vectors in O(n² k)). Its cost is V⁻¹ (one complex LU,
+//! O(n³)) and O(n² (m + k)) products. [`modal_lyapunov`] also forms `P = Re(T P̃ Tᴴ)`,
+//! symmetrized, and its exact relative residual (two more O(n³) products each).
 //!
 //! **Accuracy** degrades with the condition of V: round-off in P̃ is amplified by up to
 //! cond(V)² in P. The solution reports `condition = ‖V‖_F‖V⁻¹‖_F` (≥ n, = n for orthonormal V)
 //! and the relative residual on A_a and BBᵀ; a caller falls back to
 //! [`super::sign::sign_lyapunov`] above a threshold of its choice (a near-defective A, e.g. two
 //! coalescing modes, has a large condition). `imaginary` is `‖Im T P̃ Tᴴ‖_F / ‖Re T P̃ Tᴴ‖_F`,
-//! round-off when the eigen-set is closed under conjugation, large when it is not.
+//! round-off when the eigen-set is closed under conjugation, large when it is not. The
+//! residual on the whole A_a also measures how far V and Λ are from A's eigenpairs (the
+//! caller's eigen-decomposition may leave out couplings).
 
 use std::ops::Range;
 
@@ -34,9 +39,11 @@ use nalgebra::{Complex, DMatrix};
 use super::check::{finite, shape, square};
 use super::error::LyapunovError;
 use super::modal_blocks::{check_blocks, filter_covariance};
+use super::modal_covariance::ModalCovariance;
 use super::modal_solution::ModalSolution;
+use super::probe::probe_residual;
+use super::product::{complex_times_real, product};
 use super::residual::relative_residual;
-use super::solution::symmetrized;
 
 /// The augmented system and A's eigen-decomposition (module docs).
 #[derive(Debug, Clone, Copy)]
@@ -59,8 +66,26 @@ fn complex(m: &DMatrix<f64>) -> DMatrix<Complex<f64>> {
     m.map(|v| Complex::new(v, 0.0))
 }
 
-/// Solve the augmented covariance equation by the modal route (module docs).
+/// Solve the augmented covariance equation by the modal route and form P with its exact
+/// relative residual (module docs).
 pub fn modal_lyapunov(problem: &ModalProblem) -> Result<ModalSolution, LyapunovError> {
+    let modal = modal_covariance(problem)?;
+    let (p, imaginary) = modal.full();
+    finite("the modal solution P", &p)?;
+    let noise = problem.noise;
+    let residual = relative_residual(problem.a_aug, &p, &(noise * noise.transpose()));
+    Ok(ModalSolution {
+        condition: modal.condition,
+        modal,
+        p,
+        residual,
+        imaginary,
+    })
+}
+
+/// Solve the augmented covariance equation by the modal route, P̃ in factored form with the
+/// probe estimates of the residual and the imaginary part (module docs).
+pub fn modal_covariance(problem: &ModalProblem) -> Result<ModalCovariance, LyapunovError> {
     let a_aug = problem.a_aug;
     let total = square("a_aug", a_aug)?;
     let n = problem.mechanical;
@@ -109,8 +134,8 @@ pub fn modal_lyapunov(problem: &ModalProblem) -> Result<ModalSolution, LyapunovE
     };
     let condition = v.norm() * v_inv.norm();
     let lambda = problem.eigenvalues;
-    let m_t = super::product::product(&v_inv, &complex(&a_aug.view((0, n), (n, m)).clone_owned()));
-    let bx_t = super::product::product(&v_inv, &complex(&noise.rows(0, n).clone_owned()));
+    let m_t = complex_times_real(&v_inv, &a_aug.view((0, n), (n, m)).clone_owned());
+    let bx_t = complex_times_real(&v_inv, &noise.rows(0, n).clone_owned());
     let b_xi = noise.rows(n, m).clone_owned();
 
     // (ξξ)
@@ -144,8 +169,8 @@ pub fn modal_lyapunov(problem: &ModalProblem) -> Result<ModalSolution, LyapunovE
     }
 
     // (qq)
-    let mp = &m_t * p_qx.adjoint();
-    let rr = &mp + mp.adjoint() + &bx_t * bx_t.adjoint();
+    let mp = product(&m_t, &p_qx.adjoint());
+    let rr = &mp + mp.adjoint() + product(&bx_t, &bx_t.adjoint());
     let mut p_qq = DMatrix::<Complex<f64>>::zeros(n, n);
     for j in 0..n {
         for i in 0..n {
@@ -168,31 +193,18 @@ pub fn modal_lyapunov(problem: &ModalProblem) -> Result<ModalSolution, LyapunovE
     w_cov.view_mut((n, 0), (m, n)).copy_from(&p_qx.adjoint());
     w_cov.view_mut((n, n), (m, m)).copy_from(&p_xx_c);
 
-    // P = Re(T P̃ Tᴴ).
-    let vp = v * &p_qx;
-    let mut full = DMatrix::<Complex<f64>>::zeros(total, total);
-    full.view_mut((0, 0), (n, n))
-        .copy_from(&super::product::congruence(v, &p_qq));
-    full.view_mut((0, n), (n, m)).copy_from(&vp);
-    full.view_mut((n, 0), (m, n)).copy_from(&vp.adjoint());
-    full.view_mut((n, n), (m, m)).copy_from(&p_xx_c);
-    let real = full.map(|c| c.re);
-    let p = symmetrized(&real);
-    finite("the modal solution P", &p)?;
-    let imaginary = if real.norm() > 0.0 {
-        full.map(|c| c.im).norm() / real.norm()
-    } else {
-        0.0
-    };
-    let q = noise * noise.transpose();
-    let residual = relative_residual(a_aug, &p, &q);
-    Ok(ModalSolution {
+    let mut modal = ModalCovariance {
         w_cov,
         eigenvectors: v.clone(),
         mechanical: n,
-        p,
-        residual,
         condition,
-        imaginary,
-    })
+        // Filled in from the probes below (they apply this P̃).
+        residual: 0.0,
+        imaginary: 0.0,
+    };
+    finite("the modal solution P̃", &modal.w_cov)?;
+    let estimate = probe_residual(a_aug, noise, |g| modal.apply(g));
+    modal.residual = estimate.residual;
+    modal.imaginary = estimate.imaginary;
+    Ok(modal)
 }

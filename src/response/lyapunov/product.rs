@@ -1,6 +1,7 @@
 //! Dense complex matrix products through faer's matrix multiply (nalgebra's generic complex
 //! product does not vectorize: at n = 394 two products V P_qq Vᴴ took most of the modal
-//! route's time). Same values to round-off; the order of summation is faer's.
+//! route's time), and real-by-complex products as two real products (nalgebra's real product
+//! is vectorized). Same values to round-off; the order of summation is faer's or nalgebra's.
 
 use faer::Mat;
 use nalgebra::{Complex, DMatrix};
@@ -35,6 +36,30 @@ pub fn congruence(a: &DMatrix<C64>, b: &DMatrix<C64>) -> DMatrix<C64> {
     DMatrix::from_fn(c.nrows(), c.ncols(), |i, j| c[(i, j)])
 }
 
+/// `a · b` for a real `a` and a complex `b`: `a Re b + j a Im b`.
+pub fn real_times_complex(a: &DMatrix<f64>, b: &DMatrix<C64>) -> DMatrix<C64> {
+    assert_eq!(a.ncols(), b.nrows(), "real_times_complex: inner dimensions");
+    let re = a * b.map(|z| z.re);
+    let im = a * b.map(|z| z.im);
+    re.zip_map(&im, C64::new)
+}
+
+/// `a · b` for a complex `a` and a real `b`: `Re a · b + j Im a · b`.
+pub fn complex_times_real(a: &DMatrix<C64>, b: &DMatrix<f64>) -> DMatrix<C64> {
+    assert_eq!(a.ncols(), b.nrows(), "complex_times_real: inner dimensions");
+    let re = a.map(|z| z.re) * b;
+    let im = a.map(|z| z.im) * b;
+    re.zip_map(&im, C64::new)
+}
+
+/// `aᴴ · b` for a complex `a` and a real `b`: `(Re a)ᵀ b − j (Im a)ᵀ b`.
+pub fn adjoint_times_real(a: &DMatrix<C64>, b: &DMatrix<f64>) -> DMatrix<C64> {
+    assert_eq!(a.nrows(), b.nrows(), "adjoint_times_real: inner dimensions");
+    let re = a.map(|z| z.re).tr_mul(b);
+    let im = a.map(|z| z.im).tr_mul(b);
+    re.zip_map(&im, |r, i| C64::new(r, -i))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -57,5 +82,14 @@ mod tests {
         let inv = inverse(&g).unwrap();
         let r = (&g * inv - DMatrix::<C64>::identity(5, 5)).norm();
         assert!(r < 1e-12, "{r}");
+        let real = DMatrix::from_fn(5, 7, |i, j| (i as f64 - 2.0 * j as f64) * 0.3 + 0.1);
+        let e = (real_times_complex(&real, &a) - real.map(|v| C64::new(v, 0.0)) * &a).norm() / a.norm();
+        assert!(e < 1e-13, "{e}");
+        let e = (complex_times_real(&a, &real) - &a * real.map(|v| C64::new(v, 0.0))).norm() / a.norm();
+        assert!(e < 1e-13, "{e}");
+        let e = (adjoint_times_real(&a, &real.transpose()) - a.adjoint() * real.transpose().map(|v| C64::new(v, 0.0)))
+            .norm()
+            / a.norm();
+        assert!(e < 1e-13, "{e}");
     }
 }
