@@ -9,7 +9,9 @@
 //!   outputs' rows C, the covariance (the modal route on the analysis' eigenvectors, with
 //!   the output statistics), the matrix-sign route on the whole A_a for comparison, and
 //!   the linear Monte Carlo of the maxima [ms];
-//! - the covariance as a multiple of the eigen-analysis;
+//! - the covariance as a multiple of the eigen-analysis: the two are timed in alternation
+//!   (eigen-analysis, covariance, eigen-analysis, …) so that both see the same load of the
+//!   machine, and the multiple is the median of the [`RUNS`] paired ratios;
 //! - the sweep 0…20 m/s with and without the response at every speed (Rice maxima, as
 //!   `sweep --response` runs it) [s], and their difference.
 //!
@@ -57,16 +59,14 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+fn once_ms(f: impl FnOnce()) -> f64 {
+    let t = Instant::now();
+    f();
+    t.elapsed().as_secs_f64() * 1e3
+}
+
 fn time_ms(mut f: impl FnMut()) -> f64 {
-    median(
-        (0..RUNS)
-            .map(|_| {
-                let t = Instant::now();
-                f();
-                t.elapsed().as_secs_f64() * 1e3
-            })
-            .collect(),
-    )
+    median((0..RUNS).map(|_| once_ms(&mut f)).collect())
 }
 
 /// Time the response of `case` at `wind`.
@@ -77,11 +77,6 @@ pub fn bench_response(case: &Case, wind: f64) -> Result<ResponseBench, BenchErro
     let a = analyze(&model, wind, &case.settings).map_err(|e| failed(e.to_string()))?;
     let spec = case.turbulence.clone().unwrap_or_default();
     let (blocks, _, _) = split_at(&model, &a.trim.state, wind, &a.state_matrix.a, model.frozen_rotation());
-    let eigen_ms = time_ms(|| {
-        for b in &blocks {
-            let _ = eigen_decomposition(&b.matrix);
-        }
-    });
     let r = respond_with(case, &model, &a, &spec, Maxima::RiceOnly).map_err(|e| failed(e.to_string()))?;
     let settings = &case.settings.linearize;
     let augment = || {
@@ -98,11 +93,29 @@ pub fn bench_response(case: &Case, wind: f64) -> Result<ResponseBench, BenchErro
         let _ = outputs::linearize_outputs(&aug.model, &a.damping, wind, &list, &aug.state, settings);
     });
     let (_, c) = outputs::linearize_outputs(&aug.model, &a.damping, wind, &list, &aug.state, settings);
-    let covariance_ms = time_ms(|| {
+    let eigen = || {
+        for b in &blocks {
+            let _ = eigen_decomposition(&b.matrix);
+        }
+    };
+    let covariance = || {
         if let Ok(s) = covariance::solve(&aug, &a) {
             let _ = covariance::output_statistics(&s, &aug, &c);
         }
-    });
+    };
+    let (mut eigen_runs, mut covariance_runs) = (vec![], vec![]);
+    for _ in 0..RUNS {
+        eigen_runs.push(once_ms(eigen));
+        covariance_runs.push(once_ms(covariance));
+    }
+    let covariance_over_eigen = median(
+        eigen_runs
+            .iter()
+            .zip(&covariance_runs)
+            .map(|(e, c)| c / e.max(f64::MIN_POSITIVE))
+            .collect(),
+    );
+    let (eigen_ms, covariance_ms) = (median(eigen_runs), median(covariance_runs));
     let q = &aug.noise * aug.noise.transpose();
     let sign_route_ms = time_ms(|| {
         let _ = sign_lyapunov(&aug.a, &q, &SignSettings::default());
@@ -131,7 +144,7 @@ pub fn bench_response(case: &Case, wind: f64) -> Result<ResponseBench, BenchErro
         covariance_ms,
         sign_route_ms,
         maxima_ms: (full_ms - quick_ms).max(0.0),
-        covariance_over_eigen: covariance_ms / eigen_ms.max(f64::MIN_POSITIVE),
+        covariance_over_eigen,
         sweep_s,
         sweep_with_response_s,
     })
