@@ -66,6 +66,7 @@ pub enum Method {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     pub method: Method,
+    /// The relative Lyapunov residual: the sign route's exact, the modal route's probe estimate.
     pub residual: f64,
     /// cond(V) estimate of the modal route (None when it did not run).
     pub modal_condition: Option<f64>,
