@@ -79,6 +79,7 @@ fn toy(elements: usize, density_factor: f64) -> Toy {
             lumped_mass: lumped,
             buoyancy: lumped * g + 2.0 * TENSION * HEIGHT / l,
             added_mass: 0.0,
+            displaced_mass: 0.0,
             drag: None,
         }),
     };

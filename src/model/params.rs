@@ -53,6 +53,10 @@ pub struct Aerostat {
     pub nose: Vector3<f64>,
     /// Fluid added mass M_A = diag(k₁, k₃, k₃) ρV, body axes [kg].
     pub added_mass: Vector3<f64>,
+    /// Displaced fluid mass ρV [kg]: the Froude–Krylov part of the gust inertia
+    /// (RESPONSE.md section 2, `turbulence.gust_inertia`), which adds `(ρV I + M_A) ġ` in
+    /// body axes at the c.m.; it enters nothing else.
+    pub displaced_mass: f64,
     /// M_e = m_a + M_A, body axes [kg].
     pub effective_mass: Vector3<f64>,
     pub added_mass_form: AddedMassForm,
@@ -145,6 +149,7 @@ impl Aerostat {
             centre_of_buoyancy,
             nose: Vector3::from(a.nose),
             added_mass,
+            displaced_mass: rho * a.volume,
             effective_mass: added_mass.add_scalar(lumped_mass),
             added_mass_form: a.added_mass.form,
             inertia,

@@ -32,6 +32,10 @@ pub enum End {
 /// Its translation equation is `(m_lumped + m_added) p̈ = F` (NETWORK.md section 5.3: the
 /// sphere's `m_e = m + 0.5ρV` plus its lumped half-elements); its weight is `m_lumped g`.
 /// With `added_mass = 0` and no drag it is the plain point mass of issue 12.
+///
+/// `displaced_mass` ρV is the fluid its volume displaces: the Froude–Krylov part of the gust
+/// inertia (RESPONSE.md section 2, `turbulence.gust_inertia`), which pushes it with
+/// `(ρV + m_added) ġ`; it enters nothing else (the buoyancy is its own field).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointMass {
     /// Its own mass [kg].
@@ -43,6 +47,8 @@ pub struct PointMass {
     pub buoyancy: f64,
     /// Fluid added mass [kg], in the inertia only (a sphere's 0.5ρV); 0 for none.
     pub added_mass: f64,
+    /// Displaced fluid mass ρV [kg], for the gust inertia only; 0 for none.
+    pub displaced_mass: f64,
     /// Aerodynamic drag, `None` for none.
     pub drag: Option<PointDrag>,
 }
@@ -51,6 +57,12 @@ impl PointMass {
     /// The mass its translation equation divides by: lumped plus added [kg].
     pub fn inertial_mass(&self) -> f64 {
         self.lumped_mass + self.added_mass
+    }
+
+    /// The mass a gust acceleration ġ pushes with, `ρV + m_added` (Froude–Krylov plus added
+    /// mass, RESPONSE.md section 2) [kg].
+    pub fn gust_inertia_mass(&self) -> f64 {
+        self.displaced_mass + self.added_mass
     }
 }
 

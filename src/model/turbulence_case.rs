@@ -11,7 +11,8 @@
 //!   "coherence": "none",           // none | full | frequency (IEC exponential; frequency route only)
 //!   "duration": 80.0,              // T of the expected maxima [s]
 //!   "maxima_records": 200,         // records of the linear Monte Carlo of the maxima
-//!   "maxima_seed": 1               // its seed
+//!   "maxima_seed": 1,              // its seed
+//!   "gust_inertia": false          // Froude–Krylov + added mass (ρV I + M_A) ġ at body stations
 //! }
 //! ```
 //!
@@ -20,6 +21,12 @@
 //! (section 2); coherence `none` (independent stations); T = 80 s (chapter 4 of the thesis).
 //! Explicit scale lengths are in MIL-F-8785C notation (L_v = L_u for von Kármán) and apply
 //! to every station; the height rule takes each station's trim height.
+//!
+//! `gust_inertia` (default off [choice of RESPONSE.md section 2]; the thesis' model has
+//! none): the Froude–Krylov force and the added mass on the relative acceleration
+//! (Morison), `F = (ρV I + M_A) ġ` at the c.m. of each body station — the aerostat, and P
+//! only with its added-mass option; element stations get none. It is linear only (the
+//! response's augmented system): `simulate --turbulence` refuses it.
 
 use serde::{Deserialize, Serialize};
 
@@ -173,6 +180,9 @@ pub struct TurbulenceSpec {
     /// Its seed (default 1): the same seed gives the same maxima on any machine.
     #[serde(default = "default_seed")]
     pub maxima_seed: u64,
+    /// Gust inertia, `(ρV I + M_A) ġ` at the body stations (default false).
+    #[serde(default)]
+    pub gust_inertia: bool,
 }
 
 impl Default for TurbulenceSpec {
@@ -186,6 +196,7 @@ impl Default for TurbulenceSpec {
             duration: default_duration(),
             maxima_records: default_records(),
             maxima_seed: default_seed(),
+            gust_inertia: false,
         }
     }
 }
@@ -302,6 +313,10 @@ mod tests {
         let t = parse("{}").unwrap();
         assert_eq!(t, TurbulenceSpec::default());
         assert_eq!((t.intensity, t.duration, t.coherence), (0.08, 80.0, Coherence::None));
+        assert!(!t.gust_inertia, "gust inertia is off by default");
+        assert!(parse(r#"{"gust_inertia": true}"#).unwrap().gust_inertia);
+        let e = parse(r#"{"gust_inertia": "yes"}"#).unwrap_err();
+        assert!(e.contains("boolean"), "{e}");
         assert_eq!(t.stations(true), vec![StationKind::Aerostat, StationKind::Payload]);
         assert_eq!(t.stations(false), vec![StationKind::Aerostat]);
         let t = parse(r#"{"stations": "aerostat, elements", "scale_lengths": [300, 300, 150]}"#).unwrap();

@@ -14,6 +14,7 @@
 //!     "method": "lyapunov_modal" | "lyapunov_sign" | null,
 //!     "spectrum": "dryden" | "von_karman" | "kaimal_iec", "intensity": I_u,
 //!     "coherence": "none" | "full" | "frequency", "duration": T [s],
+//!     "gust_inertia": bool, "gust_inertia_stations": [names of the stations that take it],
 //!     "stations": [{ "name", "height" m, "mean_speed" m/s, "sigma": [σ_u, σ_v, σ_w] m/s,
 //!                    "scale_length": [L_u, L_v, L_w] m, "time_constant": [τ_u, τ_v, τ_w] s }],
 //!     "covariance": { "method", "residual", "modal_condition", "fallback_reason"?, "states" } | null,

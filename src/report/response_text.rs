@@ -22,6 +22,7 @@ pub fn render_response(title: &str, r: &Response) -> String {
         r.coherence.as_str(),
         fmt_num(r.duration)
     ));
+    t.push_str(&r.gust_inertia_line());
     for s in &r.stations {
         t.push_str(&format!(
             "  station {:<12} h = {:>8} m  V = {:>6} m/s  σ = ({}, {}, {}) m/s  L = ({}, {}, {}) m\n",

@@ -17,6 +17,18 @@
 //!   component (3 per station); `full`: one noise vector (u, v, w) drives every station's
 //!   own filters (section 4).
 //! - A station without turbulence (V = 0) gets no filter.
+//! - **Gust inertia** (`turbulence.gust_inertia`, section 2; off by default): the
+//!   Froude–Krylov force and the added mass, `F = (ρV I + M_A) ġ` at the c.m. of each body
+//!   station, enter through B_ġ, the column of a unit gust acceleration along û, v̂, ŵ
+//!   ([`crate::model::rhs::gust_acceleration_input`]; the aerostat, and P only with its
+//!   added-mass option: element stations get none). ġ of a component is its filter's first
+//!   row, `ġ = F_0 ξ_block + b_0 n`, so `A_a[:, block] += B_ġ,c F_0` and
+//!   `B_n[:, noise] += B_ġ,c b_0`: the mechanical block A is untouched, and the noise now
+//!   reaches the body's velocity rows directly (its acceleration has no finite variance).
+//!   Off, A_a and B_n are bit for bit those without the option.
+//! - The gust input of the transfer functions (section 4) is `B_g + jω B_ġ`, kept apart as
+//!   [`Augmented::gust_input`] and [`Augmented::gust_acceleration_input`] (with gust
+//!   inertia, A_a's columns at the gust velocities are no longer B_g alone).
 
 use std::ops::Range;
 
@@ -26,6 +38,8 @@ use super::error::ResponseError;
 use super::stations::Station;
 use crate::linearize::fd;
 use crate::model::auxiliary::{AuxiliaryState, LinearAuxiliary};
+use crate::model::gust::StationPoint;
+use crate::model::rhs::gust_acceleration_input;
 use crate::model::state::Parity;
 use crate::model::turbulence::filter::{shaping_filter, ShapingFilter};
 use crate::model::turbulence::spectrum::Component;
@@ -53,6 +67,26 @@ pub struct Augmented {
     /// Layout index of each station's u, v, w gust velocity state (stations with
     /// turbulence only, in station order).
     pub gust_states: Vec<(String, [usize; 3])>,
+    /// B_g = ∂f/∂g, n × 3s: the mechanical rows of A_a's columns at the gust velocities
+    /// before the gust inertia (columns in the order of `gust_states`, u, v, w each).
+    pub gust_input: DMatrix<f64>,
+    /// B_ġ, n × 3s: the state derivative of a unit gust acceleration per station and
+    /// component (zero without gust inertia, and at stations without a fluid volume).
+    pub gust_acceleration_input: DMatrix<f64>,
+    /// The stations whose bodies take the gust inertia (empty when it is off).
+    pub gust_inertia_stations: Vec<String>,
+}
+
+/// B_ġ's columns of one station (u, v, w): None when the station is not a body or its body
+/// has no fluid volume (a point without displaced or added mass).
+fn station_inertia(model: &Model, station: &Station, state: &[f64]) -> Option<[Vec<f64>; 3]> {
+    let StationPoint::Body(body) = station.point else {
+        return None;
+    };
+    let columns = station
+        .axes
+        .map(|axis| gust_acceleration_input(model, body, state, &axis).expect("a station's body exists"));
+    columns.iter().any(|c| c.iter().any(|v| *v != 0.0)).then_some(columns)
 }
 
 /// The mirror parity of a gust component under the plane y = 0 of the single tether's
@@ -118,7 +152,8 @@ pub fn augment(
     let n = model.layout().len();
     let mut augmented = model.clone();
     let mut filters_of = vec![];
-    for station in stations.iter().filter(|s| s.turbulent()) {
+    let turbulent: Vec<&Station> = stations.iter().filter(|s| s.turbulent()).collect();
+    for station in turbulent.iter().copied() {
         let filters = Component::ALL
             .map(|c| shaping_filter(spectrum, c, station.sigma[c.index()], station.time_constant[c.index()]));
         let filters = [filters[0].clone()?, filters[1].clone()?, filters[2].clone()?];
@@ -179,6 +214,34 @@ pub fn augment(
             at += k;
         }
     }
+    let gust_columns: Vec<usize> = gust_states.iter().flat_map(|(_, s)| s.iter().copied()).collect();
+    let gust_input = DMatrix::from_fn(n, gust_columns.len(), |i, j| a[(i, gust_columns[j])]);
+    let mut a = a;
+    let mut gust_acceleration = DMatrix::zeros(n, gust_columns.len());
+    let mut gust_inertia_stations = vec![];
+    if turbulence.gust_inertia {
+        for (s, station) in turbulent.iter().enumerate() {
+            let Some(columns) = station_inertia(&augmented, station, &state) else {
+                continue;
+            };
+            gust_inertia_stations.push(station.name.clone());
+            for (c, column) in columns.iter().enumerate() {
+                let block = filter_blocks[3 * s + c].clone();
+                let f = &filters_of[s].1[c];
+                let noise_column = match coherence {
+                    Coherence::Full => c,
+                    Coherence::None | Coherence::Frequency => 3 * s + c,
+                };
+                for (i, &v) in column.iter().enumerate().take(n).filter(|(_, v)| **v != 0.0) {
+                    gust_acceleration[(i, 3 * s + c)] = v;
+                    for (j, z) in block.clone().enumerate() {
+                        a[(i, z)] += v * f.dynamics[(0, j)];
+                    }
+                    noise[(i, noise_column)] += v * f.noise_gain[0];
+                }
+            }
+        }
+    }
     Ok(Augmented {
         model: augmented,
         state,
@@ -188,5 +251,8 @@ pub fn augment(
         filter_blocks,
         noise_names,
         gust_states,
+        gust_input,
+        gust_acceleration_input: gust_acceleration,
+        gust_inertia_stations,
     })
 }

@@ -2,22 +2,27 @@
 //! a rational filter (`kaimal_iec`) or the IEC coherence, which only this route computes.
 //!
 //! ```text
-//! Σ_y = ∫₀^∞ H_g(jω) Φ_gg(ω) H_g(jω)ᴴ dω,    H_g = C_x (jωI − A)⁻¹ B_g + C_g
+//! Σ_y = ∫₀^∞ H_g(jω) Φ_gg(ω) H_g(jω)ᴴ dω,    H_g = C_x (jωI − A)⁻¹ (B_g + jω B_ġ) + C_g
 //! ```
 //!
-//! - `B_g` and `C_g` are the columns of A_a and C at the stations' gust velocities (the
-//!   filters of [`super::augmented`] give the structure: their own dynamics play no part
-//!   here), evaluated through the analysis' modes ([`super::transfer`]).
+//! - `B_g`, the gust inertia's `B_ġ` ([`super::augmented`]; zero without it) and `C_g`, the
+//!   columns of C at the stations' gust velocities (the filters of [`super::augmented`]
+//!   give the structure: their own dynamics play no part here), evaluated through the
+//!   analysis' modes ([`super::transfer`]).
 //! - `Φ_gg` couples only like components (u with u, …), between stations a and b:
 //!   `none`: diagonal; `full`: `sqrt(Φ_aa Φ_bb)` (coherence 1, no phase between the
 //!   stations' own spectra); `frequency` (IEC 61400-1): `Coh·sqrt(Φ_aa Φ_bb)`,
 //!   `Coh = exp(−12 sqrt((f r/U)² + (0.12 r/L_c)²))`, r the stations' separation normal to
 //!   the mean wind, U and L_c (= 8.1 Λ₁) at the mean of their speeds and heights [choice],
 //!   all components, no convective phase [choice of section 4].
-//! - Rates: `∫ ω² H Φ Hᴴ dω`, finite only for outputs that read no gust directly
-//!   (`C_g = 0`); the others' rate variance is infinite.
+//! - Rates: `∫ ω² H Φ Hᴴ dω`, finite only for outputs whose H_g vanishes at high frequency:
+//!   that read no gust directly (`C_g = 0`) and, with gust inertia, none of the velocities
+//!   a gust acceleration moves (`C_x B_ġ = 0`: H_g → C_x B_ġ); the others' rate variance
+//!   is infinite, as in the Lyapunov route (`C B_n ≠ 0`).
 //! - Quadrature: adaptive in log ω with panels ≤ ζ_kω_k/4 near the light poles, tails
-//!   bounded analytically, error estimate reported ([`super::lyapunov::frequency`]).
+//!   bounded analytically, error estimate reported ([`super::lyapunov::frequency`]); with
+//!   gust inertia the range reaches 100 × every mode's |λ| (H_g tends to a constant, so the
+//!   fast, well-damped modes are not yet in the power-law tail at 1e3 × the light poles).
 
 use nalgebra::{Complex, DMatrix, Vector3};
 
@@ -35,6 +40,13 @@ use crate::model::turbulence_case::{Coherence, TurbulenceSpec};
 
 /// A lightly damped mode, for the quadrature's refinement: ζ below this.
 const LIGHT_ZETA: f64 = 0.3;
+
+/// With gust inertia, the quadrature's upper end is at least this × the largest |λ|.
+const ABOVE_EVERY_MODE: f64 = 100.0;
+
+/// A gust-inertia feed `|C_x B_ġ|` below this (relative to the largest of B_ġ and of the
+/// output's row) is zero, as [`super::covariance`]'s noise feed.
+const INERTIA_FEED_TOLERANCE: f64 = 1e-12;
 
 /// The separation of two stations normal to the mean wind `toward` (unit) [m].
 fn cross_wind_separation(a: &Station, b: &Station, toward: &Vector3<f64>) -> f64 {
@@ -113,18 +125,46 @@ pub fn frequency_statistics(
             })
         })
         .collect();
-    let settings = QuadratureSettings {
+    let mut settings = QuadratureSettings {
         relative_tolerance: 1e-8,
         ..QuadratureSettings::default()
     };
+    // With gust inertia H_g → C_x B_ġ: the integrand decays only like Φ_gg above the modes,
+    // so the range must pass every mode, the well-damped fast ones too (the light poles'
+    // 1e3 × max ω_k leaves the leash's node modes in the fitted tail: 2e-6 on set B's leash
+    // tension).
+    if aug.gust_acceleration_input.iter().any(|v| *v != 0.0) && !poles.is_empty() {
+        let fastest = analysis
+            .blocks
+            .iter()
+            .flat_map(|b| b.eigenvalues.iter())
+            .map(|l| l.norm())
+            .fold(0.0_f64, f64::max);
+        let light = |f: fn(f64, f64) -> f64, start: f64| poles.iter().map(|p| p.omega_n).fold(start, f);
+        settings.range = Some((
+            settings.low_factor * light(f64::min, f64::INFINITY),
+            (settings.high_factor * light(f64::max, 0.0)).max(ABOVE_EVERY_MODE * fastest),
+        ));
+    }
     let spectrum = |w: f64| gust_spectrum(&turbulent, spec, toward, w);
     let lyapunov = |e: super::lyapunov::LyapunovError| ResponseError::Lyapunov { reason: e.to_string() };
     let result = frequency_covariance(|w| transfer.from_gusts(w), spectrum, &poles, &settings).map_err(lyapunov)?;
-    // Rates: only the outputs that read no gust directly.
+    // Rates: only the outputs whose H_g vanishes at high frequency (no direct gust reading,
+    // no velocity a gust acceleration moves).
     let n = aug.mechanical;
     let gust_columns: Vec<usize> = aug.gust_states.iter().flat_map(|(_, s)| s.iter().copied()).collect();
+    let through_inertia = c.columns(0, n) * &aug.gust_acceleration_input;
+    let scale = crate::numeric::max_abs(aug.gust_acceleration_input.iter().copied());
     let smooth: Vec<usize> = (0..c.nrows())
-        .filter(|&i| gust_columns.iter().all(|&g| c[(i, g)] == 0.0) && c.row(i).iter().skip(n).all(|v| *v == 0.0))
+        .filter(|&i| {
+            let c_norm = c.row(i).iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            gust_columns.iter().all(|&g| c[(i, g)] == 0.0)
+                && c.row(i).iter().skip(n).all(|v| *v == 0.0)
+                && through_inertia
+                    .row(i)
+                    .iter()
+                    .all(|v| v.abs() <= INERTIA_FEED_TOLERANCE * scale * c_norm)
+        })
         .collect();
     let mut rate_variance = vec![None; c.nrows()];
     if !smooth.is_empty() {

@@ -159,6 +159,10 @@ pub struct Response {
     pub coherence: Coherence,
     /// T of the expected maxima [s].
     pub duration: f64,
+    /// `turbulence.gust_inertia`: the Froude–Krylov force and added mass (ρV I + M_A) ġ.
+    pub gust_inertia: bool,
+    /// The stations that take it (their bodies have a fluid volume; empty when off).
+    pub gust_inertia_stations: Vec<String>,
     pub stations: Vec<Station>,
     /// How the covariance was solved, with its residual (None without statistics).
     pub covariance: Option<covariance::Summary>,
@@ -171,6 +175,24 @@ pub struct Response {
     /// The augmented system and output rows (for `--export-matrix` and the spectra).
     #[serde(skip)]
     pub system: Option<System>,
+}
+
+impl Response {
+    /// The text report's line on the gust inertia (section 2), newline-terminated.
+    pub fn gust_inertia_line(&self) -> String {
+        if !self.gust_inertia {
+            return "  gust inertia: off (gust drag only)\n".into();
+        }
+        let law = "Froude–Krylov + added mass, (ρV I + M_A) ġ at a body station's c.m.";
+        let at = match (self.gust_inertia_stations.is_empty(), &self.status) {
+            (false, _) => format!(": {}", self.gust_inertia_stations.join(", ")),
+            (true, Status::Stationary) => {
+                ": no station takes it (the aerostat, and P only with its added-mass option)".into()
+            }
+            (true, _) => String::new(),
+        };
+        format!("  gust inertia: on ({law}; none at element stations){at}\n")
+    }
 }
 
 /// The linear Monte Carlo of the maxima (section 9): the exact discrete system of the
@@ -248,6 +270,8 @@ pub fn respond_with(
         intensity: spec.intensity,
         coherence: spec.coherence,
         duration: spec.duration,
+        gust_inertia: spec.gust_inertia,
+        gust_inertia_stations: vec![],
         stations,
         covariance: None,
         maxima: None,
@@ -302,6 +326,7 @@ pub fn respond_with(
         if frequency_only { &structure } else { spec },
         settings,
     )?;
+    response.gust_inertia_stations = aug.gust_inertia_stations.clone();
     let (list, magnitudes) = outputs::outputs(&aug.model, focal.as_ref());
     let (means, c) = outputs::linearize_outputs(&aug.model, &analysis.damping, u, &list, &aug.state, settings);
     response.vortex = vortex::vortex_response(case, model, analysis, &list, &magnitudes, &c);

@@ -8,9 +8,10 @@
 //!
 //! - from the noise: `H_n(jω) = C_x R_A (B_x + M R_F B_ξ) + C_ξ R_F B_ξ`, so the one-sided
 //!   output PSD per rad/s is `Φ_y = H_n H_nᴴ / π` (unit-intensity noise);
-//! - from the gust velocities at the stations (the columns `B_g` of A_a at the gust states,
-//!   section 4's `H_yg`): `H_g(jω) = C_x R_A B_g + C_g` (C_g: the outputs' direct reading
-//!   of a gust, e.g. the airspeed);
+//! - from the gust velocities at the stations (section 4's `H_yg`):
+//!   `H_g(jω) = C_x R_A (B_g + jω B_ġ) + C_g` — B_g = ∂f/∂g, B_ġ the gust inertia's input
+//!   (zero without it; [`super::augmented`]), C_g the outputs' direct reading of a gust,
+//!   e.g. the airspeed. As ω → ∞, `H_g → C_x B_ġ + C_g`;
 //! - from a force (the vortex input B_F, mechanical rows only): `C_x R_A B_F`.
 //!
 //! Per frequency this costs O(n k) after an O(n³) set-up (V⁻¹ and the products with it),
@@ -44,8 +45,10 @@ pub struct ModalTransfer {
     f: DMatrix<f64>,
     /// (block start, length) of F's blocks, relative to the filter states.
     blocks: Vec<(usize, usize)>,
-    /// V⁻¹ B_g and C_g (the gust columns), when asked for.
+    /// V⁻¹ B_g and C_g (the gust columns).
     gust: (DMatrix<C64>, DMatrix<f64>),
+    /// V⁻¹ B_ġ (the gust inertia's columns; zero without it).
+    gust_rate: DMatrix<C64>,
 }
 
 /// Why a transfer function cannot be set up.
@@ -68,7 +71,6 @@ impl ModalTransfer {
         let v_inv = eigenvectors.clone().lu().try_inverse().ok_or(SingularBasis)?;
         let c_x = c.columns(0, n).clone_owned();
         let gust_columns: Vec<usize> = aug.gust_states.iter().flat_map(|(_, s)| s.iter().copied()).collect();
-        let b_g = DMatrix::from_fn(n, gust_columns.len(), |i, j| aug.a[(i, gust_columns[j])]);
         let c_g = DMatrix::from_fn(c.nrows(), gust_columns.len(), |i, j| c[(i, gust_columns[j])]);
         Ok(Self {
             eigenvalues: eigenvalues.to_vec(),
@@ -79,7 +81,8 @@ impl ModalTransfer {
             b_filter: aug.noise.rows(n, m).clone_owned(),
             f: aug.a.view((n, n), (m, m)).clone_owned(),
             blocks: aug.filter_blocks.iter().map(|r| (r.start - n, r.len())).collect(),
-            gust: (&v_inv * complex(&b_g), c_g),
+            gust: (&v_inv * complex(&aug.gust_input), c_g),
+            gust_rate: &v_inv * complex(&aug.gust_acceleration_input),
         })
     }
 
@@ -125,7 +128,8 @@ impl ModalTransfer {
 
     /// H_g(jω): outputs × gust velocities (each station's u, v, w in station order).
     pub fn from_gusts(&self, omega: f64) -> DMatrix<C64> {
-        self.through_modes(omega, self.gust.0.clone()) + complex(&self.gust.1)
+        let input = &self.gust.0 + &self.gust_rate * C64::new(0.0, omega);
+        self.through_modes(omega, input) + complex(&self.gust.1)
     }
 
     /// One-sided PSD per rad/s of every output at ω: `diag(H_n H_nᴴ)/π`.

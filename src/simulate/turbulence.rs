@@ -47,7 +47,10 @@
 //! B_n; the filters' dynamics do not change), so every linear rms scales exactly with
 //! I_u while the nonlinear difference grows with it.
 //!
-//! **Refusals**: a point without a stationary response (a mode not damped: the message of
+//! **Refusals**: `turbulence.gust_inertia` (the Froude–Krylov and added-mass force on ġ is
+//! a term of the linear augmented system only; the nonlinear right-hand side has no gust
+//! acceleration, and ġ of a filter driven by held discrete noise jumps at every step, so
+//! this comparison would not be like with like); a point without a stationary response (a mode not damped: the message of
 //! [`crate::response::Status`]), or without turbulence; bad settings (the option and its
 //! rule); a job past [`MAX_WORK`] state-steps (records × intensities × steps × states).
 //!
@@ -182,6 +185,9 @@ pub enum TurbulenceError {
     /// A setting breaks its rule (bad input).
     #[error("--{option}: {rule}")]
     Invalid { option: &'static str, rule: String },
+    /// A case field the nonlinear Monte Carlo does not model (bad input).
+    #[error("{field}: {rule}")]
+    Unsupported { field: &'static str, rule: String },
     #[error("the Monte Carlo needs {} RK4 steps of h = {step:.3e} s (|λ|max = {fastest:.4e} 1/s; burn-in {burn_in:.1} s + T = {duration} s, {records} records × {intensities} intensities) over {states} states: work {work:.4e} state-steps (about {seconds:.0} s on one core), at most {MAX_WORK:e}; use fewer --records, --intensities or a shorter --duration, or fewer tether elements", fmt_steps(*steps))]
     TooMuchWork {
         steps: f64,
@@ -227,7 +233,7 @@ impl TurbulenceError {
     pub fn is_limit(&self) -> bool {
         matches!(
             self,
-            Self::Invalid { .. } | Self::TooMuchWork { .. } | Self::NoTurbulence { .. }
+            Self::Invalid { .. } | Self::Unsupported { .. } | Self::TooMuchWork { .. } | Self::NoTurbulence { .. }
         )
     }
 }
@@ -349,6 +355,12 @@ pub fn monte_carlo(
     settings.validate()?;
     let u = analysis.wind_speed;
     let base = case.turbulence.clone().unwrap_or_default();
+    if base.gust_inertia {
+        return Err(TurbulenceError::Unsupported {
+            field: "turbulence.gust_inertia",
+            rule: "the nonlinear Monte Carlo has no gust inertia (the Froude–Krylov and added-mass force (ρV I + M_A) ġ is a term of the linear response only; the nonlinear model's right-hand side has no gust acceleration, and the held discrete noise makes ġ jump at every step): run `simulate --turbulence` with it off (the default), `response` with it on".into(),
+        });
+    }
     let mut systems = vec![];
     for &intensity in &settings.intensities {
         let spec = crate::model::turbulence_case::TurbulenceSpec {

@@ -301,6 +301,8 @@ impl Network {
             lumped_mass: m_p + tethers.iter().map(|t| t.node_mass / 2.0).sum::<f64>() + leash.node_mass / 2.0,
             buoyancy: if p.buoyancy { rho * g * v_p } else { 0.0 },
             added_mass: if p.added_mass { 0.5 * rho * v_p } else { 0.0 },
+            // Gust inertia follows the added-mass option: P is a fluid body only with it.
+            displaced_mass: if p.added_mass { rho * v_p } else { 0.0 },
             drag: Some(drag("payload.drag", d_p, p.drag)?),
         };
         let (aerostat, attachment) = match &spec.aerostat {
@@ -312,6 +314,7 @@ impl Network {
                     lumped_mass: m_s + leash.node_mass / 2.0,
                     buoyancy: positive("aerostat.buoyancy", s.buoyancy)?,
                     added_mass: s.added_mass(rho),
+                    displaced_mass: rho * s.volume(),
                     drag: Some(drag("aerostat.drag", d_s, *law)?),
                 };
                 (BodyDynamics::Point(sphere), Vector3::zeros())

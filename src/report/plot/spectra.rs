@@ -220,9 +220,11 @@ impl Transfer<'_> {
                 let n = aug.mechanical;
                 let cols: Vec<usize> = aug.gust_states.iter().flat_map(|(_, s)| s.iter().copied()).collect();
                 let a = aug.a.view((0, 0), (n, n)).clone_owned();
-                let b_g = DMatrix::from_fn(n, cols.len(), |i, j| aug.a[(i, cols[j])]);
+                // B_g + jω B_ġ (gust inertia: augmented's docs).
+                let input = resolve(&a, &aug.gust_input, omega)
+                    + resolve(&a, &aug.gust_acceleration_input, omega) * C64::new(0.0, omega);
                 let c_g = DMatrix::from_fn(c.nrows(), cols.len(), |i, j| c[(i, cols[j])]);
-                complex(&c.columns(0, n).clone_owned()) * resolve(&a, &b_g, omega) + complex(&c_g)
+                complex(&c.columns(0, n).clone_owned()) * input + complex(&c_g)
             }
         }
     }
