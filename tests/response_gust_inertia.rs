@@ -120,6 +120,10 @@ fn off_by_default_and_on_only_in_the_velocity_rows() {
     assert!(text.contains("gust inertia: on (Froude–Krylov + added mass"), "{text}");
     assert!(text.contains(": aerostat\n"), "{text}");
     assert!(aerostab::report::response_text::render_response("t", &off).contains("gust inertia: off"));
+    let json = serde_json::to_value(&on).unwrap();
+    assert_eq!(json["gust_inertia"], true);
+    assert_eq!(json["gust_inertia_stations"], serde_json::json!(["aerostat"]));
+    assert_eq!(serde_json::to_value(&off).unwrap()["gust_inertia"], false);
 }
 
 /// The independent high-frequency limit, set B at 6 m/s: the transfer from the aerostat's
