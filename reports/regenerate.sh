@@ -43,6 +43,13 @@ $bin response cases/lar-c-symmetric.json --wind 6 --out reports/response-lar-c-s
   > reports/response-lar-c-symmetric-U6.txt || [ $? -eq 1 ]
 $bin response cases/lar-c-symmetric.json --wind 6 --set aerostat.added_mass.form=relative \
   --out reports/response-lar-c-symmetric-U6-relative > reports/response-lar-c-symmetric-U6-relative.txt
+# Gust inertia (Froude–Krylov + added mass on the gust acceleration, RESPONSE.md section 2):
+# both forms are reported — the set-B sphere and set C's hull with it on.
+$bin response cases/lar-b-symmetric.json --wind 6 --set turbulence.gust_inertia=true \
+  --out reports/response-lar-b-symmetric-U6-gust-inertia > reports/response-lar-b-symmetric-U6-gust-inertia.txt
+$bin response cases/lar-c-symmetric.json --wind 6 --set aerostat.added_mass.form=relative \
+  --set turbulence.gust_inertia=true --out reports/response-lar-c-symmetric-U6-relative-gust-inertia \
+  > reports/response-lar-c-symmetric-U6-relative-gust-inertia.txt
 $bin sweep cases/baseline.json --response --out reports/response-sweep-baseline > reports/response-sweep-baseline.txt
 $bin simulate cases/baseline.json --wind 10 --turbulence --out reports/turbulence-mc-baseline-U10 \
   > reports/turbulence-mc-baseline-U10.txt
