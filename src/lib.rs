@@ -26,7 +26,8 @@
 //! 7. [`response`]: the linear response about a trim to turbulence and harmonic forcing
 //!    (RESPONSE.md): gust stations and shaping filters, covariances, spectra, maxima;
 //! 8. [`sweep`] (a wind-speed sweep, and the queries on its result), [`check`] (a case's
-//!    checks), [`simulate`] (time responses), [`converge`] (element-count convergence);
+//!    checks), [`simulate`] (time responses), [`converge`] (element-count convergence),
+//!    [`margins`] (gain and delay margins of the winch loop);
 //! 9. [`compare`] (configurations side by side), [`scan`] (design scans), both from sweeps;
 //! 10. [`report`]: text, JSON, CSV, `.npy`, SVG and HTML, serializing and drawing the results;
 //! 11. [`bench`]: timing of the pipeline;
@@ -42,6 +43,7 @@ pub mod converge;
 pub mod format;
 pub mod jacobian;
 pub mod linearize;
+pub mod margins;
 pub mod model;
 pub mod modes;
 pub mod numeric;

@@ -22,7 +22,7 @@ const STAGES: [&[&str]; 12] = [
     &["modes"],
     &["analysis"],
     &["response"],
-    &["sweep", "check", "simulate", "converge"],
+    &["sweep", "check", "simulate", "converge", "margins"],
     &["compare", "scan"],
     &["report"],
     &["bench"],

@@ -36,6 +36,8 @@ pub enum Command {
     /// Gust response at one wind speed: rms, expected maxima and modal shares of every
     /// output in turbulence (the case's `turbulence` section).
     Response(ResponseArgs),
+    /// Gain and delay margins of the winch loop at one wind speed (a case with `control`).
+    Margins(MarginsArgs),
 }
 
 /// Options every command that reads a case takes.
@@ -68,6 +70,18 @@ pub struct AnalyzeArgs {
     /// Also show the low modes' eigenvalues for finite-difference steps h·{4, 2, 1, 1/2, 1/4}.
     #[arg(long)]
     pub fd_study: bool,
+}
+
+#[derive(Debug, Args)]
+pub struct MarginsArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Reference wind speed U [m/s].
+    #[arg(long, allow_negative_numbers = true, value_parser = user_number)]
+    pub wind: f64,
+    /// Write the JSON report here.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]

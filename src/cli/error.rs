@@ -55,6 +55,9 @@ pub enum CliError {
     /// lengths for a network (exit 1: an outcome of its trims).
     #[error(transparent)]
     System(#[from] crate::trim::system::SystemError),
+    /// Margins of a case without a controller (exit 2), or whose analyses failed (exit 1).
+    #[error(transparent)]
+    Margins(#[from] crate::margins::MarginError),
 }
 
 impl CliError {
@@ -69,6 +72,8 @@ impl CliError {
             Self::Analysis(AnalysisError::Trim(crate::trim::TrimError::InvalidWindSpeed(_))) => 2,
             Self::Simulate(e) if e.is_limit() => 2,
             Self::Simulate(_) => 1,
+            Self::Margins(crate::margins::MarginError::NoController) => 2,
+            Self::Margins(_) => 1,
             Self::Analysis(_)
             | Self::Converge(_)
             | Self::Bench(_)

@@ -8,6 +8,7 @@ pub mod check;
 pub mod compare;
 pub mod converge;
 pub mod error;
+pub mod margins;
 pub mod response;
 pub mod scan;
 pub mod simulate;
@@ -29,6 +30,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
         args::Command::Bench(a) => bench::run(a),
         args::Command::Scan(a) => scan::run(a),
         args::Command::Response(a) => response::run(a),
+        args::Command::Margins(a) => margins::run(a),
     }
 }
 

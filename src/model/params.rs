@@ -431,6 +431,29 @@ impl Model {
         Ok(self)
     }
 
+    /// The model with its controller retuned (the margins' scans, `src/margins`): gains
+    /// `gains`, latency τ_L = `latency` [s] (the Padé delay τ = τ_L + T_s/2 at the same
+    /// order; without a delay model the latency is only recorded). The layout is unchanged,
+    /// so None when the new loop would need other states (k_i zero where it was not, or
+    /// back), without a controller, or for a delay the Padé realisation refuses.
+    pub fn with_loop(&self, gains: super::control_case::Gains, latency: f64) -> Option<Model> {
+        let c = self.control.as_deref()?;
+        if (gains.ki != 0.0) != c.slots.integrator.is_some() {
+            return None;
+        }
+        let delay = match &c.delay {
+            None => None,
+            Some(p) => Some(super::control::Pade::new(p.order, latency + 0.5 * c.sample_period)?),
+        };
+        let mut retuned = c.clone();
+        retuned.gains = gains;
+        retuned.latency = latency;
+        retuned.delay = delay;
+        let mut model = self.clone();
+        model.control = Some(Box::new(retuned));
+        Some(model)
+    }
+
     /// The winch controller, if the model has one.
     pub fn control(&self) -> Option<&super::control::Controller> {
         self.control.as_deref()
