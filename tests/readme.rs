@@ -194,10 +194,18 @@ fn synopsis_lists_every_option_of_every_command_and_no_other() {
 /// A synopsis line made concrete: `[`…`]` groups kept (every option is exercised), the
 /// placeholders replaced by small values, file and folder outputs put in `tmp`.
 fn concrete(line: &str, tmp: &TempDir, k: usize) -> Vec<String> {
-    let baseline = repo().join("cases/baseline.json").to_string_lossy().into_owned();
     let cleaned = line.replace(['[', ']'], " ").replace('…', " ");
     let tokens: Vec<&str> = cleaned.split_whitespace().skip(1).collect();
     let command = tokens[0];
+    // `margins` needs a winch loop: the network case with a controller (g_base: unstable,
+    // so the report is the short one) instead of the single-tether baseline.
+    let network = command == "margins";
+    let baseline = match network {
+        true => repo().join("cases/lar-b-symmetric.json"),
+        false => repo().join("cases/baseline.json"),
+    }
+    .to_string_lossy()
+    .into_owned();
     let mut args = vec![command.to_string()];
     let mut previous = "";
     for &t in &tokens[1..] {
@@ -208,6 +216,7 @@ fn concrete(line: &str, tmp: &TempDir, k: usize) -> Vec<String> {
             "FILE.npy" => tmp.path(&format!("out-{k}.npy")),
             "DIR" => tmp.path(&format!("dir-{k}")),
             "N" => "2".into(),
+            "KEY=VALUE" if network => "control.gains=g_base".into(),
             "KEY=VALUE" => "tether.elements=10".into(),
             "NAME:KEY=VALUE," => "relative:aerostat.added_mass.form=relative".into(),
             "PATH=START:STOP:STEP" => "aerostat.attachment.pitch_deg=-5:-3:1".into(),
