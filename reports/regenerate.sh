@@ -50,6 +50,12 @@ $bin response cases/lar-b-symmetric.json --wind 6 --set turbulence.gust_inertia=
 $bin response cases/lar-c-symmetric.json --wind 6 --set aerostat.added_mass.form=relative \
   --set turbulence.gust_inertia=true --out reports/response-lar-c-symmetric-U6-relative-gust-inertia \
   > reports/response-lar-c-symmetric-U6-relative-gust-inertia.txt
+# Winch control (issue 15, in progress): the margins of a stable gain set and of the thesis'
+# g_base, which loses stability with the ideal winch (the report says so and gives κ).
+$bin margins cases/lar-b-symmetric.json --wind 6 --set control.kp=0.5 --set control.ki=0.1 --set control.kd=0 \
+  --json reports/margins-lar-b-symmetric-U6-kp0.5.json > reports/margins-lar-b-symmetric-U6-kp0.5.txt
+$bin margins cases/lar-b-symmetric.json --wind 6 --set control.gains=g_base \
+  --json reports/margins-lar-b-symmetric-U6-g_base.json > reports/margins-lar-b-symmetric-U6-g_base.txt
 $bin sweep cases/baseline.json --response --out reports/response-sweep-baseline > reports/response-sweep-baseline.txt
 $bin simulate cases/baseline.json --wind 10 --turbulence --out reports/turbulence-mc-baseline-U10 \
   > reports/turbulence-mc-baseline-U10.txt
