@@ -8,6 +8,9 @@
 //!   variance), the magnitudes, the two plots and, for a spherical aerostat, the vortex
 //!   shedding (the force, each output's harmonic amplitude, and the table of its
 //!   sensitivity to the tethers' C_dn and n_t: [`crate::response::vortex_sensitivity`]);
+//!   with a winch controller, the outputs table has two more columns (the passive rms and
+//!   the ratio controlled/passive, [`crate::response::passive_ratio`]) after a sentence on
+//!   the passive response they compare with;
 //! - `response.json`: the JSON report ([`super::response_json`]);
 //! - `outputs.csv`: the CSV table ([`super::response_text::response_csv`]);
 //! - `psd.svg`, `transfer.svg`: the output PSDs and the gust transfer functions
@@ -21,7 +24,7 @@ use super::folder::Files;
 use super::html::{esc, Page};
 use super::plot::spectra::{draw_psd, draw_transfer, spectra, MARKER_SHARE};
 use super::response_json::ResponseReport;
-use super::response_text::{nearest_mode_text, response_csv, SENSITIVITY_NOTE};
+use super::response_text::{nearest_mode_text, ratio, response_csv, SENSITIVITY_NOTE};
 use super::ReportError;
 use crate::analysis::Analysis;
 use crate::format::fmt_num;
@@ -155,15 +158,24 @@ pub fn response_files(
 fn statistics(page: &mut Page, r: &Response) {
     page.h2("Outputs");
     page.p("rms: the standard deviation about the trim (mean) value; E[max |y − ȳ|]: the expected largest excursion over T (Rice/Davenport), – where there is no estimate (the reason follows the table); total rms: sqrt(mean² + rms²); shares: each mode's fraction of the variance (≥ 1 %; a cross term can make one negative). Where E[max] is a Monte Carlo median, its own 95 % confidence interval (order statistics of the records) follows it: mirror images and other seeds differ within it.");
+    if let Some(p) = &r.passive {
+        page.p(p.line().trim());
+    }
+    let compared = r.passive.is_some();
     let rows: Vec<Vec<String>> = r
         .outputs
         .iter()
         .map(|o| {
-            vec![
-                o.name.clone(),
-                o.unit.to_string(),
-                fmt_num(o.mean),
-                fmt_num(o.rms),
+            let mut row = vec![o.name.clone(), o.unit.to_string(), fmt_num(o.mean), fmt_num(o.rms)];
+            if compared {
+                let p = o.passive.unwrap_or(crate::response::passive_ratio::PassiveRatio {
+                    passive_rms: None,
+                    ratio_to_passive: None,
+                });
+                row.push(p.passive_rms.map(fmt_num).unwrap_or_else(|| "–".into()));
+                row.push(ratio(p.ratio_to_passive));
+            }
+            row.extend([
                 o.rate_rms.map(fmt_num).unwrap_or_else(|| "infinite".into()),
                 opt(o.zero_crossing_rate),
                 opt(o.expected_max),
@@ -175,24 +187,28 @@ fn statistics(page: &mut Page, r: &Response) {
                 },
                 fmt_num(o.total_rms),
                 shares(o),
-            ]
+            ]);
+            row
         })
         .collect();
-    page.table(
-        &[
-            "output",
-            "unit",
-            "mean",
-            "rms",
+    let passive_columns: &[&str] = if compared {
+        &["passive rms", "controlled/passive"]
+    } else {
+        &[]
+    };
+    let header: Vec<&str> = ["output", "unit", "mean", "rms"]
+        .into_iter()
+        .chain(passive_columns.iter().copied())
+        .chain([
             "rate rms [unit/s]",
             "ν₀ [1/s]",
             "E[max |y − ȳ|]",
             "Monte Carlo median, 95 % CI",
             "total rms",
             "modes (share of the variance)",
-        ],
-        &rows,
-    );
+        ])
+        .collect();
+    page.table(&header, &rows);
     let notes: Vec<String> = r
         .outputs
         .iter()

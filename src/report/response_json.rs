@@ -22,8 +22,18 @@
 //!                   mean), "rate_rms" | null (infinite), "zero_crossing_rate" ν₀ 1/s | null,
 //!                   "expected_max": E[max |y − ȳ|] over T | null, "expected_max_note"?,
 //!                   "total_rms": sqrt(mean² + rms²),
-//!                   "shares": [{ "mode", "block", "fraction" }] (≥ 1 % of the variance) }],
+//!                   "shares": [{ "mode", "block", "fraction" }] (≥ 1 % of the variance),
+//!                   "passive_rms"?, "ratio_to_passive"? (with a winch controller only:
+//!                   the passive rms of the same output and rms / passive_rms, null where
+//!                   the passive system has no such output (the winch outputs) or no
+//!                   stationary response) }],
 //!                  scalar outputs, in the row order of the exported C
+//!     "passive"?: {                                           with a winch controller only
+//!       "outcome": { "kind": "stationary" } | { "kind": "not_stationary", "status", "message" }
+//!                | { "kind": "failed", "reason" },
+//!       "payouts": [ΔL_j* m per winch], "trim_iterations": Newton iterations of the passive
+//!       trim from the controlled trim's state }  (the open loop at the controlled trim,
+//!                                                 RESPONSE.md 10.7; src/response/passive_ratio.rs)
 //!     "magnitudes": [{ "name": "payload.in_plane" | "payload.offset", "unit", "components",
 //!                      "mean", "rms": sqrt(Σ component variances), "total_rms" }],
 //!     "vortex": null | {                                    a sphere's shedding (section 5)
@@ -55,7 +65,9 @@
 //! `aerostat.alpha|beta` deg, `aerostat.fin<k>.alpha` deg, `tether.top_tension` and
 //! `tether.bottom_tension` N (single tether); `payload.x|y|z`, `payload.out_of_plane`,
 //! `payload.in_plane.azimuthal|zenithal` m, `leash.tension`, `tether<j>.tension` N
-//! (network; [`crate::response::outputs`]).
+//! (network; [`crate::response::outputs`]); with a winch controller `tether<j>.payout` m,
+//! `tether<j>.winch_speed` m/s and `tether<j>.winch_power` W (T̄_j L̇_j), whose `rms` is null
+//! where it is infinite (the pay-out reads white noise: gust inertia at P with k_d).
 
 use serde::Serialize;
 

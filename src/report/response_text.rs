@@ -5,6 +5,10 @@
 //! dominant_mode,dominant_fraction` (empty where undefined); magnitudes follow with their
 //! `mean`, `rms` and `total_rms` only.
 //!
+//! With a winch controller the table has two more columns, the passive rms and the ratio
+//! controlled/passive ([`crate::response::passive_ratio`]), '-' where there is none, and a
+//! line on the passive response they compare with.
+//!
 //! With vortex shedding the text ends with the harmonic amplitudes and, for `response`, the
 //! table of their sensitivity to the tethers' C_dn and n_t
 //! ([`crate::response::vortex_sensitivity`]): one row per variant, a failed variant with its
@@ -59,8 +63,17 @@ pub fn render_response(title: &str, r: &Response) -> String {
                 .unwrap_or_default()
         ));
     }
+    if let Some(p) = &r.passive {
+        t.push_str(&p.line());
+    }
+    let compared = r.passive.is_some();
+    let passive_header = if compared {
+        format!(" {:>12} {:>9}", "passive rms", "ratio")
+    } else {
+        String::new()
+    };
     t.push_str(&format!(
-        "\n  {:<28} {:>6} {:>12} {:>12} {:>12} {:>23}  dominant mode (share of variance)\n",
+        "\n  {:<28} {:>6} {:>12} {:>12}{passive_header} {:>12} {:>23}  dominant mode (share of variance)\n",
         "output", "unit", "mean", "rms", "E[max|dev|]", "MC median 95 % CI"
     ));
     for o in &r.outputs {
@@ -73,8 +86,13 @@ pub fn render_response(title: &str, r: &Response) -> String {
             (Some("monte_carlo"), Some(b)) => median_interval(b),
             _ => String::new(),
         };
+        let passive = match (compared, &o.passive) {
+            (true, Some(p)) => format!(" {:>12} {:>9}", cell(p.passive_rms), ratio(p.ratio_to_passive)),
+            (true, None) => format!(" {:>12} {:>9}", "-", "-"),
+            (false, _) => String::new(),
+        };
         t.push_str(&format!(
-            "  {:<28} {:>6} {:>12} {:>12} {:>12} {:>23}  {dominant}\n",
+            "  {:<28} {:>6} {:>12} {:>12}{passive} {:>12} {:>23}  {dominant}\n",
             o.name,
             o.unit,
             fmt_num(o.mean),
@@ -83,9 +101,14 @@ pub fn render_response(title: &str, r: &Response) -> String {
             interval,
         ));
     }
+    let blank = if compared {
+        format!(" {:>12} {:>9}", "", "")
+    } else {
+        String::new()
+    };
     for m in &r.magnitudes {
         t.push_str(&format!(
-            "  {:<28} {:>6} {:>12} {:>12} {:>12} {:>23}  magnitude of {} (its max: of ‖mean + fluctuation‖)\n",
+            "  {:<28} {:>6} {:>12} {:>12}{blank} {:>12} {:>23}  magnitude of {} (its max: of ‖mean + fluctuation‖)\n",
             m.name,
             m.unit,
             fmt_num(m.mean),
@@ -159,6 +182,11 @@ fn render_vortex(r: &Response) -> String {
         t.push_str(&render_sensitivity(rows));
     }
     t
+}
+
+/// A controlled/passive ratio, 4 decimals; '-' where there is none.
+pub fn ratio(v: Option<f64>) -> String {
+    v.map(|x| format!("{x:.4}")).unwrap_or_else(|| "-".into())
 }
 
 /// A value of a sensitivity row, '-' where the variant has none.

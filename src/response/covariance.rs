@@ -187,7 +187,7 @@ pub struct OutputCovariance {
 
 /// A noise gain below this (relative to the largest of B_n) is zero: C B_n ≠ 0 means an
 /// infinite rate variance.
-const NOISE_FEED_TOLERANCE: f64 = 1e-12;
+pub const NOISE_FEED_TOLERANCE: f64 = 1e-12;
 
 /// The statistics of the outputs C.
 pub fn output_statistics(

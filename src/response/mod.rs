@@ -10,6 +10,9 @@
 //! ([`covariance`]) → standard deviations `sqrt((C P Cᵀ)_ii)`, rates, expected maxima
 //! ([`maxima`]) and modal shares.
 //!
+//! With a winch controller, [`respond`] also computes the passive response at the
+//! controlled trim and each output's ratio to it ([`passive_ratio`], section 10.7).
+//!
 //! **Outcomes** ([`Status`]): a stationary response; none, because a mode is unstable or
 //! neutral (statistics need a Hurwitz A_a, section 1: the mode is named with its σ); none,
 //! because there is no turbulence (U = 0: frozen turbulence needs a mean wind).
@@ -23,6 +26,7 @@ pub mod maxima;
 pub mod modal_basis;
 pub mod monte_carlo;
 pub mod outputs;
+pub mod passive_ratio;
 pub mod reduced;
 pub mod stations;
 pub mod transfer;
@@ -131,6 +135,9 @@ pub struct OutputStatistics {
     /// a (independent of the turbulence), when there is one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub with_vortex_rms: Option<f64>,
+    /// With a winch controller: `passive_rms` and `ratio_to_passive` ([`passive_ratio`]).
+    #[serde(flatten)]
+    pub passive: Option<passive_ratio::PassiveRatio>,
 }
 
 /// A magnitude of several outputs (`payload.in_plane`, `payload.offset`).
@@ -173,6 +180,10 @@ pub struct Response {
     pub magnitudes: Vec<MagnitudeStatistics>,
     /// The spherical aerostat's vortex-shedding response (section 5), when it has one.
     pub vortex: Option<vortex::VortexResponse>,
+    /// With a winch controller ([`respond`] only): the passive response at the controlled
+    /// trim that the outputs' ratios compare with.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub passive: Option<passive_ratio::PassiveComparison>,
     /// The augmented system and output rows (for `--export-matrix` and the spectra).
     #[serde(skip)]
     pub system: Option<System>,
@@ -245,6 +256,7 @@ pub fn respond(case: &Case, model: &Model, analysis: &Analysis) -> Result<Respon
     let spec = case.turbulence.clone().unwrap_or_default();
     let mut response = respond_with(case, model, analysis, &spec, Maxima::MonteCarlo)?;
     vortex_sensitivity::attach(case, model, analysis, &mut response);
+    passive_ratio::attach(case, model, analysis, &spec, &mut response);
     Ok(response)
 }
 
@@ -282,6 +294,7 @@ pub fn respond_with(
         outputs: vec![],
         magnitudes: vec![],
         vortex: None,
+        passive: None,
         system: None,
     };
     let turbulent = response.stations.iter().any(Station::turbulent);
@@ -302,7 +315,9 @@ pub fn respond_with(
     let focal = focal_frame(case);
     if !turbulent {
         let (list, magnitudes) = outputs::outputs(model, focal.as_ref());
-        let (_, c) = outputs::linearize_outputs(model, &analysis.damping, u, &list, &analysis.trim.state, settings);
+        let (mut means, mut c) =
+            outputs::linearize_outputs(model, &analysis.damping, u, &list, &analysis.trim.state, settings);
+        outputs::rate_rows(&list, &mut means, &mut c, &analysis.state_matrix.a, None, 0.0);
         response.vortex = vortex::vortex_response(case, model, analysis, &list, &magnitudes, &c);
         response.status = Status::NoTurbulence {
             reason: if spec.intensity == 0.0 {
@@ -332,7 +347,15 @@ pub fn respond_with(
     )?;
     response.gust_inertia_stations = aug.gust_inertia_stations.clone();
     let (list, magnitudes) = outputs::outputs(&aug.model, focal.as_ref());
-    let (means, c) = outputs::linearize_outputs(&aug.model, &analysis.damping, u, &list, &aug.state, settings);
+    let (mut means, mut c) = outputs::linearize_outputs(&aug.model, &analysis.damping, u, &list, &aug.state, settings);
+    let white = outputs::rate_rows(
+        &list,
+        &mut means,
+        &mut c,
+        &aug.a,
+        Some(&aug.noise),
+        covariance::NOISE_FEED_TOLERANCE,
+    );
     response.vortex = vortex::vortex_response(case, model, analysis, &list, &magnitudes, &c);
     let harmonic_rms = |k: usize| response.vortex.as_ref().map(|v| v.outputs[k].rms);
     let (stats, summary, solution) = if frequency_only {
@@ -347,6 +370,10 @@ pub fn respond_with(
     };
     let basis = solution.as_ref().and_then(|s| s.modal.as_ref().map(|(_, b)| b));
     for (k, o) in list.iter().enumerate() {
+        if white[k] {
+            response.outputs.push(white_noise_output(o, means[k]));
+            continue;
+        }
         let (sigma, rate) = stats.sigma_and_rate(k);
         let max = maxima::expected_maximum(sigma, rate, spec.duration);
         response.outputs.push(OutputStatistics {
@@ -363,6 +390,7 @@ pub fn respond_with(
             total_rms: means[k].hypot(sigma),
             shares: stats.shares(k, analysis, basis),
             with_vortex_rms: harmonic_rms(k).map(|a| sigma.hypot(a)),
+            passive: None,
         });
     }
     for m in magnitudes {
@@ -390,6 +418,29 @@ pub fn respond_with(
         solution,
     });
     Ok(response)
+}
+
+/// The statistics of an output that reads white noise (a winch speed or power with
+/// `c_ΔL B_n ≠ 0`, [`outputs::rate_rows`]): infinite rms (null in JSON), no rate nor maxima.
+fn white_noise_output(o: &outputs::Output, mean: f64) -> OutputStatistics {
+    OutputStatistics {
+        name: o.name.clone(),
+        unit: o.unit,
+        mean,
+        rms: f64::INFINITY,
+        rate_rms: None,
+        zero_crossing_rate: None,
+        expected_max: None,
+        expected_max_method: None,
+        expected_max_note: Some(
+            "infinite variance: the pay-out reads a white-noise-driven state (c_ΔL B_n ≠ 0, gust inertia at P with k_d); a derivative filter or a winch lag makes it finite".into(),
+        ),
+        monte_carlo: None,
+        total_rms: f64::INFINITY,
+        shares: vec![],
+        with_vortex_rms: None,
+        passive: None,
+    }
 }
 
 /// Run the linear Monte Carlo of the maxima and fill in the outputs' bands (and the
@@ -453,6 +504,9 @@ fn run_maxima(
     match monte_carlo::run(&problem) {
         Ok(mc) => {
             for (o, band) in response.outputs.iter_mut().zip(&mc.outputs) {
+                if !o.rms.is_finite() {
+                    continue;
+                }
                 o.monte_carlo = Some(*band);
                 if o.expected_max.is_none() && o.rms > 0.0 {
                     o.expected_max = Some(band.median);

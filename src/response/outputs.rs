@@ -18,6 +18,14 @@
 //! - the payload's focal-plane errors [m] (NETWORK.md 12.1): `payload.out_of_plane` =
 //!   n̂ᵀe, `payload.in_plane.azimuthal` = ê_azᵀe, `payload.in_plane.zenithal` = ê_zeᵀe.
 //!
+//! - with a winch controller (RESPONSE.md sections 6.2 and 9), per tether j after the
+//!   payload's errors: `tether<j>.payout` [m] = ΔL_j(z) (its mean the static pay-out ΔL_j*),
+//!   `tether<j>.winch_speed` [m/s] = L̇_j = ∇ΔL_j·ż and `tether<j>.winch_power` [W] =
+//!   T_j L̇_j (T_j the tension of element j.1, at the winch; positive paying out). At the trim
+//!   both rates are 0 and their rows are exact products ([`rate_rows`]): `c_ΔL A_a` and
+//!   `T̄_j c_ΔL A_a` (first order, L̇̄ = 0). The speed reads white noise where `c_ΔL B_n ≠ 0`
+//!   (k_d with gust inertia at P): its variance is then infinite.
+//!
 //! **Magnitudes** (not linear: no row of C): `payload.in_plane` = ‖e_∥‖ with rms
 //! `sqrt(σ_az² + σ_ze²)`, and `payload.offset` = ‖e‖ with rms `sqrt(trace Σ_e)` (over the
 //! orthonormal n̂, ê_az, ê_ze components), from the covariance of their components
@@ -54,6 +62,12 @@ pub enum Quantity {
         axis: Vector3<f64>,
         desired: Vector3<f64>,
     },
+    /// The controller's pay-out ΔL of line `line` [m].
+    Payout { line: usize },
+    /// L̇ of line `line` [m/s]; its row is set by [`rate_rows`].
+    WinchSpeed { line: usize },
+    /// T L̇ of line `line` (T of its element 1) [W]; its row is set by [`rate_rows`].
+    WinchPower { line: usize },
 }
 
 /// One scalar output.
@@ -183,7 +197,82 @@ pub fn outputs(model: &Model, focal: Option<&FocalFrame>) -> (Vec<Output>, Vec<M
             components: vec![first, first + 1, first + 2],
         });
     }
+    if let Some(control) = model.control() {
+        for winch in &control.winches {
+            let line = winch.line;
+            let name = &model.lines()[line].name;
+            for (tail, unit, quantity) in [
+                ("payout", "m", Quantity::Payout { line }),
+                ("winch_speed", "m/s", Quantity::WinchSpeed { line }),
+                ("winch_power", "W", Quantity::WinchPower { line }),
+            ] {
+                out.push(Output {
+                    name: format!("{name}.{tail}"),
+                    unit,
+                    quantity,
+                });
+            }
+        }
+    }
     (out, magnitudes)
+}
+
+/// The time step [s] of the directional difference of ΔL along ż in [`evaluate`].
+const RATE_STEP: f64 = 1e-6;
+
+/// L̇ of line `line` at `z`: the central difference of ΔL along ż = f(z).
+fn winch_speed(model: &Model, damping: &ElementDamping, u: f64, line: usize, z: &[f64]) -> f64 {
+    let Some(control) = model.control() else {
+        return 0.0;
+    };
+    let zdot = crate::model::state_derivative(model, damping, u, z);
+    let along = |h: f64| -> Vec<f64> { z.iter().zip(&zdot).map(|(x, v)| x + h * v).collect() };
+    (control.payout(line, &along(RATE_STEP)) - control.payout(line, &along(-RATE_STEP))) / (2.0 * RATE_STEP)
+}
+
+/// Set the rows and means of the winch speeds and powers from the pay-out rows: the speed's
+/// row `c_ΔL A_a` (the time derivative of ΔL along the linear dynamics `ż = A_a z`) and the
+/// power's `T̄ c_ΔL A_a` (T̄ the trim tension of element 1, `means` of its tension output);
+/// both means 0 (a rest state). Returns, per output, whether it reads white noise
+/// (`c B_n ≠ 0`, relative tolerance `tolerance` of max|B_n|·max|c_ΔL A_a|): its variance
+/// is then infinite.
+pub fn rate_rows(
+    outputs: &[Output],
+    means: &mut [f64],
+    c: &mut DMatrix<f64>,
+    a: &DMatrix<f64>,
+    noise: Option<&DMatrix<f64>>,
+    tolerance: f64,
+) -> Vec<bool> {
+    let find = |want: &dyn Fn(&Quantity) -> bool| outputs.iter().position(|o| want(&o.quantity));
+    let mut white = vec![false; outputs.len()];
+    let scale = noise.map_or(0.0, |b| crate::numeric::max_abs(b.iter().copied()));
+    for (k, o) in outputs.iter().enumerate() {
+        let (line, power) = match o.quantity {
+            Quantity::WinchSpeed { line } => (line, false),
+            Quantity::WinchPower { line } => (line, true),
+            _ => continue,
+        };
+        let payout = find(&|q| *q == Quantity::Payout { line }).expect("a winch speed has its pay-out output");
+        let factor = if power {
+            let t = find(&|q| *q == Quantity::Tension { line, element: 1 })
+                .expect("a winch's tether has its tension output");
+            means[t]
+        } else {
+            1.0
+        };
+        let row = c.row(payout) * a;
+        if let Some(b) = noise {
+            let norm = crate::numeric::max_abs(row.iter().copied());
+            let feed = c.row(payout) * b;
+            white[k] = feed
+                .iter()
+                .any(|v| v.abs() > tolerance * scale * norm.max(f64::MIN_POSITIVE));
+        }
+        c.set_row(k, &(row * factor));
+        means[k] = 0.0;
+    }
+    white
 }
 
 /// The values of `outputs` at state `z`.
@@ -222,6 +311,11 @@ pub fn evaluate(
                 axis,
                 desired,
             } => (Vector3::new(z[position[0]], z[position[1]], z[position[2]]) - desired).dot(axis),
+            Quantity::Payout { line } => model.control().map_or(0.0, |c| c.payout(*line, z)),
+            Quantity::WinchSpeed { line } => winch_speed(model, damping, u, *line, z),
+            Quantity::WinchPower { line } => {
+                loads.lines[*line].elements[0].tension * winch_speed(model, damping, u, *line, z)
+            }
         })
         .collect()
 }
