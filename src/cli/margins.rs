@@ -114,6 +114,12 @@ fn render(title: &str, m: &Margins) -> String {
     if let Some(n) = &m.delay_margin_note {
         t.push_str(&format!("  none: {n}\n"));
     }
+    t.push('\n');
+    match (&m.loop_transfer, &m.loop_transfer_note) {
+        (Some(r), _) => t.push_str(&crate::margins::loop_text::render(r)),
+        (None, Some(n)) => t.push_str(&format!("loop transfer: none: {n}\n")),
+        (None, None) => {}
+    }
     t.push_str(&format!("\n{} evaluations (trim + eigen-analysis)\n", m.evaluations));
     t
 }

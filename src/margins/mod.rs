@@ -21,10 +21,18 @@
 //!   bisected), and no delay margin.
 //!
 //! The crossing mode is the most unstable mode (largest σ, then name) at the bracket's
-//! unstable end. Not built yet: RESPONSE.md §8's frequency-domain cross-check (eigenloci
-//! of L(jω)) and the loop-at-a-time margins.
+//! unstable end.
+//! - **Frequency domain** ([`loop_transfer`]): the loop transfer L(jω) of the plant at the
+//!   nominal controlled trim ([`plant`]): its eigenloci's κ crossings beside the bisection's
+//!   κ_up (compared within the bisection's bracket), the exact-delay margin beside the
+//!   Padé bisection's, and the loop-at-a-time margins. A case whose passive model does not
+//!   have the controller's mechanical layout (auxiliary states) has none (a note).
 
 pub mod bisect;
+pub mod loop_text;
+pub mod loop_transfer;
+pub mod plant;
+pub mod resolvent;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -56,6 +64,8 @@ pub enum MarginError {
     NoController,
     #[error("control: the loop at {what} cannot be built with the case's states")]
     Retune { what: String },
+    #[error("the loop transfer: {0}")]
+    LoopTransfer(#[from] loop_transfer::LoopTransferError),
     #[error("at {what}: {source}")]
     Analysis {
         what: String,
@@ -180,6 +190,9 @@ pub struct Margins {
     /// τ_L [s]; null without a stable nominal loop or a delay model, or when none up to the cap.
     pub delay_margin: Option<Margin>,
     pub delay_margin_note: Option<String>,
+    /// The frequency-domain report (null with a note when the plant cannot be built).
+    pub loop_transfer: Option<loop_transfer::LoopReport>,
+    pub loop_transfer_note: Option<String>,
     /// Trim + analysis evaluations made.
     pub evaluations: usize,
 }
@@ -360,6 +373,21 @@ pub fn margins(model: &Model, wind_speed: f64, settings: &Settings) -> Result<Ma
     let mut scans = scans.into_iter().collect::<Result<Vec<_>, _>>()?.into_iter();
     let mut next = || scans.next().expect("four scans");
     let gain_margin = next();
+    let bisection = loop_transfer::Bisection {
+        kappa_upper: gain_margin
+            .upper
+            .as_ref()
+            .map(|m| (m.value, m.stable_side, m.unstable_side)),
+        delay_margin: delay_margin.as_ref().map(|m| m.value),
+    };
+    let (loop_transfer, loop_transfer_note) = match plant::Plant::at(model, &a, settings) {
+        Ok(p) => {
+            let lt = loop_transfer::LoopTransfer::new(&p, c);
+            (Some(loop_transfer::report(&lt, nominal.stable, bisection)?), None)
+        }
+        Err(e @ plant::PlantError::Layout { .. }) => (None, Some(e.to_string())),
+        Err(e) => return Err(loop_transfer::LoopTransferError::from(e).into()),
+    };
     let per_gain = PerGain {
         kp: next(),
         ki: next(),
@@ -384,6 +412,8 @@ pub fn margins(model: &Model, wind_speed: f64, settings: &Settings) -> Result<Ma
         per_gain,
         delay_margin,
         delay_margin_note,
+        loop_transfer,
+        loop_transfer_note,
         evaluations: l.count.load(Ordering::Relaxed),
     })
 }
