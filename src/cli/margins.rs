@@ -10,7 +10,7 @@ use crate::budget::Estimate;
 use crate::format::fmt_num;
 use crate::margins::{margins, Check, Failing, GainMargins, Margin, MarginError, Margins};
 use crate::model::load_case_recorded;
-use crate::report::write::write_atomic;
+use crate::report::write::{check_target, write_atomic};
 
 /// The evaluations of a full report, for the run-time estimate.
 const EVALUATIONS: f64 = 200.0;
@@ -20,6 +20,9 @@ pub fn run(args: &MarginsArgs) -> Result<(), CliError> {
     super::speeds::single("--wind", args.wind)?;
     if !case.control.as_ref().is_some_and(|c| c.enabled) {
         return Err(MarginError::NoController.into());
+    }
+    if let Some(path) = &args.json {
+        check_target(path)?;
     }
     Estimate::sequential(case.budget_elements(), EVALUATIONS).check("margins", args.case.allow_long)?;
     let model = crate::trim::system::model_of(&case)?;

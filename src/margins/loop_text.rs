@@ -22,11 +22,16 @@ pub fn render(r: &LoopReport) -> String {
         .map(|g| format!("κ {} at ω {}", fmt_num(g.kappa), fmt_num(g.omega)))
         .collect();
     t.push_str(&format!(
-        "  eigenloci on the negative real axis (model's delay): {}\n",
+        "  eigenloci on the negative real axis (model's delay, κ ≤ {}): {}{}\n",
+        fmt_num(super::GAIN_CAP),
         if crossings.is_empty() {
             "none".into()
         } else {
             crossings.join(", ")
+        },
+        match r.kappa_crossings_above_cap {
+            0 => String::new(),
+            k => format!(" ({k} more above the cap, not listed)"),
         }
     ));
     t.push_str(&format!(

@@ -27,11 +27,14 @@
 //! An unstable nominal loop has no margins (section 8): the crossings are still reported
 //! (the frequencies at which |λ| = 1), the margins are null with the reason.
 
+use std::cell::RefCell;
+use std::collections::HashMap;
+
 use nalgebra::{DMatrix, Matrix2, Matrix3};
 use serde::Serialize;
 
 use super::plant::Plant;
-use super::resolvent::{Resolvent, C64};
+use super::resolvent::{Resolvent, Transfer, C64};
 use crate::model::control::Controller;
 
 /// The lowest frequency of the grid [rad/s].
@@ -57,7 +60,10 @@ pub struct LoopTransfer<'a> {
     pub plant: &'a Plant,
     pub controller: &'a Controller,
     resolvent: Resolvent,
-    rhs: DMatrix<f64>,
+    /// `C_e (jωI − A_p)⁻¹ B_u`, undelayed, ungained.
+    errors: Transfer,
+    /// Its values by ω (bits): the grid is visited by several branches and loops.
+    memo: RefCell<HashMap<u64, Matrix3<C64>>>,
 }
 
 /// k(jω) of the controller (see the module doc).
@@ -90,24 +96,36 @@ pub fn delay(c: &Controller, which: Delay, omega: f64) -> C64 {
 
 impl<'a> LoopTransfer<'a> {
     pub fn new(plant: &'a Plant, controller: &'a Controller) -> Self {
+        let resolvent = Resolvent::new(&plant.a);
+        let errors = resolvent.transfer(&plant.b_u, &plant.c_e);
         Self {
             plant,
             controller,
-            resolvent: Resolvent::new(&plant.a),
-            rhs: plant.b_u.clone(),
+            resolvent,
+            errors,
+            memo: RefCell::new(HashMap::new()),
         }
     }
 
     /// `C_e (jωI − A_p)⁻¹ B` for any input matrix B (n × m): the passive error response.
     pub fn passive_error(&self, omega: f64, b: &DMatrix<f64>) -> Option<DMatrix<C64>> {
-        let x = self.resolvent.solve(omega, b)?;
-        Some(self.plant.c_e.map(C64::from) * x)
+        self.resolvent.transfer(b, &self.plant.c_e).at(omega)
     }
 
     /// G(jω) (3 × 3).
     pub fn plant_transfer(&self, omega: f64, which: Delay) -> Option<Matrix3<C64>> {
-        let g = self.passive_error(omega, &self.rhs)? * delay(self.controller, which, omega);
-        Some(Matrix3::from_fn(|i, j| g[(i, j)]))
+        let key = omega.to_bits();
+        let cached = self.memo.borrow().get(&key).copied();
+        let undelayed = match cached {
+            Some(g) => g,
+            None => {
+                let g = self.errors.at(omega)?;
+                let g = Matrix3::from_fn(|i, j| g[(i, j)]);
+                self.memo.borrow_mut().insert(key, g);
+                g
+            }
+        };
+        Some(undelayed * delay(self.controller, which, omega))
     }
 
     /// L(jω) = −G K (3 × 3).
@@ -278,8 +296,12 @@ pub struct LoopReport {
     pub grid_points: usize,
     pub omega_min: f64,
     pub omega_max: f64,
-    /// With the model's delay: every κ where an eigenlocus crosses the negative real axis.
+    /// With the model's delay: every κ ≤ [`super::GAIN_CAP`] where an eigenlocus crosses
+    /// the negative real axis (ascending in ω).
     pub kappa_crossings: Vec<GainCrossing>,
+    /// The crossings at κ above the cap, not listed: there |λ| < 1/GAIN_CAP, and far above
+    /// it (|λ| near round-off) their places are noise.
+    pub kappa_crossings_above_cap: usize,
     /// Stable nominal loop: the smallest crossing κ > 1, the largest κ < 1.
     pub kappa_upper: Option<f64>,
     pub kappa_lower: Option<f64>,
@@ -376,6 +398,9 @@ pub fn report(lt: &LoopTransfer, stable: bool, bisection: Bisection) -> Result<L
             branch,
         })
         .collect();
+    let listed = kappa_crossings.len();
+    kappa_crossings.retain(|g| g.kappa <= super::GAIN_CAP);
+    let kappa_crossings_above_cap = listed - kappa_crossings.len();
     kappa_crossings.sort_by(|a, b| a.omega.total_cmp(&b.omega).then(a.branch.cmp(&b.branch)));
     let (kappa_upper, kappa_lower) = if stable {
         (
@@ -511,6 +536,7 @@ pub fn report(lt: &LoopTransfer, stable: bool, bisection: Bisection) -> Result<L
         omega_min: omegas.first().copied().unwrap_or(OMEGA_MIN),
         omega_max: omegas.last().copied().unwrap_or(OMEGA_MIN),
         kappa_crossings,
+        kappa_crossings_above_cap,
         kappa_upper,
         kappa_lower,
         kappa_upper_bisection,

@@ -32,8 +32,17 @@ pub enum Delivery {
     Stream,
 }
 
-/// Write `bytes` to `path` (see the module docs for what happens to each kind of target).
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Delivery, ReportError> {
+/// Where [`write_atomic`] would put the bytes.
+enum Target {
+    Stream(std::path::PathBuf),
+    File {
+        target: std::path::PathBuf,
+        existing: Option<std::fs::Metadata>,
+    },
+}
+
+/// Resolve `path` and decide how it is written, refusing what is never written.
+fn classify(path: &Path) -> Result<Target, ReportError> {
     let io = |source| ReportError::Io {
         path: path.display().to_string(),
         source,
@@ -55,13 +64,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Delivery, ReportError> 
         }
         if !t.is_file() {
             return match special_kind(&t) {
-                Special::Stream => stream(&target, bytes).map(|()| Delivery::Stream).map_err(io),
+                Special::Stream => Ok(Target::Stream(target)),
                 Special::Refused(kind) => Err(refuse(kind)),
             };
         }
-    }
-    // A case file this run read is never overwritten (`--json cases/baseline.json`).
-    if existing.is_some() {
+        // A case file this run read is never overwritten (`--json cases/baseline.json`).
         if let Ok(canonical) = std::fs::canonicalize(&target) {
             if crate::model::load::inputs_read().contains(&canonical) {
                 return Err(ReportError::Protected {
@@ -71,8 +78,47 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Delivery, ReportError> 
             }
         }
     }
-    let (Some(dir), Some(name)) = (target.parent(), target.file_name()) else {
+    if target.parent().is_none() || target.file_name().is_none() {
         return Err(refuse("a file system root"));
+    }
+    Ok(Target::File { target, existing })
+}
+
+/// Check, before any work, that [`write_atomic`] would accept `path`: the same resolution
+/// and refusals (a folder, a socket, a block device, a case file this run read, a root),
+/// and an existing ancestor of the target's folder that is a folder. Nothing is written.
+pub fn check_target(path: &Path) -> Result<(), ReportError> {
+    let Target::File { target, .. } = classify(path)? else {
+        return Ok(());
+    };
+    let mut dir = target.parent().map(Path::to_path_buf);
+    while let Some(d) = dir {
+        match std::fs::metadata(&d) {
+            Ok(m) if m.is_dir() => return Ok(()),
+            Ok(_) => {
+                return Err(ReportError::NotAFile {
+                    path: path.display().to_string(),
+                    kind: format!("below {}, which is not a folder", d.display()),
+                })
+            }
+            Err(_) => dir = d.parent().map(Path::to_path_buf),
+        }
+    }
+    Ok(())
+}
+
+/// Write `bytes` to `path` (see the module docs for what happens to each kind of target).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Delivery, ReportError> {
+    let io = |source| ReportError::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    let (target, existing) = match classify(path)? {
+        Target::Stream(target) => return stream(&target, bytes).map(|()| Delivery::Stream).map_err(io),
+        Target::File { target, existing } => (target, existing),
+    };
+    let (Some(dir), Some(name)) = (target.parent(), target.file_name()) else {
+        unreachable!("classify refuses a root");
     };
     std::fs::create_dir_all(dir).map_err(io)?;
     let _lock = ParentLock::acquire(dir).map_err(io)?;
