@@ -222,3 +222,35 @@ fn refusals() {
     let bad = parse_case(&base, "baseline.json", &["control.gains=g_base".into()]).expect_err("single tether");
     assert!(bad.to_string().contains("control"), "{bad}");
 }
+
+/// NETWORK.md §5.1: a result that hinges on the chain's high harmonics must be shown again
+/// with node-velocity drag lumping before it is believed. The thesis' g_base loses
+/// stability with the ideal winch in the tethers' FIRST axial modes (measured: tether 1
+/// ζ −0.483 at ω_n 12.9 rad/s, element-mean drag, 20 elements; −0.483 with node drag; −0.534
+/// with node drag and 40 elements), not in an unresolved harmonic, and without any delay
+/// (delay_model none) still (ζ −0.017): the instability is the ideal winch's k_d·s on the
+/// axial spring, not a discretization or delay artefact.
+#[test]
+fn g_base_fails_in_the_first_axial_modes_whatever_the_drag_lumping_and_without_delay() {
+    for variant in [
+        ["control.gains=g_base", "network.rope.drag_lumping=node"],
+        ["control.gains=g_base", "control.delay_model=none"],
+    ] {
+        let (model, settings) = model(&variant);
+        let a = analyze(&model, WIND, &settings).expect("analysis");
+        assert!(!a.stable(), "{variant:?}: unstable");
+        let failing: Vec<&str> = a
+            .modes()
+            .filter(|m| m.metrics.sigma > 0.0 && m.resolved)
+            .map(|m| m.name.as_str())
+            .collect();
+        assert!(
+            failing.iter().any(|n| n.contains("axial.h1")),
+            "{variant:?}: the first axial modes fail: {failing:?}"
+        );
+        assert!(
+            failing.iter().all(|n| n.contains("axial.h1")),
+            "{variant:?}: nothing else fails: {failing:?}"
+        );
+    }
+}

@@ -11,6 +11,7 @@
 //!     analysis' A_cl equals (I + L)⁻¹ times the passive one (same Padé delay) to 1e-8
 //!     relative, at several ω (§10 check 7);
 //! (d) loop at a time: tethers 2 and 3 (mirror images) have the same l_j(jω) and margins;
+//! (e) the quasi-static loop gain formula below the modes, and the ω/k_i limit;
 //! and C_e analytic = the controller's error by differences; the exact-delay margin is
 //! near the Padé one, at the crossing mode's frequency.
 
@@ -164,4 +165,51 @@ fn the_error_rows_and_the_mirror_loops_agree() {
         assert!((lhs - rhs).norm() <= 1e-10 * lhs.norm(), "ω {w}: {lhs} vs {rhs}");
     }
     let _ = &s.case;
+}
+
+/// (e) The quasi-static limit (issue 15 "Correctness"; RESPONSE.md §10 checks 6–7): below
+/// the system's modes the loop is the controller on the static plant,
+/// `L ≈ −G(0) k(jω)` with `G(0) = −C_e A_p⁻¹ B_u`, so the controlled error to a slow force
+/// on P is `(I − G(0) k(jω))⁻¹` times the passive one, and with integral control it vanishes
+/// like ω/k_i. The closed loop comes from the analysis' A_cl (its own finite differences,
+/// Padé states included); the prediction from the plant's static gain alone. The
+/// prediction's only neglect is G's change since ω = 0 (structure and delay), so the
+/// tolerance is 3 × the measured `‖G(jω) − G(0)‖/‖G(0)‖` at that ω (first order in it).
+#[test]
+fn below_the_modes_the_loop_gain_formula_holds_and_the_error_vanishes_like_omega_over_ki() {
+    let s = setup();
+    let lt = lt(s);
+    let c = s.model.control().unwrap();
+    let a_cl = &s.analysis.state_matrix.a;
+    let (n, n_cl) = (s.plant.a.nrows(), a_cl.nrows());
+    let a_inv_b = s.plant.a.clone().lu().solve(&s.plant.b_u).expect("A_p regular");
+    let g0_real = -(&s.plant.c_e * a_inv_b);
+    let g0 = Matrix3::<C64>::from_fn(|i, j| C64::from(g0_real[(i, j)]));
+    let mut b_cl = DMatrix::zeros(n_cl, 3);
+    b_cl.view_mut((0, 0), (n, 3)).copy_from(&s.plant.b_p);
+    let mut c_cl = DMatrix::zeros(3, n_cl);
+    c_cl.view_mut((0, 0), (3, n)).copy_from(&s.plant.c_e);
+    let closed = Resolvent::new(a_cl).transfer(&b_cl, &c_cl);
+    let one = Matrix3::<C64>::identity();
+    for w in [1e-3, 3e-3, 1e-2] {
+        let e_cl = closed.at(w).expect("closed loop");
+        let e_p = lt.passive_error(w, &s.plant.b_p).expect("passive");
+        let k = gain(c, w);
+        let inv = (one - g0 * k).try_inverse().expect("I − G(0)k regular");
+        let predicted = DMatrix::from_fn(3, 3, |i, j| inv[(i, j)]) * &e_p;
+        let g = lt.plant_transfer(w, Delay::Model).expect("G");
+        let drift = (g - g0).norm() / g0.norm();
+        let rel = (&predicted - &e_cl).norm() / e_cl.norm();
+        assert!(
+            rel <= 3.0 * drift + 1e-9,
+            "ω {w}: formula off by {rel}, G drift {drift}"
+        );
+        // ω/k_i: G(0) ≈ −I (within ~3 %, test (b)) and |k_p jω| ≪ k_i at these ω.
+        let ratio = e_cl.norm() / e_p.norm();
+        let expected = w / c.gains.ki;
+        assert!(
+            (ratio / expected - 1.0).abs() < 0.1,
+            "ω {w}: ‖e_cl‖/‖e_p‖ = {ratio} vs ω/k_i = {expected}"
+        );
+    }
 }

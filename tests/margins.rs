@@ -5,6 +5,7 @@
 //!   bisection's own retuned models) 1 % inside (stable) and outside (unstable);
 //! - g_base (unstable nominal loop): the report says so, names the axial modes, gives the
 //!   largest stable κ < 1 (verified the same way), and no delay margin;
+//! - the margin is the crossing mode's σ = 0, which the loop transfer's eigenloci find to 1e-6;
 //! - the CLI: a case without `control` exits 2 naming `control`; `--json` writes the
 //!   contract's fields.
 
@@ -68,6 +69,24 @@ fn a_stable_loop_has_verified_gain_and_delay_margins() {
         "κ_up·1.01 = {} is unstable",
         1.01 * up.value
     );
+
+    // The σ = 0 refinement (RESPONSE.md §10 check 8): the eigenvalue margin and the loop
+    // transfer's eigenloci crossing agree to 1e-6 (measured ~1e-9: both come from the same
+    // central differences; the rest is the refinements' tolerances).
+    assert!(
+        matches!(up.refinement, aerostab::margins::refine::Refined::Root { .. }),
+        "{:?}",
+        up.refinement
+    );
+    let lt = m.loop_transfer.as_ref().expect("the loop transfer");
+    let rel = lt.kappa_upper_relative_difference.expect("both κ_up");
+    assert!(
+        rel < 1e-6,
+        "κ_up eigenvalues {} vs eigenloci {:?}: {rel}",
+        up.value,
+        lt.kappa_upper
+    );
+    assert_eq!(lt.kappa_upper_in_bracket, Some(true));
 
     // k_d = 0: scaling it alone changes nothing, so it has no margin and says why.
     assert!(m.per_gain.kd.upper.is_none() && m.per_gain.kd.lower.is_none());

@@ -8,6 +8,7 @@ use super::error::CliError;
 use super::out;
 use crate::budget::Estimate;
 use crate::format::fmt_num;
+use crate::margins::refine::Refined;
 use crate::margins::{margins, Check, Failing, GainMargins, Margin, MarginError, Margins};
 use crate::model::load_case_recorded;
 use crate::report::write::{check_target, write_atomic};
@@ -55,8 +56,12 @@ fn check(c: &Check) -> String {
 }
 
 fn margin_line(label: &str, unit: &str, m: &Margin) -> String {
+    let how = match &m.refinement {
+        Refined::Root { iterations, .. } => format!("σ = 0 in {iterations} steps"),
+        Refined::Unrefined { reason } => format!("bisection midpoint: {reason}"),
+    };
     format!(
-        "  {label:<14} {}{unit}  [stable {} | unstable {}]  crossing: {}  checks: {}, {}\n",
+        "  {label:<14} {}{unit} ({how})  [bisection: stable {} | unstable {}]  crossing: {}  checks: {}, {}\n",
         fmt_num(m.value),
         fmt_num(m.stable_side),
         fmt_num(m.unstable_side),
@@ -85,7 +90,7 @@ fn gains_block(name: &str, g: &GainMargins) -> String {
 
 fn render(title: &str, m: &Margins) -> String {
     let mut t = format!(
-        "{title}, U = {} m/s\nloop: k_p {} k_i {} 1/s k_d {} s, τ_L = {} s, delay {}; bisection to {} relative; κ in [{}, {}], τ_L up to {} s\n\n",
+        "{title}, U = {} m/s\nloop: k_p {} k_i {} 1/s k_d {} s, τ_L = {} s, delay {}; bisection of the verdict to {} relative, then σ = 0 of the crossing mode to {} relative; κ in [{}, {}], τ_L up to {} s\n\n",
         fmt_num(m.wind_speed),
         fmt_num(m.kp),
         fmt_num(m.ki),
@@ -93,6 +98,7 @@ fn render(title: &str, m: &Margins) -> String {
         fmt_num(m.latency),
         m.delay_model,
         fmt_num(m.tolerance),
+        fmt_num(crate::margins::refine::ROOT_TOLERANCE),
         fmt_num(m.gain_floor),
         fmt_num(m.gain_cap),
         fmt_num(m.delay_cap)

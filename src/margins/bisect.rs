@@ -88,6 +88,7 @@ mod tests {
             value,
             stable: value < edge,
             failing: vec![],
+            spectrum: vec![],
         })
     }
 

@@ -35,7 +35,7 @@ pub fn render(r: &LoopReport) -> String {
         }
     ));
     t.push_str(&format!(
-        "  all gains: upper κ {} (bisection {}, relative difference {}, inside its bracket: {}), lower κ {}\n",
+        "  all gains: upper κ {} (eigenvalues {}, relative difference {}, inside the checked interval: {}), lower κ {}\n",
         opt(r.kappa_upper),
         opt(r.kappa_upper_bisection),
         opt(r.kappa_upper_relative_difference),

@@ -308,7 +308,8 @@ pub struct LoopReport {
     /// The bisection's κ_up beside it, and |κ_freq/κ_bisection − 1|.
     pub kappa_upper_bisection: Option<f64>,
     pub kappa_upper_relative_difference: Option<f64>,
-    /// Whether the frequency-domain κ_up lies inside the bisection's bracket.
+    /// Whether the frequency-domain κ_up lies inside the interval the bisection's checks
+    /// verified (κ_up ∓ 1 %).
     pub kappa_upper_in_bracket: Option<bool>,
     /// With the exact delay at the case's latency: every |λ| = 1 crossing.
     pub unit_crossings: Vec<UnitCrossing>,
@@ -372,7 +373,8 @@ pub fn loop_at_a_time(l: &Matrix3<C64>, j: usize) -> Option<C64> {
 /// The bisection's side of the comparison.
 #[derive(Debug, Clone, Copy)]
 pub struct Bisection {
-    /// κ_up (midpoint) and its bracket.
+    /// κ_up (the σ = 0 root, else the bisection's midpoint) and the interval its checks
+    /// verified (stable at one end, unstable at the other).
     pub kappa_upper: Option<(f64, f64, f64)>,
     /// τ_L margin [s].
     pub delay_margin: Option<f64>,

@@ -14,8 +14,13 @@
 //!   (τ = τ_L + T_s/2): τ_L − τ_L⁰ doubled from [`DELAY_STEP`] up to [`DELAY_CAP`], then
 //!   bisection. With `delay_model: none` the loop has no delay model: no delay margin (null,
 //!   with the reason); set `control.delay_model=pade` for one.
-//! - **Checks**: the margin m is the bracket's midpoint; fresh analyses at m·(1 ∓ 1 %) on
-//!   the stable and unstable sides must be stable and unstable ([`Check`]).
+//! - **Checks**: fresh analyses at m·(1 ∓ 1 %) (m the bracket's midpoint) on the stable
+//!   and unstable sides must be stable and unstable ([`Check`]).
+//! - **Refinement** ([`refine`]): between the two checks, the crossing mode's σ = 0 by
+//!   regula falsi to 1e-10 relative: the margin where its eigenvalue is on the imaginary
+//!   axis (the verdict changes a little later, where σ leaves the neutral band). The
+//!   loop transfer's κ_up agrees with it to ~1e-9 on set B (RESPONSE.md §10 check 8 asks
+//!   1e-6; `tests/loop_transfer.rs`).
 //! - **An unstable nominal loop** has no margin: its failing modes are reported (name, ω),
 //!   with the largest stable κ < 1 of all gains (κ halved from 1 to the floor, then
 //!   bisected), and no delay margin.
@@ -23,15 +28,16 @@
 //! The crossing mode is the most unstable mode (largest σ, then name) at the bracket's
 //! unstable end.
 //! - **Frequency domain** ([`loop_transfer`]): the loop transfer L(jω) of the plant at the
-//!   nominal controlled trim ([`plant`]): its eigenloci's κ crossings beside the bisection's
-//!   κ_up (compared within the bisection's bracket), the exact-delay margin beside the
-//!   Padé bisection's, and the loop-at-a-time margins. A case whose passive model does not
+//!   nominal controlled trim ([`plant`]): its eigenloci's κ crossings beside the
+//!   eigenvalues' κ_up (compared within the checked interval), the exact-delay margin beside
+//!   the Padé model's, and the loop-at-a-time margins. A case whose passive model does not
 //!   have the controller's mechanical layout (auxiliary states) has none (a note).
 
 pub mod bisect;
 pub mod loop_text;
 pub mod loop_transfer;
 pub mod plant;
+pub mod refine;
 pub mod resolvent;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -94,6 +100,9 @@ pub struct Point {
     pub value: f64,
     pub stable: bool,
     pub failing: Vec<Failing>,
+    /// Every mode's block, σ and ω_d (for [`refine`]).
+    #[serde(skip)]
+    pub spectrum: Vec<refine::Spectral>,
 }
 
 impl Point {
@@ -111,10 +120,19 @@ impl Point {
             })
             .collect();
         failing.sort_by(|a, b| b.sigma.total_cmp(&a.sigma).then_with(|| a.name.cmp(&b.name)));
+        let spectrum = a
+            .modes()
+            .map(|m| refine::Spectral {
+                block: m.block.as_str().to_string(),
+                sigma: m.metrics.sigma,
+                omega_d: m.metrics.omega_d.abs(),
+            })
+            .collect();
         Self {
             value,
             stable: a.stable(),
             failing,
+            spectrum,
         }
     }
 }
@@ -132,10 +150,15 @@ pub struct Check {
 /// A stability boundary along one parameter.
 #[derive(Debug, Clone, Serialize)]
 pub struct Margin {
-    /// The bracket's midpoint (κ [-] or τ_L [s]).
+    /// The margin (κ [-] or τ_L [s]): the crossing mode's σ = 0 ([`refine`]), else the
+    /// bisection's midpoint.
     pub value: f64,
+    /// The verdict's bisection bracket and its midpoint.
     pub stable_side: f64,
     pub unstable_side: f64,
+    pub bisection_midpoint: f64,
+    /// The σ = 0 refinement between the checks (status `root` or `unrefined` with the reason).
+    pub refinement: refine::Refined,
     /// The crossing mode: the most unstable one at `unstable_side`.
     pub mode: Option<Failing>,
     pub inside: Check,
@@ -243,37 +266,59 @@ impl Loop<'_> {
     }
 }
 
-/// The margin of a crossing, with its two checks.
+/// The margin of a crossing, with its two checks and the σ = 0 refinement between them.
 fn margin(
     stable: Point,
     unstable: Point,
     evaluate: impl Fn(f64) -> Result<Point, MarginError>,
 ) -> Result<Margin, MarginError> {
-    let value = 0.5 * (stable.value + unstable.value);
+    let midpoint = 0.5 * (stable.value + unstable.value);
     let toward = |side: f64| {
-        if side < value {
-            value * (1.0 - CHECK_OFFSET)
+        if side < midpoint {
+            midpoint * (1.0 - CHECK_OFFSET)
         } else {
-            value * (1.0 + CHECK_OFFSET)
+            midpoint * (1.0 + CHECK_OFFSET)
         }
     };
-    let check = |v: f64, expected_stable: bool| -> Result<Check, MarginError> {
-        let p = evaluate(v)?;
-        Ok(Check {
-            value: v,
-            expected_stable,
-            stable: p.stable,
-            passed: p.stable == expected_stable,
-            failing: p.failing,
-        })
+    let (inside_point, outside_point) = (evaluate(toward(stable.value))?, evaluate(toward(unstable.value))?);
+    let check = |p: &Point, expected_stable: bool| Check {
+        value: p.value,
+        expected_stable,
+        stable: p.stable,
+        passed: p.stable == expected_stable,
+        failing: p.failing.clone(),
+    };
+    let (inside, outside) = (check(&inside_point, true), check(&outside_point, false));
+    let mode = unstable.failing.first().cloned();
+    let refinement = match (&mode, inside.passed && outside.passed) {
+        (Some(f), true) => {
+            let target = refine::Spectral {
+                block: f.block.clone(),
+                sigma: f.sigma,
+                omega_d: f.omega_d,
+            };
+            refine::refine(&target, &inside_point, &outside_point, &evaluate)?
+        }
+        (None, _) => refine::Refined::Unrefined {
+            reason: "no failing mode at the unstable end".into(),
+        },
+        (_, false) => refine::Refined::Unrefined {
+            reason: "a check failed: the bracket is not verified".into(),
+        },
+    };
+    let value = match &refinement {
+        refine::Refined::Root { value, .. } => *value,
+        refine::Refined::Unrefined { .. } => midpoint,
     };
     Ok(Margin {
         value,
         stable_side: stable.value,
         unstable_side: unstable.value,
-        mode: unstable.failing.first().cloned(),
-        inside: check(toward(stable.value), true)?,
-        outside: check(toward(unstable.value), false)?,
+        bisection_midpoint: midpoint,
+        refinement,
+        mode,
+        inside,
+        outside,
     })
 }
 
@@ -374,10 +419,13 @@ pub fn margins(model: &Model, wind_speed: f64, settings: &Settings) -> Result<Ma
     let mut next = || scans.next().expect("four scans");
     let gain_margin = next();
     let bisection = loop_transfer::Bisection {
-        kappa_upper: gain_margin
-            .upper
-            .as_ref()
-            .map(|m| (m.value, m.stable_side, m.unstable_side)),
+        kappa_upper: gain_margin.upper.as_ref().map(|m| {
+            (
+                m.value,
+                m.inside.value.min(m.outside.value),
+                m.inside.value.max(m.outside.value),
+            )
+        }),
         delay_margin: delay_margin.as_ref().map(|m| m.value),
     };
     let (loop_transfer, loop_transfer_note) = match plant::Plant::at(model, &a, settings) {

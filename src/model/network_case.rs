@@ -177,6 +177,11 @@ pub struct RopeSpec {
     /// C_dt on π d l [-].
     #[serde(default)]
     pub tangential_drag: f64,
+    /// Where element drag is evaluated and applied (as the single tether's
+    /// `tether.drag_lumping`; NETWORK.md §5.1 asks for `node` before a result that hinges on
+    /// the chain's high harmonics is believed).
+    #[serde(default)]
+    pub drag_lumping: super::case::DragLumping,
     /// Minimum break strength [N]: every line's safety factor is this over its largest
     /// tension (where the thesis gives none, derive it from the fibre's strength, e.g.
     /// Table 4.2's GPa on A_t).
@@ -353,6 +358,7 @@ pub fn spec_of(case: &super::case::Case, lengths: [f64; 3]) -> Result<super::net
             break_strength: Some(r.break_strength),
             normal_drag: r.normal_drag,
             tangential_drag: r.tangential_drag,
+            drag_lumping: r.drag_lumping,
             source: "case file",
         },
         payload: PayloadSpec {

@@ -25,7 +25,7 @@ use super::geometry::{Geometry, Pointing};
 use super::sets::{Environment, ParameterSet, PayloadParams, SphereParams, TetherDamping, TetherMaterial};
 use super::streamlined;
 use crate::model::attachment::zero_wind_pitch;
-use crate::model::case::{self, DampingRule, DragLumping, TetherSpec};
+use crate::model::case::{self, DampingRule, TetherSpec};
 use crate::model::frames::body_to_inertial;
 use crate::model::loads::loads;
 use crate::model::params::{Model, Tether};
@@ -219,7 +219,7 @@ fn rope(m: &TetherMaterial, length: f64, elements: usize) -> Tether {
         elastic_modulus: m.elastic_modulus,
         damping_ratio,
         damping_rule,
-        drag_lumping: DragLumping::ElementMean,
+        drag_lumping: m.drag_lumping,
         normal_drag: m.normal_drag,
         tangential_drag: m.tangential_drag,
         // No MBL given (sets A, B): no finite safety factor.

@@ -42,6 +42,8 @@ pub struct TetherMaterial {
     pub normal_drag: f64,
     /// C_dt on π d l [-] (0, MODEL.md).
     pub tangential_drag: f64,
+    /// Where element drag is evaluated (default the thesis' element mean).
+    pub drag_lumping: crate::model::case::DragLumping,
     pub source: &'static str,
 }
 
@@ -152,6 +154,7 @@ pub fn spectra() -> TetherMaterial {
         break_strength: None,
         normal_drag: ROPE_NORMAL_DRAG,
         tangential_drag: 0.0,
+        drag_lumping: crate::model::case::DragLumping::ElementMean,
         source: "Lambert 2002 Table 2.1 (b \"chosen arbitrarily\", §2.3)",
     }
 }
@@ -167,6 +170,7 @@ pub fn scaled_spectra() -> TetherMaterial {
         break_strength: None,
         normal_drag: ROPE_NORMAL_DRAG,
         tangential_drag: 0.0,
+        drag_lumping: crate::model::case::DragLumping::ElementMean,
         source: "Lambert 2002 Table 2.4",
     }
 }
@@ -186,6 +190,7 @@ pub fn plasma() -> TetherMaterial {
         break_strength: Some(35.6e3),
         normal_drag: ROPE_NORMAL_DRAG,
         tangential_drag: 0.0,
+        drag_lumping: crate::model::case::DragLumping::ElementMean,
         source: "Lambert 2002 Table 2.10, §4.2.2 (MBL)",
     }
 }
