@@ -50,8 +50,32 @@ $bin response cases/lar-b-symmetric.json --wind 6 --set turbulence.gust_inertia=
 $bin response cases/lar-c-symmetric.json --wind 6 --set aerostat.added_mass.form=relative \
   --set turbulence.gust_inertia=true --out reports/response-lar-c-symmetric-U6-relative-gust-inertia \
   > reports/response-lar-c-symmetric-U6-relative-gust-inertia.txt
-# Winch control (issue 15, in progress): the margins of a stable gain set and of the thesis'
-# g_base, which loses stability with the ideal winch (the report says so and gives κ).
+# Winch control (issue 15). The thesis' gain sets (RESPONSE.md §6.3) beside the passive system
+# and a stable set at U = 6 m/s, and the stable set's gust response beside the passive one: set B
+# (sphere) symmetric and θ_ze = 60°; set C (Aeros) in the relative added-mass form (its inertial
+# form is unstable passive at 6 m/s: leash.pendulum.cross, reports/response-lar-c-symmetric-U6.txt).
+$bin compare cases/lar-b-symmetric.json --set-variant g_base:control.gains=g_base \
+  --set-variant g_grid:control.gains=g_grid --set-variant g_high:control.gains=g_high \
+  --set-variant kp0.5-ki0.1:control.kp=0.5,control.ki=0.1,control.kd=0 --wind 6 --at 6 --out reports/compare-gains-lar-b-symmetric-U6 > reports/compare-gains-lar-b-symmetric-U6.txt
+$bin response cases/lar-b-symmetric.json --wind 6 --set control.kp=0.5 --set control.ki=0.1 --set control.kd=0 \
+  --out reports/response-lar-b-symmetric-U6-kp0.5-ki0.1 > reports/response-lar-b-symmetric-U6-kp0.5-ki0.1.txt
+$bin compare cases/lar-b-ze60-az0.json --set-variant g_base:control.gains=g_base \
+  --set-variant g_grid:control.gains=g_grid --set-variant g_high:control.gains=g_high \
+  --set-variant kp0.5-ki0.1:control.kp=0.5,control.ki=0.1,control.kd=0 --wind 6 --at 6 --out reports/compare-gains-lar-b-ze60-az0-U6 > reports/compare-gains-lar-b-ze60-az0-U6.txt
+$bin response cases/lar-b-ze60-az0.json --wind 6 --set control.kp=0.5 --set control.ki=0.1 --set control.kd=0 \
+  --out reports/response-lar-b-ze60-az0-U6-kp0.5-ki0.1 > reports/response-lar-b-ze60-az0-U6-kp0.5-ki0.1.txt
+$bin compare cases/lar-c-symmetric.json --set aerostat.added_mass.form=relative --set-variant g_base:control.gains=g_base \
+  --set-variant g_grid:control.gains=g_grid --set-variant g_high:control.gains=g_high \
+  --set-variant ki0.05:control.kp=0,control.ki=0.05,control.kd=0 --wind 6 --at 6 --out reports/compare-gains-lar-c-symmetric-U6 > reports/compare-gains-lar-c-symmetric-U6.txt
+$bin response cases/lar-c-symmetric.json --wind 6 --set aerostat.added_mass.form=relative --set control.kp=0 --set control.ki=0.05 --set control.kd=0 \
+  --out reports/response-lar-c-symmetric-U6-ki0.05 > reports/response-lar-c-symmetric-U6-ki0.05.txt
+$bin compare cases/lar-c-ze60-az0.json --set aerostat.added_mass.form=relative --set-variant g_base:control.gains=g_base \
+  --set-variant g_grid:control.gains=g_grid --set-variant g_high:control.gains=g_high \
+  --set-variant ki0.05:control.kp=0,control.ki=0.05,control.kd=0 --wind 6 --at 6 --out reports/compare-gains-lar-c-ze60-az0-U6 > reports/compare-gains-lar-c-ze60-az0-U6.txt
+$bin response cases/lar-c-ze60-az0.json --wind 6 --set aerostat.added_mass.form=relative --set control.kp=0 --set control.ki=0.05 --set control.kd=0 \
+  --out reports/response-lar-c-ze60-az0-U6-ki0.05 > reports/response-lar-c-ze60-az0-U6-ki0.05.txt
+# The margins of a stable gain set and of the thesis' g_base, which loses stability with the
+# ideal winch (the report says so and gives κ).
 $bin margins cases/lar-b-symmetric.json --wind 6 --set control.kp=0.5 --set control.ki=0.1 --set control.kd=0 \
   --json reports/margins-lar-b-symmetric-U6-kp0.5.json > reports/margins-lar-b-symmetric-U6-kp0.5.txt
 $bin margins cases/lar-b-symmetric.json --wind 6 --set control.gains=g_base \

@@ -62,7 +62,8 @@ pub fn rank(values: &[(String, f64)], resolution: f64) -> Ranking {
 
 impl Ranking {
     /// "most damped: a · least damped: c", "most damped: a, b (tied within Δζ = 0.001) ·
-    /// least damped: c", "tied within Δζ = 0.001: a, b, c", or "– (nothing to rank: no
+    /// least damped: c", "tied within Δζ = 0.001: a, b, c", "only in a: nothing to
+    /// compare" (one configuration has it), or "– (nothing to rank: no
     /// configuration has the mode resolved and damped at the compared speeds)".
     pub fn describe(&self) -> String {
         let res = crate::format::fmt_num(self.resolution);
@@ -71,6 +72,10 @@ impl Ranking {
         }
         if self.tied {
             return format!("tied within Δζ = {res}: {}", self.top.join(", "));
+        }
+        if self.top == self.bottom {
+            // One configuration only (two or more would be tied or apart).
+            return format!("only in {}: nothing to compare", self.top.join(", "));
         }
         let side = |labels: &[String]| {
             if labels.len() > 1 {
@@ -119,7 +124,7 @@ mod tests {
         assert!(r.tied);
         let r = rank(&pairs(&[("a", 0.1)]), 1e-3);
         assert!(!r.tied);
-        assert_eq!(r.describe(), "most damped: a · least damped: a");
+        assert_eq!(r.describe(), "only in a: nothing to compare");
         assert_eq!(rank(&[], 1e-3).describe(), NOTHING_RANKED);
     }
 }

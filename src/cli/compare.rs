@@ -107,6 +107,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         "worst ζ per mode (resolved, non-neutral points above zero wind; closer than Δζ = {} is a tie):\n",
         crate::format::fmt_num(report.zeta_resolution)
     ));
+    let mut unresolved_everywhere: Vec<String> = vec![];
     for m in &report.modes {
         let unresolved: Vec<&str> = m
             .rows
@@ -114,6 +115,11 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             .filter(|r| r.unresolved)
             .map(|r| r.label.as_str())
             .collect();
+        if m.ranking.top.is_empty() && !m.rows.is_empty() && unresolved.len() == m.rows.len() {
+            // One line for them all below: a chain harmonic no configuration resolves.
+            unresolved_everywhere.push(format!("{} {}", m.block.as_str(), m.name));
+            continue;
+        }
         text.push_str(&format!(
             "{:<12} {:<20} {}{}\n",
             m.block.as_str(),
@@ -128,6 +134,13 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         if !m.dropped_speeds.is_empty() && !m.ranking.top.is_empty() {
             text.push_str(&format!("{:<33} {}\n", "", speeds_note(m)));
         }
+    }
+    if !unresolved_everywhere.is_empty() {
+        text.push_str(&format!(
+            "not ranked, unresolved in every configuration ({} modes; the HTML lists them too): {}\n",
+            unresolved_everywhere.len(),
+            unresolved_everywhere.join(", ")
+        ));
     }
     text.push_str(&format!("report: {}/index.html\n", dir.display()));
     out(&text)?;
