@@ -20,7 +20,8 @@
 //!    sub-folders are created.
 //! 6. The temporary folder replaces `--out` in one atomic step ([`super::swap`]:
 //!    `renameat2` exchange, or no-replace when `--out` is new; two renames only where that
-//!    is unsupported), then the swapped-out previous folder is deleted.
+//!    is unsupported), then the swapped-out previous folder is deleted, its marker last (a
+//!    kill during the deletion leaves a marked folder that the next run's step 3 removes).
 //!
 //! Any failure before step 6 deletes the temporary folder and leaves `--out` untouched.
 //! Every I/O failure is an error, including failing to delete the previous folder after
@@ -129,13 +130,13 @@ pub fn write_folder(dir: &Path, files: &Files, force: bool) -> Result<(), Report
     let swapped = match written {
         Ok(s) => s,
         Err(e) => {
-            let _ = std::fs::remove_dir_all(&tmp);
+            let _ = remove_report(&tmp);
             return Err(e);
         }
     };
     if let Swapped::Previous(previous) = swapped {
         let removed = if previous.is_dir() {
-            std::fs::remove_dir_all(&previous)
+            remove_report(&previous)
         } else {
             std::fs::remove_file(&previous)
         };
@@ -143,6 +144,31 @@ pub fn write_folder(dir: &Path, files: &Files, force: bool) -> Result<(), Report
     }
     drop(lock);
     Ok(())
+}
+
+/// Delete a report folder with its marker last, so that a run killed midway leaves a folder
+/// that still carries its marker and only files the marker lists, which the next run's
+/// [`super::stale`] cleaning recognises and removes (`remove_dir_all` goes in directory order
+/// and may take the marker first, leaving unmarked debris no run would ever delete). A
+/// folder without a marker (one `--force` replaces) is removed as it is.
+pub(super) fn remove_report(dir: &Path) -> std::io::Result<()> {
+    let marker = dir.join(MARKER);
+    if !marker.is_file() {
+        return std::fs::remove_dir_all(dir);
+    }
+    for entry in std::fs::read_dir(dir)? {
+        let entry = entry?;
+        if entry.file_name() == MARKER {
+            continue;
+        }
+        if entry.file_type()?.is_dir() {
+            std::fs::remove_dir_all(entry.path())?;
+        } else {
+            std::fs::remove_file(entry.path())?;
+        }
+    }
+    std::fs::remove_file(&marker)?;
+    std::fs::remove_dir(dir)
 }
 
 /// The marker, then every file, each synced, then the folder.

@@ -5,8 +5,10 @@
 //! answers ESRCH; any other answer, our own PID and non-Unix systems count as alive); only
 //! real folders (not links); and only when they are empty or carry a valid aerostab
 //! marker and nothing it does not list (see [`super::marker`]). Anything else is left
-//! alone: the tool never deletes what it did not write. Single-file temporaries
-//! (`.<file>.tmp-<PID>`) carry no marker and are therefore never removed. Called under
+//! alone: the tool never deletes what it did not write. Folders are deleted marker last
+//! ([`super::folder`]), so an interrupted cleaning is finished by the next one. Single-file
+//! temporaries (`.<file>.tmp-<PID>`) carry no marker: they are removed only by the next
+//! write of that same file ([`super::write`]). Called under
 //! the writers' lock, so no live aerostab writer is using the parent meanwhile. Failures
 //! to remove are not errors of the run (the debris stays and is retried next time).
 
@@ -60,7 +62,7 @@ pub fn clean(parent: &Path) {
         }
         let path = e.path();
         if check_replaceable(&path).is_ok() {
-            let _ = std::fs::remove_dir_all(&path);
+            let _ = super::folder::remove_report(&path);
         }
     }
 }

@@ -8,7 +8,9 @@
 //!   beside the target, are synced, take over an existing file's permissions, and the
 //!   temporary is renamed over the target, all under the writers' lock on the target's
 //!   folder ([`super::lock`]); a failed write removes the temporary and leaves the old
-//!   file intact. A missing parent folder is created.
+//!   file intact. A missing parent folder is created. The temporaries of this same FILE
+//!   that killed runs left (`.<name>.tmp-<PID>`, a regular file, PID dead) are removed
+//!   under the lock first: each was an unfinished copy of what FILE is being replaced with.
 //! - a FIFO or a character device (`/dev/null`, `/dev/stdout`, a named pipe): written
 //!   straight through, opened for writing without create or truncate, never replaced;
 //!   a write error (e.g. `/dev/full`) is an error.
@@ -122,6 +124,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Delivery, ReportError> 
     };
     std::fs::create_dir_all(dir).map_err(io)?;
     let _lock = ParentLock::acquire(dir).map_err(io)?;
+    clean_stale(dir, &name.to_string_lossy());
     let tmp = dir.join(format!(".{}.tmp-{}", name.to_string_lossy(), std::process::id()));
     let result = (|| {
         let _ = std::fs::remove_file(&tmp);
@@ -137,6 +140,32 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<Delivery, ReportError> 
         let _ = std::fs::remove_file(&tmp);
     }
     result.map(|()| Delivery::File).map_err(io)
+}
+
+/// Remove the temporaries `.<name>.tmp-<PID>` of dead processes beside the target `name`
+/// (regular files only; module docs). Failures are not errors: the debris is retried on the
+/// next write.
+fn clean_stale(dir: &Path, name: &str) {
+    let prefix = format!(".{name}.tmp-");
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let file = e.file_name().to_string_lossy().into_owned();
+        let Some(digits) = file.strip_prefix(&prefix) else {
+            continue;
+        };
+        if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+            continue;
+        }
+        let Ok(pid) = digits.parse::<i32>() else {
+            continue;
+        };
+        let regular = e.file_type().is_ok_and(|t| t.is_file());
+        if regular && pid > 0 && super::stale::is_dead(pid) {
+            let _ = std::fs::remove_file(e.path());
+        }
+    }
 }
 
 enum Special {
