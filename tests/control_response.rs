@@ -121,3 +121,60 @@ fn with_all_gains_zero_every_mechanical_ratio_is_one() {
         assert_eq!(output(&r, &format!("tether{j}.payout")).rms, 0.0);
     }
 }
+
+/// `linearize_outputs` no longer evaluates the nonlinear winch speed at the 2N + 1 points only
+/// for `rate_rows` to overwrite its rows: the rows after `rate_rows` are bit for bit those of
+/// the former route (the central difference of `evaluate` over every output, winch speeds and
+/// powers included, then `rate_rows`), and the thrown-away rows of the former route were the
+/// same derivative to finite-difference accuracy.
+#[test]
+fn the_output_rows_are_those_of_the_former_route() {
+    use aerostab::response::outputs::{evaluate, outputs, rate_rows};
+    let r = response(&GAINS);
+    let system = r.system.as_ref().expect("the linear system");
+    let aug = &system.augmented;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/cases/lar-b-symmetric.json");
+    let text = std::fs::read_to_string(path).expect("case file");
+    let o: Vec<String> = GAINS.iter().map(|s| s.to_string()).collect();
+    let case = parse_case(&text, "lar-b-symmetric.json", &o).expect("valid case");
+    let model = model_of(&case).expect("model");
+    let a = analyze(&model, WIND, &case.settings).expect("analysis");
+    let focal = aerostab::analysis::payload::focal_frame(&case);
+    let (list, _) = outputs(&aug.model, focal.as_ref());
+    // The former route.
+    let steps = aerostab::linearize::fd::steps(aug.model.layout(), &case.settings.linearize, 1.0);
+    let mut loads = Default::default();
+    let mut means = evaluate(&aug.model, &a.damping, WIND, &list, &aug.state, &mut loads);
+    let n = aug.state.len();
+    let mut c = nalgebra::DMatrix::zeros(list.len(), n);
+    let mut z = aug.state.clone();
+    for j in 0..n {
+        z[j] = aug.state[j] + steps[j];
+        let plus = evaluate(&aug.model, &a.damping, WIND, &list, &z, &mut loads);
+        z[j] = aug.state[j] - steps[j];
+        let minus = evaluate(&aug.model, &a.damping, WIND, &list, &z, &mut loads);
+        z[j] = aug.state[j];
+        for i in 0..list.len() {
+            c[(i, j)] = (plus[i] - minus[i]) / (2.0 * steps[j]);
+        }
+    }
+    let thrown_away = c.clone();
+    rate_rows(&list, &mut means, &mut c, &aug.a, Some(&aug.noise), 1e-9);
+    assert_eq!(c, system.c, "the rows after rate_rows are the same, bit for bit");
+    for (k, o) in r.outputs.iter().enumerate() {
+        assert_eq!(o.mean, means[k], "{}", o.name);
+    }
+    // What was thrown away: the same derivative (∇ΔL·A + ∇²ΔL·f(z*), f(z*) = 0) to the
+    // differences' accuracy.
+    let mut rates = 0;
+    for (k, out) in list.iter().enumerate() {
+        if !(out.name.ends_with("winch_speed") || out.name.ends_with("winch_power")) {
+            continue;
+        }
+        rates += 1;
+        let scale = system.c.row(k).abs().max();
+        let diff = (thrown_away.row(k) - system.c.row(k)).abs().max();
+        assert!(diff <= 1e-3 * scale, "{}: {diff} of {scale}", out.name);
+    }
+    assert_eq!(rates, 6);
+}

@@ -23,7 +23,8 @@
 //!   `tether<j>.winch_speed` [m/s] = L̇_j = ∇ΔL_j·ż and `tether<j>.winch_power` [W] =
 //!   T_j L̇_j (T_j the tension of element j.1, at the winch; positive paying out). At the trim
 //!   both rates are 0 and their rows are exact products ([`rate_rows`]): `c_ΔL A_a` and
-//!   `T̄_j c_ΔL A_a` (first order, L̇̄ = 0). The speed reads white noise where `c_ΔL B_n ≠ 0`
+//!   `T̄_j c_ΔL A_a` (first order, L̇̄ = 0); [`linearize_outputs`] leaves them to it and
+//!   never evaluates the nonlinear L̇ ([`evaluate`] does, for the nonlinear simulation). The speed reads white noise where `c_ΔL B_n ≠ 0`
 //!   (k_d with gust inertia at P): its variance is then infinite.
 //!
 //! **Magnitudes** (not linear: no row of C): `payload.in_plane` = ‖e_∥‖ with rms
@@ -320,7 +321,11 @@ pub fn evaluate(
         .collect()
 }
 
-/// The trim values of the outputs and their rows C = ∂h/∂z at the trim `z0`.
+/// The trim values of the outputs and their rows C = ∂h/∂z at the trim `z0`, except the
+/// winch speeds' and powers': their means and rows are left 0 for [`rate_rows`] to set
+/// (`c_ΔL A_a`, `T̄ c_ΔL A_a`), so the nonlinear L̇ (a full evaluation of f per speed and
+/// per power at each of the 2N + 1 points) is never computed here only to be overwritten.
+/// Every other row is the same central difference of [`evaluate`] as before.
 pub fn linearize_outputs(
     model: &Model,
     damping: &ElementDamping,
@@ -330,19 +335,29 @@ pub fn linearize_outputs(
     settings: &LinearizeSettings,
 ) -> (Vec<f64>, DMatrix<f64>) {
     let steps = fd::steps(model.layout(), settings, 1.0);
+    let direct: Vec<usize> = (0..outputs.len()).filter(|&k| !is_rate(&outputs[k].quantity)).collect();
+    let list: Vec<Output> = direct.iter().map(|&k| outputs[k].clone()).collect();
     let mut loads = Loads::default();
-    let mean = evaluate(model, damping, u, outputs, z0, &mut loads);
+    let mut mean = vec![0.0; outputs.len()];
+    for (&k, v) in direct.iter().zip(evaluate(model, damping, u, &list, z0, &mut loads)) {
+        mean[k] = v;
+    }
     let mut c = DMatrix::zeros(outputs.len(), z0.len());
     let mut z = z0.to_vec();
     for j in 0..z0.len() {
         z[j] = z0[j] + steps[j];
-        let plus = evaluate(model, damping, u, outputs, &z, &mut loads);
+        let plus = evaluate(model, damping, u, &list, &z, &mut loads);
         z[j] = z0[j] - steps[j];
-        let minus = evaluate(model, damping, u, outputs, &z, &mut loads);
+        let minus = evaluate(model, damping, u, &list, &z, &mut loads);
         z[j] = z0[j];
-        for i in 0..outputs.len() {
-            c[(i, j)] = (plus[i] - minus[i]) / (2.0 * steps[j]);
+        for (i, &k) in direct.iter().enumerate() {
+            c[(k, j)] = (plus[i] - minus[i]) / (2.0 * steps[j]);
         }
     }
     (mean, c)
+}
+
+/// A winch speed or power: its row is [`rate_rows`]'.
+fn is_rate(q: &Quantity) -> bool {
+    matches!(q, Quantity::WinchSpeed { .. } | Quantity::WinchPower { .. })
 }

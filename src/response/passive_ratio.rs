@@ -3,8 +3,14 @@
 //! with the static pay-outs ΔL_j* of the controlled trim on the tethers' bottom elements
 //! ([`crate::model::Model::passive`]) and no controller — under the same turbulence.
 //!
-//! Its trim is the controlled trim's mechanical state (Newton from it: it converges at once,
-//! its Newton iterations are recorded). Per output of the controlled response: the passive
+//! **Its trim is the controlled trim's mechanical state, used as it is.** The controlled
+//! trim has e = 0 and pay-outs ΔL_j*: its mechanical equations are those of the passive model
+//! with ΔL_j* on the bottom elements, so the mechanical part of its state is the passive
+//! model's equilibrium (the controller's states only feed ΔL, which the passive model holds
+//! fixed). It is taken directly, without a Newton solve, after the passive model's full
+//! static residual there is checked against the trim tolerance (it is the controlled trim's
+//! own residual, round-off); only when that check fails does a Newton trim start from it
+//! (its iterations are recorded). [`PassiveComparison::trim_residual`] records the residual. Per output of the controlled response: the passive
 //! rms of the output of the same name and the ratio controlled/passive rms; both None for
 //! the outputs the passive system has not (the winch outputs), the ratio None where the
 //! passive rms is 0 or either rms is not finite, and both None when the passive point has
@@ -16,7 +22,11 @@ use serde::Serialize;
 use super::{respond_with, Maxima, Response, Status};
 use crate::analysis::{analyze_trim, Analysis};
 use crate::model::turbulence_case::TurbulenceSpec;
-use crate::model::{Case, Model};
+use crate::model::{state_derivative, Case, ElementDamping, Model};
+use crate::numeric::max_abs;
+use crate::settings::TrimSettings;
+use crate::trim::residual::{full_static_residual, state_from_unknowns, unknowns_from_state, ResidualScale};
+use crate::trim::{Trim, TrimStatus};
 
 /// One output's comparison.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -49,8 +59,12 @@ pub struct PassiveComparison {
     pub outcome: PassiveOutcome,
     /// The static pay-outs ΔL_j* per winch [m].
     pub payouts: Vec<f64>,
-    /// Newton iterations of the passive trim from the controlled trim's state.
+    /// Newton iterations of the passive trim from the controlled trim's state (0: the state
+    /// was taken as it is, module docs).
     pub trim_iterations: usize,
+    /// The passive model's full static residual at its trim (scaled, as [`crate::trim::Trim`]'s;
+    /// None when the trim failed).
+    pub trim_residual: Option<f64>,
 }
 
 impl PassiveComparison {
@@ -62,10 +76,19 @@ impl PassiveComparison {
             PassiveOutcome::NotStationary { message, .. } => format!("no ratios: {message}"),
             PassiveOutcome::Failed { reason } => format!("no ratios: {reason}"),
         };
+        let trim = match self.trim_residual {
+            None => "no passive trim".to_string(),
+            Some(r) if self.trim_iterations == 0 => {
+                format!("its trim the controlled trim's mechanical state, static residual {r:.1e}")
+            }
+            Some(r) => format!(
+                "trim in {} Newton iterations from the controlled trim's mechanical state, static residual {r:.1e}",
+                self.trim_iterations
+            ),
+        };
         format!(
-            "  passive: the open loop at the controlled trim (static pay-outs ΔL* = [{}] m, controller disconnected; trim in {} Newton iterations): {what}\n",
+            "  passive: the open loop at the controlled trim (static pay-outs ΔL* = [{}] m, controller disconnected; {trim}): {what}\n",
             payouts.join(", "),
-            self.trim_iterations
         )
     }
 }
@@ -90,6 +113,7 @@ pub fn attach(case: &Case, model: &Model, analysis: &Analysis, spec: &Turbulence
         outcome: PassiveOutcome::Stationary,
         payouts,
         trim_iterations: 0,
+        trim_residual: None,
     };
     let u = analysis.wind_speed;
     let outcome = match passive_response(case, &passive, u, &state[..control.mechanical], spec, &mut comparison) {
@@ -124,8 +148,9 @@ fn passive_response(
     spec: &TurbulenceSpec,
     comparison: &mut PassiveComparison,
 ) -> Result<Option<Response>, String> {
-    let trim = crate::trim::trim_from_state(passive, u, &case.settings.trim, guess).map_err(|e| e.to_string())?;
+    let trim = passive_trim(passive, u, &case.settings.trim, guess)?;
     comparison.trim_iterations = trim.newton_iterations;
+    comparison.trim_residual = Some(trim.residual);
     if !trim.converged() {
         return Err(format!(
             "the passive trim from the controlled state did not converge: {}",
@@ -142,4 +167,37 @@ fn passive_response(
         return Ok(None);
     }
     Ok(Some(response))
+}
+
+/// The passive model's trim at the controlled trim's mechanical state `state` (module docs):
+/// the state itself when the full static residual there is within the trim tolerance (as
+/// the Newton solve from it would return at 0 iterations, without its solve), else the Newton
+/// trim from it.
+pub fn passive_trim(passive: &Model, u: f64, settings: &TrimSettings, state: &[f64]) -> Result<Trim, String> {
+    let layout = passive.layout();
+    if state.len() == layout.len() {
+        let scale = ResidualScale::of(passive);
+        let mut x = state_from_unknowns(layout, &unknowns_from_state(layout, state));
+        for group in passive.auxiliary() {
+            group.settle(&mut x);
+        }
+        let residual = full_static_residual(passive, u, &scale, &x);
+        if residual <= scale.tolerance(settings.residual_tolerance) {
+            let xdot = state_derivative(passive, &ElementDamping::none(passive.total_elements()), u, &x);
+            return Ok(Trim {
+                wind_speed: u,
+                status: TrimStatus::Converged,
+                message: None,
+                residual,
+                state_residual: max_abs(xdot.iter().copied()),
+                lateral_residual: max_abs(layout.lateral_indices().into_iter().map(|i| xdot[i])),
+                state: x,
+                newton_iterations: 0,
+                reused_jacobian_steps: 0,
+                jacobian: None,
+                convex_stage: None,
+            });
+        }
+    }
+    crate::trim::trim_from_state(passive, u, settings, state).map_err(|e| e.to_string())
 }

@@ -271,7 +271,7 @@ fn vortex_of(case: &Case, u: f64, variant: &Variant) -> Result<SensitivityRow, S
     }
     let focal = focal_frame(&case);
     let (list, magnitudes) = outputs::outputs(&model, focal.as_ref());
-    let (_, c) = outputs::linearize_outputs(
+    let (mut means, mut c) = outputs::linearize_outputs(
         &model,
         &analysis.damping,
         u,
@@ -279,6 +279,7 @@ fn vortex_of(case: &Case, u: f64, variant: &Variant) -> Result<SensitivityRow, S
         &analysis.trim.state,
         &case.settings.linearize,
     );
+    outputs::rate_rows(&list, &mut means, &mut c, &analysis.state_matrix.a, None, 0.0);
     let b_f = forcing_input(&case, &model).ok_or("no sphere on a leash")?;
     let v = vortex_response(&case, &model, &analysis, &list, &magnitudes, &c)
         .ok_or("no harmonic response (no force at this speed, or jωI − A is singular)")?;
