@@ -536,3 +536,74 @@ fn time_of_r60_200_records_1600_steps() {
         );
     }
 }
+
+/// The mean gap between the maxima at Δt and at 2Δt over the median maximum, for output 0.
+fn relative_gap(a: &DMatrix<f64>, p: &DMatrix<f64>, c: &DMatrix<f64>, dt: f64) -> f64 {
+    let result = run(&MonteCarloProblem::new(a, p, c, dt, 200.0, 5)).unwrap();
+    result.coarse_gap[0] / result.outputs[0].median
+}
+
+/// The maxima's change from 2Δt to Δt (`coarse_gap`) against the smooth-peak law of
+/// `response::mc_step`: a sampled maximum misses `(ω_y Δt)²/24` of the continuous one when
+/// the path is twice differentiable, so the gap, `ε(2Δt) − ε(Δt)`, is `3 (ω_y Δt)²/24`.
+/// An oscillator (ω = 2π rad/s, ζ = 0.2) driven through a first-order filter (τ_f = 0.5 s:
+/// its acceleration reads the filter state, so σ_ÿ is finite), T = 200 s, at ω_y Δt = 0.2 and
+/// 0.05: within 35 % of the law (first order in Δt²; the next term, from the filter's white
+/// input, grows as Δt^(5/2)), and the ratio of the two gaps within 35 % of 16.
+///
+/// The white-noise-driven oscillator alone has a rough acceleration (σ_ÿ infinite: the path is
+/// once differentiable), and its peaks are `u − c|τ|^(3/2)` at small τ: the gap scales as
+/// Δt^(3/2), a ratio of 4^(3/2) = 8 between ωΔt = 0.4 and 0.1 (within 25 %). Either way the
+/// loss grows at least linearly with Δt, so the gap bounds the loss at Δt.
+#[test]
+fn the_gap_from_two_steps_follows_the_peaks_smoothness() {
+    let omega = 2.0 * PI;
+    let (zeta, tau) = (0.2, 0.5);
+    // States (x, ẋ, g): ẍ + 2ζωẋ + ω²x = g, ġ = −g/τ + w.
+    let a = DMatrix::from_row_slice(
+        3,
+        3,
+        &[
+            0.0,
+            1.0,
+            0.0,
+            -omega * omega,
+            -2.0 * zeta * omega,
+            1.0,
+            0.0,
+            0.0,
+            -1.0 / tau,
+        ],
+    );
+    let mut q = DMatrix::zeros(3, 3);
+    q[(2, 2)] = 1.0;
+    let p = monte_carlo_support::lyapunov(&a, &q);
+    let c = DMatrix::from_row_slice(1, 3, &[1.0, 0.0, 0.0]);
+    let omega_y = (p[(1, 1)] / p[(0, 0)]).sqrt();
+    let law = |omega_dt: f64| 3.0 * omega_dt * omega_dt / 24.0;
+    let (coarse, fine) = (
+        relative_gap(&a, &p, &c, 0.2 / omega_y),
+        relative_gap(&a, &p, &c, 0.05 / omega_y),
+    );
+    println!(
+        "smooth (ω_y = {omega_y:.4}): gap at ω_yΔt = 0.2: {coarse:.6} (law {:.6}); at 0.05: {fine:.7} (law {:.7}); ratio {:.2}",
+        law(0.2),
+        law(0.05),
+        coarse / fine
+    );
+    assert!((coarse / law(0.2) - 1.0).abs() <= 0.35, "gap {coarse}");
+    assert!((fine / law(0.05) - 1.0).abs() <= 0.35, "gap {fine}");
+    assert!((coarse / fine / 16.0 - 1.0).abs() <= 0.35, "ratio {}", coarse / fine);
+
+    let (a, p) = oscillators(&[omega], &[zeta], 1.0);
+    let c = DMatrix::from_row_slice(1, 2, &[1.0, 0.0]);
+    let (coarse, fine) = (
+        relative_gap(&a, &p, &c, 0.4 / omega),
+        relative_gap(&a, &p, &c, 0.1 / omega),
+    );
+    println!(
+        "rough acceleration: gap at ωΔt = 0.4: {coarse:.5}; at 0.1: {fine:.6}; ratio {:.2}",
+        coarse / fine
+    );
+    assert!((coarse / fine / 8.0 - 1.0).abs() <= 0.25, "ratio {}", coarse / fine);
+}

@@ -110,15 +110,7 @@ pub fn response_files(
     let mut files: Files = vec![];
     if message.is_none() {
         if let Some(c) = &r.covariance {
-            page.p(&format!(
-                "Covariance: {:?} over {} states, relative Lyapunov residual {:.1e}{}.",
-                c.method,
-                c.states,
-                c.residual,
-                c.modal_condition
-                    .map(|k| format!(", cond(V) {k:.1e}"))
-                    .unwrap_or_default()
-            ));
+            page.p(&format!("Covariance: {}.", c.sentence()));
         }
         statistics(&mut page, r);
         let spectra = spectra(r, analysis).ok_or_else(|| plot_error("psd.svg")("no response system".into()))?;
@@ -263,26 +255,13 @@ fn vortex_section(page: &mut Page, r: &Response) {
     let Some(v) = &r.vortex else {
         return;
     };
-    let f = &v.force;
     page.h2("Vortex shedding");
     page.p(&format!(
-        "{:?} law: F₀ = {} N across the wind at ω = {} rad/s (f = {} Hz), V_R = {}, f/f_n = {}, f_n = {} Hz ({}){}. Harmonic amplitude |a| and rms |a|/√2 of each output (a vector's peak sqrt((‖a‖² + |aᵀa|)/2)); with turbulence: sqrt(σ² + |a|²/2).",
+        "{:?} law: {}. Harmonic amplitude |a| and rms |a|/√2 of each output (a vector's peak sqrt((‖a‖² + |aᵀa|)/2)); with turbulence: sqrt(σ² + |a|²/2).",
         v.law,
-        fmt_num(f.amplitude),
-        fmt_num(f.omega),
-        fmt_num(f.omega / (2.0 * std::f64::consts::PI)),
-        fmt_num(f.reduced_velocity),
-        fmt_num(f.frequency_ratio),
-        fmt_num(f.natural_frequency),
-        v.note,
-        if f.beyond_table { "; beyond Table 2.7's last row: its values held" } else { "" }
+        v.force_sentence()
     ));
-    let combined = |name: &str| {
-        r.outputs
-            .iter()
-            .find(|o| o.name == name)
-            .and_then(|o| o.with_vortex_rms)
-    };
+    let combined = |name: &str| r.with_vortex_rms(name);
     let rows: Vec<Vec<String>> = v
         .outputs
         .iter()

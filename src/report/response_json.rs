@@ -32,8 +32,15 @@
 //!       "outcome": { "kind": "stationary" } | { "kind": "not_stationary", "status", "message" }
 //!                | { "kind": "failed", "reason" },
 //!       "payouts": [ΔL_j* m per winch], "trim_iterations": Newton iterations of the passive
-//!       trim from the controlled trim's state }  (the open loop at the controlled trim,
-//!                                                 RESPONSE.md 10.7; src/response/passive_ratio.rs)
+//!       trim from the controlled trim's state (0: that state taken as it is),
+//!       "trim_residual": its scaled static residual | null }
+//!                                               (the open loop at the controlled trim,
+//!                                                RESPONSE.md 10.7; src/response/passive_ratio.rs)
+//!     "maxima": null | { "records", "seed", "dt" s, "steps", "modes_kept", "least_retained",
+//!       "step"?: { "dt", "bandwidth" ω_y rad/s | null, "bandwidth_output" | null,
+//!                  "predicted_loss": (ω_y Δt)²/24 },
+//!       "gap_smooth"?, "gap_rough"?: { "output", "relative" } (the maxima's change from 2Δt
+//!       to Δt; src/response/mc_step.rs), "skipped"?: why it did not run }
 //!     "magnitudes": [{ "name": "payload.in_plane" | "payload.offset", "unit", "components",
 //!                      "mean", "rms": sqrt(Σ component variances), "total_rms" }],
 //!     "vortex": null | {                                    a sphere's shedding (section 5)

@@ -53,15 +53,7 @@ pub fn render_response(title: &str, r: &Response) -> String {
         return t;
     }
     if let Some(c) = &r.covariance {
-        t.push_str(&format!(
-            "  covariance: {:?}, {} states, relative residual {:.1e}{}\n",
-            c.method,
-            c.states,
-            c.residual,
-            c.modal_condition
-                .map(|k| format!(", cond(V) {k:.1e}"))
-                .unwrap_or_default()
-        ));
+        t.push_str(&format!("  covariance: {}\n", c.sentence()));
     }
     if let Some(p) = &r.passive {
         t.push_str(&p.line());
@@ -122,15 +114,18 @@ pub fn render_response(title: &str, r: &Response) -> String {
     t.push_str("  MC median 95 % CI: the Monte Carlo median's own sampling error (order statistics of the records; its exact coverage is the JSON's monte_carlo.median_coverage) — mirror images and reruns with other seeds differ within it\n");
     if let Some(m) = &r.maxima {
         match &m.skipped {
-            None => t.push_str(&format!(
-                "  Monte Carlo of the maxima: {} records of {} steps of Δt = {} s (seed {}), {} modes kept (they carry ≥ {:.4} of every output's variance)\n",
-                m.records,
-                m.steps,
-                fmt_num(m.dt),
-                m.seed,
-                m.modes_kept,
-                m.least_retained
-            )),
+            None => {
+                t.push_str(&format!(
+                    "  Monte Carlo of the maxima: {} records of {} steps of Δt = {} s (seed {}), {} modes kept (they carry ≥ {:.4} of every output's variance)\n",
+                    m.records,
+                    m.steps,
+                    fmt_num(m.dt),
+                    m.seed,
+                    m.modes_kept,
+                    m.least_retained
+                ));
+                t.push_str(&maxima_resolution(m));
+            }
             Some(why) => t.push_str(&format!("  Monte Carlo of the maxima did not run: {why}\n")),
         }
     }
@@ -138,36 +133,46 @@ pub fn render_response(title: &str, r: &Response) -> String {
     t
 }
 
+/// How well the Monte Carlo's samples resolve the peaks (its Δt rule, the predicted and the
+/// measured sampling loss), newline-terminated; empty without a step.
+fn maxima_resolution(m: &crate::response::MaximaRun) -> String {
+    let Some(step) = &m.step else {
+        return String::new();
+    };
+    let by = match (&step.bandwidth_output, step.bandwidth) {
+        (Some(name), Some(w)) if m.dt < crate::response::mc_step::MAX_STEP => {
+            format!("Δt = 0.2/ω_y of {name} (ω_y = σ_ẏ/σ_y = {} rad/s)", fmt_num(w))
+        }
+        (Some(name), Some(w)) => format!(
+            "Δt at its 0.05 s cap (fastest output {name}: ω_y = σ_ẏ/σ_y = {} rad/s)",
+            fmt_num(w)
+        ),
+        _ => "Δt at its 0.05 s cap (no output has a finite rate)".into(),
+    };
+    let gap = |g: &Option<crate::response::SamplingGap>| {
+        g.as_ref()
+            .map(|g| format!("{:.2} % ({})", 100.0 * g.relative, g.output))
+            .unwrap_or_else(|| "-".into())
+    };
+    format!(
+        "  sampling: {by}; a sampled maximum misses ≈ (ω_y Δt)²/24 = {:.3} % of the continuous one; measured change of the maxima from 2Δt to Δt: at most {} for outputs with a finite rate (bounds their loss), {} for rough ones (gust-reading, converge as √Δt)\n",
+        100.0 * step.predicted_loss,
+        gap(&m.gap_smooth),
+        gap(&m.gap_rough)
+    )
+}
+
 /// The vortex-shedding block, when the response has one.
 fn render_vortex(r: &Response) -> String {
     let Some(v) = &r.vortex else {
         return String::new();
     };
-    let f = &v.force;
-    let mut t = format!(
-        "\n  vortex shedding ({:?} law): F₀ = {} N across the wind at ω = {} rad/s (f = {} Hz), V_R = {}, f/f_n = {}, f_n = {} Hz ({}){}\n",
-        v.law,
-        fmt_num(f.amplitude),
-        fmt_num(f.omega),
-        fmt_num(f.omega / (2.0 * std::f64::consts::PI)),
-        fmt_num(f.reduced_velocity),
-        fmt_num(f.frequency_ratio),
-        fmt_num(f.natural_frequency),
-        v.note,
-        if f.beyond_table { "; beyond Table 2.7's last row: its values held" } else { "" }
-    );
+    let mut t = format!("\n  vortex shedding ({:?} law): {}\n", v.law, v.force_sentence());
     t.push_str(&format!(
         "  {:<28} {:>6} {:>12} {:>12} {:>16}\n",
         "output", "unit", "amplitude", "rms", "with turbulence"
     ));
-    let combined = |name: &str| {
-        r.outputs
-            .iter()
-            .find(|o| o.name == name)
-            .and_then(|o| o.with_vortex_rms)
-            .map(fmt_num)
-            .unwrap_or_else(|| "-".into())
-    };
+    let combined = |name: &str| r.with_vortex_rms(name).map(fmt_num).unwrap_or_else(|| "-".into());
     for o in v.outputs.iter().chain(&v.magnitudes) {
         t.push_str(&format!(
             "  {:<28} {:>6} {:>12} {:>12} {:>16}\n",

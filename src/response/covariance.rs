@@ -80,6 +80,22 @@ pub struct Summary {
     pub quadrature_error: Option<f64>,
 }
 
+impl Summary {
+    /// How the covariance was solved, in words (the text and HTML reports' line):
+    /// `LyapunovModal over 397 states, relative Lyapunov residual 1.4e-13, cond(V) 1.4e4`.
+    pub fn sentence(&self) -> String {
+        format!(
+            "{:?} over {} states, relative Lyapunov residual {:.1e}{}",
+            self.method,
+            self.states,
+            self.residual,
+            self.modal_condition
+                .map(|k| format!(", cond(V) {k:.1e}"))
+                .unwrap_or_default()
+        )
+    }
+}
+
 /// A solved covariance.
 #[derive(Debug, Clone)]
 pub struct Covariance {

@@ -23,6 +23,7 @@ pub mod error;
 pub mod frequency_route;
 pub mod lyapunov;
 pub mod maxima;
+pub mod mc_step;
 pub mod modal_basis;
 pub mod monte_carlo;
 pub mod outputs;
@@ -190,6 +191,15 @@ pub struct Response {
 }
 
 impl Response {
+    /// `sqrt(σ² + |a|²/2)` of the output `name` (turbulence with the vortex forcing), when it
+    /// has one.
+    pub fn with_vortex_rms(&self, name: &str) -> Option<f64> {
+        self.outputs
+            .iter()
+            .find(|o| o.name == name)
+            .and_then(|o| o.with_vortex_rms)
+    }
+
     /// The text report's line on the gust inertia (section 2), newline-terminated.
     pub fn gust_inertia_line(&self) -> String {
         if !self.gust_inertia {
@@ -208,20 +218,41 @@ impl Response {
 }
 
 /// The linear Monte Carlo of the maxima (section 9): the exact discrete system of the
-/// modes that matter ([`reduced`]) with every filter state.
+/// modes that matter ([`reduced`]) with every filter state, at the step of [`mc_step`].
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MaximaRun {
     pub records: usize,
     pub seed: u64,
-    /// Δt = min(0.05 s, 0.2/ω_max) over the modes carrying ≥ 1 % of an output's variance [s].
+    /// Δt = min(0.05 s, 0.2/ω_y), ω_y = σ_ẏ/σ_y the largest over the outputs with a finite
+    /// rate ([`mc_step`]) [s].
     pub dt: f64,
     pub steps: usize,
     /// Modes kept in the subsystem, and the least variance fraction it keeps of an output.
     pub modes_kept: usize,
     pub least_retained: f64,
+    /// How Δt was chosen and the fraction of a maximum the sampling is expected to miss.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub step: Option<mc_step::Step>,
+    /// The largest relative change of an output's maxima from 2Δt to Δt on the same records
+    /// (mean gap / median), over the outputs with a finite rate: a bound of their sampling
+    /// loss at Δt ([`monte_carlo::maxima`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gap_smooth: Option<SamplingGap>,
+    /// The same over the outputs without a finite rate (rough paths: a measurement only; their
+    /// sampled maxima converge as √Δt, [`mc_step`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gap_rough: Option<SamplingGap>,
     /// Why it did not run, when it did not.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub skipped: Option<String>,
+}
+
+/// One output's relative change of its sampled maxima from 2Δt to Δt.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SamplingGap {
+    pub output: String,
+    /// Mean over the records of (max at Δt − max at 2Δt), over the median max at Δt [-].
+    pub relative: f64,
 }
 
 /// The linear system behind a response.
@@ -461,6 +492,9 @@ fn run_maxima(
         steps: 0,
         modes_kept: 0,
         least_retained: 0.0,
+        step: None,
+        gap_smooth: None,
+        gap_rough: None,
         skipped: Some(why),
     };
     let Some((_, basis)) = &solution.modal else {
@@ -474,11 +508,17 @@ fn run_maxima(
             return;
         }
     };
-    let dt = if reduced.fastest > 0.0 {
-        (0.2 / reduced.fastest).min(MAX_MONTE_CARLO_STEP)
-    } else {
-        MAX_MONTE_CARLO_STEP
-    };
+    let rates: Vec<mc_step::OutputRates> = response
+        .outputs
+        .iter()
+        .map(|o| mc_step::OutputRates {
+            name: &o.name,
+            rms: o.rms,
+            rate_rms: o.rate_rms,
+        })
+        .collect();
+    let step = mc_step::step(&rates);
+    let dt = step.dt;
     let index = |name: &str| response.outputs.iter().position(|o| o.name == name);
     let magnitudes: Vec<monte_carlo::Magnitude> = response
         .magnitudes
@@ -503,6 +543,7 @@ fn run_maxima(
     };
     match monte_carlo::run(&problem) {
         Ok(mc) => {
+            let (gap_smooth, gap_rough) = sampling_gaps(&response.outputs, &mc);
             for (o, band) in response.outputs.iter_mut().zip(&mc.outputs) {
                 if !o.rms.is_finite() {
                     continue;
@@ -523,6 +564,9 @@ fn run_maxima(
                 steps: mc.steps,
                 modes_kept: reduced.kept.len(),
                 least_retained: reduced.retained.iter().copied().fold(1.0, f64::min),
+                step: Some(step),
+                gap_smooth,
+                gap_rough,
                 skipped: None,
             });
         }
@@ -530,5 +574,28 @@ fn run_maxima(
     }
 }
 
-/// The Monte Carlo's largest step [s] (section 9's choice).
-pub const MAX_MONTE_CARLO_STEP: f64 = 0.05;
+/// The largest relative gap between an output's maxima at Δt and at 2Δt (mean gap over the
+/// median), over the outputs with a finite rate and over the rest: (smooth, rough). Outputs
+/// that do not move or read white noise are left out.
+fn sampling_gaps(
+    outputs: &[OutputStatistics],
+    mc: &monte_carlo::MonteCarloMaxima,
+) -> (Option<SamplingGap>, Option<SamplingGap>) {
+    let mut smooth: Option<SamplingGap> = None;
+    let mut rough: Option<SamplingGap> = None;
+    for ((o, band), gap) in outputs.iter().zip(&mc.outputs).zip(&mc.coarse_gap) {
+        if !(o.rms.is_finite() && o.rms > 0.0 && band.median > 0.0) {
+            continue;
+        }
+        let relative = gap / band.median;
+        let finite_rate = o.rate_rms.is_some_and(f64::is_finite);
+        let slot = if finite_rate { &mut smooth } else { &mut rough };
+        if slot.as_ref().is_none_or(|s| relative > s.relative) {
+            *slot = Some(SamplingGap {
+                output: o.name.clone(),
+                relative,
+            });
+        }
+    }
+    (smooth, rough)
+}

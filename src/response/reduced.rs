@@ -34,8 +34,6 @@ pub struct Reduced {
     pub retained: Vec<f64>,
     /// The modes kept (columns of the complex basis, the first of a pair).
     pub kept: Vec<usize>,
-    /// max ω_n over the modes kept that carry ≥ 1 % of some output's variance [rad/s].
-    pub fastest: f64,
 }
 
 /// Why there is no reduced system.
@@ -82,7 +80,7 @@ pub fn reduce(
         .try_inverse()
         .ok_or_else(|| NoReducedSystem("the real eigenvector matrix is singular".into()))?;
     // Which complex columns to keep: a pair's two members' shares summed.
-    let importance = |col: usize| -> (f64, f64) {
+    let importance = |col: usize| -> f64 {
         let pair = basis.eigenvalues[col].im != 0.0;
         let mut best: f64 = 0.0;
         for s in shares {
@@ -92,22 +90,18 @@ pub fn reduce(
             }
             best = best.max(v.abs());
         }
-        (best, basis.eigenvalues[col].norm())
+        best
     };
     let mut keep_real = vec![];
     let mut kept = vec![];
-    let mut fastest: f64 = 0.0;
     let mut last = usize::MAX;
     for (r, &col) in owner.iter().enumerate() {
-        let (share, omega_n) = importance(col);
+        let share = importance(col);
         if share >= KEEP_SHARE {
             keep_real.push(r);
             if col != last {
                 kept.push(col);
                 last = col;
-            }
-            if share >= 0.01 {
-                fastest = fastest.max(omega_n);
             }
         }
     }
@@ -153,6 +147,5 @@ pub fn reduce(
         c: c_r,
         retained,
         kept,
-        fastest,
     })
 }

@@ -57,6 +57,30 @@ pub struct VortexResponse {
     pub sensitivity: Option<Vec<super::vortex_sensitivity::SensitivityRow>>,
 }
 
+impl VortexResponse {
+    /// The force in words after its law (the text and HTML reports' line): F₀, ω and f, V_R,
+    /// f/f_n, f_n and what eq. 2.5 took, and a note when Table 2.7's last row was held.
+    pub fn force_sentence(&self) -> String {
+        let f = &self.force;
+        let fmt = crate::format::fmt_num;
+        format!(
+            "F₀ = {} N across the wind at ω = {} rad/s (f = {} Hz), V_R = {}, f/f_n = {}, f_n = {} Hz ({}){}",
+            fmt(f.amplitude),
+            fmt(f.omega),
+            fmt(f.omega / (2.0 * std::f64::consts::PI)),
+            fmt(f.reduced_velocity),
+            fmt(f.frequency_ratio),
+            fmt(f.natural_frequency),
+            self.note,
+            if f.beyond_table {
+                "; beyond Table 2.7's last row: its values held"
+            } else {
+                ""
+            }
+        )
+    }
+}
+
 /// The sphere of a network case flying on its leash, as eq. 2.5 sees it.
 fn sphere_of(case: &Case, model: &Model) -> Option<(usize, SphereOnLeash)> {
     let n = case.network.as_ref()?;

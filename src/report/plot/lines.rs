@@ -146,30 +146,22 @@ pub fn draw_with_bands(
             let band_x = ranges.iter().flat_map(|&(a, b)| [a, b]);
             let (x0, x1) = range(all().map(|p| p.0).chain(band_x), None);
             let (y0, y1) = range(all().map(|p| p.1), panel.floor.as_ref().map(|f| f.value));
-            let mut chart = ChartBuilder::on(&area)
-                .caption(&panel.title, ("sans-serif", 20))
-                .margin(12)
-                .margin_right(24)
-                .x_label_area_size(52)
-                .y_label_area_size(92)
-                .build_cartesian_2d(x0..x1, y0..y1)
-                .map_err(err)?;
-            chart.plotting_area().fill(&DATA_AREA_FILL).map_err(err)?;
+            let mut chart = panel_chart(&area, &panel.title, x0..x1, y0..y1)?;
             let xf = ticks::formatter(x0, x1, 8);
             let yf = ticks::formatter(y0, y1, 8);
-            chart
-                .configure_mesh()
-                .x_desc(x_label)
-                .y_desc(&panel.y_label)
-                .x_labels(8)
-                .y_labels(8)
-                .x_label_formatter(&xf)
-                .y_label_formatter(&yf)
-                .axis_desc_style(("sans-serif", 17))
-                .label_style(("sans-serif", 15))
-                .light_line_style(WHITE.mix(0.0))
-                .draw()
-                .map_err(err)?;
+            draw_mesh(
+                &mut chart,
+                Axis {
+                    desc: x_label,
+                    labels: 8,
+                    formatter: &xf,
+                },
+                Axis {
+                    desc: &panel.y_label,
+                    labels: 8,
+                    formatter: &yf,
+                },
+            )?;
             let mut entries: Vec<Entry> = vec![];
             if let Some(f) = &panel.floor {
                 chart
@@ -251,4 +243,64 @@ pub fn draw_with_bands(
         full.present().map_err(err)?;
     }
     Ok(svg)
+}
+
+/// A panel's chart in the style every panel plot of the reports keeps (its caption, margins
+/// and label areas; the data area filled with [`DATA_AREA_FILL`]), on linear axes over
+/// `x` × `y` (the log–log spectra pass log₁₀ values).
+pub(super) fn panel_chart<'a, 'b>(
+    area: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    caption: &str,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+) -> Result<
+    ChartContext<
+        'a,
+        SVGBackend<'b>,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    String,
+> {
+    let chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 20))
+        .margin(12)
+        .margin_right(24)
+        .x_label_area_size(52)
+        .y_label_area_size(92)
+        .build_cartesian_2d(x, y)
+        .map_err(err)?;
+    chart.plotting_area().fill(&DATA_AREA_FILL).map_err(err)?;
+    Ok(chart)
+}
+
+/// One axis of [`draw_mesh`]: its description, number of labels and their formatter.
+pub(super) struct Axis<'a> {
+    pub desc: &'a str,
+    pub labels: usize,
+    pub formatter: &'a dyn Fn(&f64) -> String,
+}
+
+/// The mesh of a [`panel_chart`] in the same style: the axes' descriptions and labels, no
+/// light grid lines.
+pub(super) fn draw_mesh(
+    chart: &mut ChartContext<
+        SVGBackend,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    x: Axis,
+    y: Axis,
+) -> Result<(), String> {
+    chart
+        .configure_mesh()
+        .x_desc(x.desc)
+        .y_desc(y.desc)
+        .x_labels(x.labels)
+        .y_labels(y.labels)
+        .x_label_formatter(x.formatter)
+        .y_label_formatter(y.formatter)
+        .axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 15))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)
 }

@@ -26,8 +26,9 @@ use plotters::prelude::*;
 
 use super::labels::Placer;
 use super::legend::{self, Entry};
+use super::lines::{draw_mesh, panel_chart, Axis};
 use super::style::{draw_line, Dash};
-use super::{clip, color, err, ticks, PlotResult, DATA_AREA_FILL};
+use super::{clip, color, err, ticks, PlotResult};
 use crate::analysis::Analysis;
 use crate::linearize::BlockKind;
 use crate::response::augmented::Augmented;
@@ -455,28 +456,20 @@ fn draw_panels(title: &str, frequencies: &[f64], panels: &[Drawn]) -> PlotResult
         for (panel, area) in panels.iter().zip(areas.iter()) {
             let (area, legend_area) = area.split_horizontally(PLOT_W);
             let (y0, y1) = y_range(&panel.curves);
-            let mut chart = ChartBuilder::on(&area)
-                .caption(&panel.title, ("sans-serif", 20))
-                .margin(12)
-                .margin_right(24)
-                .x_label_area_size(52)
-                .y_label_area_size(92)
-                .build_cartesian_2d(x0..x1, y0..y1)
-                .map_err(err)?;
-            chart.plotting_area().fill(&DATA_AREA_FILL).map_err(err)?;
-            chart
-                .configure_mesh()
-                .x_desc("frequency f [Hz] (log scale)")
-                .y_desc(&panel.y_label)
-                .x_labels((x1 - x0).round() as usize + 1)
-                .y_labels((y1 - y0).round() as usize + 1)
-                .x_label_formatter(&decade_label)
-                .y_label_formatter(&decade_label)
-                .axis_desc_style(("sans-serif", 17))
-                .label_style(("sans-serif", 15))
-                .light_line_style(WHITE.mix(0.0))
-                .draw()
-                .map_err(err)?;
+            let mut chart = panel_chart(&area, &panel.title, x0..x1, y0..y1)?;
+            draw_mesh(
+                &mut chart,
+                Axis {
+                    desc: "frequency f [Hz] (log scale)",
+                    labels: (x1 - x0).round() as usize + 1,
+                    formatter: &decade_label,
+                },
+                Axis {
+                    desc: &panel.y_label,
+                    labels: (y1 - y0).round() as usize + 1,
+                    formatter: &decade_label,
+                },
+            )?;
             let (px, py) = chart.plotting_area().get_pixel_range();
             let mut placer = Placer::new((px.start as f64, py.start as f64, px.end as f64, py.end as f64));
             for m in panel.markers {

@@ -6,6 +6,13 @@
 //! over the samples k = 0 … steps; then a [`Band`] over the records.
 //!
 //! Sampled maxima depend on Δt (a peak between samples is missed): report Δt with them.
+//! Each record also keeps the largest `|y_k|` over the even samples k = 0, 2, 4 … alone (the
+//! same record sampled at 2Δt, at no extra cost); the mean over the records of the
+//! difference, [`MonteCarloMaxima::coarse_gap`], measures how much the maxima still move
+//! with the step. When the underestimate ε(Δt) of the continuous maximum grows at least
+//! linearly with Δt (`ε(2Δt) ≥ 2ε(Δt)`: a path with a finite rate, whose peaks are locally
+//! `y* − O(|t − t*|^(1+α))`), the gap `ε(2Δt) − ε(Δt)` bounds ε(Δt) itself; for a smooth
+//! peak (ε ∝ Δt²) it is 3ε(Δt).
 //! The sample standard deviation of each output over all records and samples checks the
 //! records against `sqrt(C P Cᵀ)`.
 //!
@@ -89,6 +96,9 @@ pub struct MonteCarloMaxima {
     pub outputs: Vec<Band>,
     /// Per magnitude: the band of `max_k ‖mean + y_rows,k‖`.
     pub magnitudes: Vec<Band>,
+    /// Per row of C: the mean over the records of `max_k |y_k| − max_{k even} |y_k|`, the
+    /// maxima's change from 2Δt to Δt (module docs) [the output's unit].
+    pub coarse_gap: Vec<f64>,
     /// Per row of C: the sample standard deviation of `y` over all records and samples
     /// (about the sample mean, n − 1), to set against `sqrt(C P Cᵀ)`.
     pub output_std: Vec<f64>,
@@ -104,6 +114,8 @@ pub struct MonteCarloMaxima {
 /// What one record keeps.
 struct RecordStats {
     output_max: Vec<f64>,
+    /// The same over the even samples only (the record at 2Δt).
+    output_max_even: Vec<f64>,
     magnitude_max: Vec<f64>,
     sum: Vec<f64>,
     sum_sq: Vec<f64>,
@@ -144,6 +156,12 @@ pub fn run(problem: &MonteCarloProblem) -> Result<MonteCarloMaxima, MonteCarloEr
             .map(|j| Band::of(&column(&|s| s.magnitude_max[j])))
             .collect(),
         output_std,
+        coarse_gap: (0..outputs)
+            .map(|i| {
+                let gap: f64 = stats.iter().map(|s| s.output_max[i] - s.output_max_even[i]).sum();
+                gap / problem.records as f64
+            })
+            .collect(),
         dt: problem.dt,
         steps,
         records: problem.records,
@@ -218,6 +236,7 @@ fn simulate_record(
     let (mut z, mut next, mut y) = (vec![0.0; r], vec![0.0; r], vec![0.0; k]);
     let mut stats = RecordStats {
         output_max: vec![0.0; k],
+        output_max_even: vec![0.0; k],
         magnitude_max: vec![0.0; problem.magnitudes.len()],
         sum: vec![0.0; k],
         sum_sq: vec![0.0; k],
@@ -232,7 +251,7 @@ fn simulate_record(
             std::mem::swap(&mut z, &mut next);
         }
         mul_vec_into(problem.c, &z, &mut y);
-        record_sample(problem, &y, &mut stats);
+        record_sample(problem, &y, step % 2 == 0, &mut stats);
     }
     let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
     if finite(&stats.output_max) && finite(&stats.magnitude_max) && finite(&stats.sum_sq) {
@@ -242,10 +261,14 @@ fn simulate_record(
     }
 }
 
-/// Fold one sample into the record's maxima and sums (a NaN sticks: `max_nan`).
-fn record_sample(problem: &MonteCarloProblem, y: &[f64], stats: &mut RecordStats) {
+/// Fold one sample into the record's maxima and sums (a NaN sticks: `max_nan`); `even`:
+/// the sample also belongs to the record at 2Δt.
+fn record_sample(problem: &MonteCarloProblem, y: &[f64], even: bool, stats: &mut RecordStats) {
     for (i, &yi) in y.iter().enumerate() {
         stats.output_max[i] = max_nan(stats.output_max[i], yi.abs());
+        if even {
+            stats.output_max_even[i] = max_nan(stats.output_max_even[i], yi.abs());
+        }
         stats.sum[i] += yi;
         stats.sum_sq[i] += yi * yi;
     }
