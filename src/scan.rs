@@ -14,6 +14,12 @@
 //! Network cases scan as single-tether ones do: each design's model is built by
 //! [`model_of`] (passive tether lengths per design), and the ranking is over the resolved
 //! modes whatever their names (a sphere has no `aerostat.pitch`).
+//!
+//! With the response ([`run_scan_with`], `scan --response`): each design point also has,
+//! at each speed, its gust response reduced to the payload error rms and the winch power
+//! rms ([`response`]); the ranking stays the worst ζ's.
+
+pub mod response;
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -117,6 +123,9 @@ pub struct ScanPoint {
     pub worst_zeta: Option<f64>,
     /// Speeds without a trim, with the reason.
     pub failures: Vec<(f64, String)>,
+    /// With the response: one per wind speed, in speed order ([`response`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub responses: Option<Vec<response::PointResponse>>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -167,6 +176,18 @@ pub fn run_scan(
     speeds: &[f64],
     progress: &(dyn Fn() + Sync),
 ) -> Result<Scan, SystemError> {
+    run_scan_with(case, provenance, parameters, speeds, false, progress)
+}
+
+/// [`run_scan`], with each design point's gust response at every speed when `with_response`.
+pub fn run_scan_with(
+    case: &Case,
+    provenance: Provenance,
+    parameters: &[ScanParameter],
+    speeds: &[f64],
+    with_response: bool,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Scan, SystemError> {
     let designs = grid(parameters);
     // Validate every design before any work (bad input is an error, not an outcome).
     let cases: Vec<Case> = designs
@@ -178,7 +199,7 @@ pub fn run_scan(
         .par_iter()
         .zip(designs.par_iter())
         .map(|(c, design)| {
-            let point = design_point(c, design, speeds);
+            let point = design_point(c, design, speeds, with_response);
             progress();
             point
         })
@@ -208,7 +229,7 @@ pub fn run_scan(
 
 /// One design's sweep. A network without passive tether lengths (its lift cannot hold it
 /// at zero wind) is an outcome: every speed fails with the reason, the design is not ranked.
-fn design_point(c: &Case, design: &[ScanValue], speeds: &[f64]) -> Result<ScanPoint, SystemError> {
+fn design_point(c: &Case, design: &[ScanValue], speeds: &[f64], with_response: bool) -> Result<ScanPoint, SystemError> {
     let model = match model_of(c) {
         Ok(model) => model,
         Err(e @ SystemError::Lengths { .. }) => {
@@ -219,6 +240,19 @@ fn design_point(c: &Case, design: &[ScanValue], speeds: &[f64]) -> Result<ScanPo
                 instability_ranges: vec![],
                 worst_zeta: None,
                 failures: speeds.iter().map(|u| (*u, e.to_string())).collect(),
+                responses: with_response.then(|| {
+                    speeds
+                        .iter()
+                        .map(|&u| response::PointResponse {
+                            wind_speed: u,
+                            stable: None,
+                            status: response::ResponseStatus::Failed,
+                            reason: Some(e.to_string()),
+                            payload: None,
+                            winch_power: None,
+                        })
+                        .collect()
+                }),
             })
         }
         Err(e) => return Err(e),
@@ -254,6 +288,7 @@ fn design_point(c: &Case, design: &[ScanValue], speeds: &[f64]) -> Result<ScanPo
         instability_ranges: sweep.unstable_ranges(),
         worst_zeta,
         failures,
+        responses: with_response.then(|| response::point_responses(c, &model, &sweep)),
     })
 }
 

@@ -76,12 +76,24 @@ pub struct AnalyzeArgs {
 pub struct MarginsArgs {
     #[command(flatten)]
     pub case: CaseArgs,
-    /// Reference wind speed U [m/s].
-    #[arg(long, allow_negative_numbers = true, value_parser = user_number)]
-    pub wind: f64,
-    /// Write the JSON report here.
+    /// Reference wind speed(s) U [m/s]: one speed, or START:STOP:STEP or a comma list (each
+    /// speed a full margins run).
+    #[arg(long, allow_hyphen_values = true)]
+    pub wind: String,
+    /// Latencies τ_L [s], applied as control.latency: one value, or START:STOP:STEP or a
+    /// comma list, increasing (default: the case's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub latency: Option<String>,
+    /// Write the JSON report here (several points: {case, title, points}).
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    /// Write the report folder here: index.html, margins.json, margins.csv and margins.svg
+    /// (an existing folder is replaced only if it is an aerostab report).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Replace the output folder even if it does not look like an aerostab report.
+    #[arg(long)]
+    pub force: bool,
 }
 
 #[derive(Debug, Args)]
@@ -298,6 +310,11 @@ pub struct ScanArgs {
     /// Replace the output folder even if it does not look like an aerostab report.
     #[arg(long)]
     pub force: bool,
+    /// Also compute the gust response (the case's turbulence section) at every design point
+    /// and speed: the payload's focal-plane error rms and the winch power rms (a point with
+    /// an unstable mode has none: recorded as such), in the CSV, the JSON and maps.
+    #[arg(long)]
+    pub response: bool,
 }
 
 /// A number given on the command line, −0 read as 0 (so that it is echoed as `0`); range

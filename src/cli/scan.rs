@@ -1,5 +1,9 @@
 //! `aerostab scan CASE --param PATH=START:STOP:STEP [--param PATH2=…] [--wind 0:20:1]
-//! [--jobs N] [--out DIR] [--force] [--set k=v]…`
+//! [--jobs N] [--out DIR] [--force] [--response] [--set k=v]…`
+//!
+//! `--out` is checked before the work ([`check_folder`]); `--response` adds each design
+//! point's gust response at every speed ([`crate::scan::response`]) to the estimate (two
+//! analyses' worth per point and speed) and to the report.
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -13,9 +17,9 @@ use super::{out, with_jobs};
 use crate::budget::{threads, Estimate};
 use crate::model::load_case_recorded;
 use crate::model::Case;
-use crate::report::folder::write_folder;
+use crate::report::folder::{check_folder, write_folder};
 use crate::report::scan_files::{best_summary, scan_files};
-use crate::scan::{design_case, run_scan, ScanParameter, ScanValue};
+use crate::scan::{design_case, run_scan_with, ScanParameter, ScanValue};
 
 /// At most this many values in one `--param` grid.
 pub const MAX_PARAMETER_VALUES: usize = 10_000;
@@ -154,7 +158,13 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
     // Counted before the grid is built: the product of the lengths, in f64.
     let cells: f64 = parameters.iter().map(|p| p.values.len() as f64).product();
     let (ns, repeat) = design_elements(&case, &parameters, cells)?;
-    Estimate::scan(&ns, repeat, &speeds, threads(args.jobs)).check("scan", args.case.allow_long)?;
+    let mut estimate = Estimate::scan(&ns, repeat, &speeds, threads(args.jobs));
+    if args.response {
+        let largest = ns.iter().copied().max().unwrap_or(case.budget_elements());
+        let responses = Estimate::sequential(largest, 2.0 * cells * speeds.len() as f64 / threads(args.jobs) as f64);
+        estimate = estimate.then(responses);
+    }
+    estimate.check("scan", args.case.allow_long)?;
     let total = cells as u64;
     let bar = ProgressBar::with_draw_target(
         Some(total),
@@ -166,14 +176,15 @@ pub fn run(args: &ScanArgs) -> Result<(), CliError> {
     );
     bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} designs, ETA {eta}").expect("valid template"));
     let folder = format!("scan-{}", provenance.folder_name(&case.name));
-    let scan = with_jobs(args.jobs, || {
-        run_scan(&case, provenance, &parameters, &speeds, &|| bar.inc(1))
-    })??;
-    bar.finish_and_clear();
     let dir = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("reports").join(folder));
+    check_folder(&dir, args.force)?;
+    let scan = with_jobs(args.jobs, || {
+        run_scan_with(&case, provenance, &parameters, &speeds, args.response, &|| bar.inc(1))
+    })??;
+    bar.finish_and_clear();
     write_folder(&dir, &scan_files(&case, &scan)?, args.force)?;
     out(&format!(
         "case {}: {} designs × {} wind speeds\n{}\nreport: {}/index.html\n",

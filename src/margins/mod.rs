@@ -33,6 +33,7 @@ pub mod loop_text;
 pub mod loop_transfer;
 pub mod plant;
 pub mod resolvent;
+pub mod series;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 

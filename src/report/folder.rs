@@ -84,6 +84,32 @@ fn protect_inputs(dir: &Path, out: &Path) -> Result<(), ReportError> {
     Ok(())
 }
 
+/// Check, before any work, that [`write_folder`] would accept `dir` (steps 1 and 4 of the
+/// contract, without the lock): the same resolution, the same refusals (a protected
+/// folder; without `force`, an existing target that is not a replaceable report).
+/// Nothing is written.
+pub fn check_folder(dir: &Path, force: bool) -> Result<(), ReportError> {
+    let (parent, name) = target(dir)?;
+    let out = parent.join(&name);
+    protect_inputs(dir, &out)?;
+    match std::fs::symlink_metadata(&out) {
+        Ok(m) if !force => {
+            let verdict = if m.is_dir() {
+                check_replaceable(&out)
+            } else {
+                Err("it is not a folder".into())
+            };
+            verdict.map_err(|reason| ReportError::NotAReport {
+                path: dir.display().to_string(),
+                reason,
+            })
+        }
+        Ok(_) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(io(&out)(e)),
+    }
+}
+
 /// Write `files` as the report folder `dir` (see the module docs for the contract).
 pub fn write_folder(dir: &Path, files: &Files, force: bool) -> Result<(), ReportError> {
     let (parent, name) = target(dir)?;

@@ -21,6 +21,7 @@ pub mod folder;
 pub mod html;
 pub mod json;
 pub mod lock;
+pub mod margins_files;
 pub mod marker;
 pub mod npy;
 pub mod plot;

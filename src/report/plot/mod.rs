@@ -19,12 +19,14 @@
 
 pub mod clip;
 pub mod curves;
+pub mod flag_bands;
 pub mod heatmap;
 pub mod labels;
 pub mod legend;
 pub mod lines;
 pub mod mode_shape;
 pub mod network;
+pub mod region_map;
 pub mod response;
 pub mod root_locus;
 pub mod shapes;
