@@ -24,7 +24,9 @@
 //! speed above zero has no stationary response). Plots of the worst over U > 0: one
 //! parameter, `response-rms.svg` (the payload errors' and the winch powers' rms against the
 //! parameter, the designs unstable at a speed shaded); two parameters, `stable-region.svg`
-//! (the worst-case ζ with the unstable designs hatched and the stable region's boundary),
+//! (the worst-case ζ with the unstable designs hatched and the stable region's boundary;
+//! the hatching is the analysis' verdict over every mode, the colour the resolved modes'
+//! smallest ζ, so a hatched cell can be blue),
 //! `payload-rms.svg` (the in-plane error rms), `defocus-rms.svg` (the out-of-plane error
 //! rms) and `winch-power-rms.svg` (the sum of the winches' power rms) on the same grid
 //! ([`region_map`]).
@@ -341,7 +343,7 @@ fn response_maps(scan: &Scan) -> Result<Vec<(String, String, String)>, ReportErr
             colour_label: "worst-case ζ over U > 0 [–]",
             colours: Colours::Zeta,
             cells: grid(&|k| scan.points[k].worst_zeta),
-            caption: format!("Worst-case damping ratio ζ [–] over U > 0 {grid_words}, the designs unstable at a speed above zero hatched and the boundary of the stable region (every speed stable) in black; ×: the best design; grey: a speed without a trim."),
+            caption: format!("Worst-case damping ratio ζ [–] over U > 0 {grid_words}, the designs unstable at a speed above zero hatched and the boundary of the stable region (every speed stable) in black; ×: the best design; grey: a speed without a trim. The hatching is the analysis' verdict over every mode, the colour the smallest ζ over the resolved modes only: a hatched cell can be blue when the unstable mode is not resolved (see report.json's instability ranges)."),
         },
         MapSpec {
             file: "payload-rms.svg",
