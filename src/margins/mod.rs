@@ -39,6 +39,7 @@ pub mod loop_transfer;
 pub mod plant;
 pub mod refine;
 pub mod resolvent;
+pub mod series;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
