@@ -80,6 +80,26 @@ $bin margins cases/lar-b-symmetric.json --wind 6 --set control.kp=0.5 --set cont
   --json reports/margins-lar-b-symmetric-U6-kp0.5.json > reports/margins-lar-b-symmetric-U6-kp0.5.txt
 $bin margins cases/lar-b-symmetric.json --wind 6 --set control.gains=g_base \
   --json reports/margins-lar-b-symmetric-U6-g_base.json > reports/margins-lar-b-symmetric-U6-g_base.txt
+# Margins against wind speed and latency (RESPONSE.md §8 "Reporting"): the stable sets, and the
+# thesis' gain sets against τ_L at 6 m/s (unstable at every latency: the table says so).
+$bin margins cases/lar-b-symmetric.json --wind 2:8:2 --latency 0:0.3:0.1 --set control.kp=0.5 --set control.ki=0.1 \
+  --set control.kd=0 --out reports/margins-lar-b-symmetric-kp0.5-ki0.1 > reports/margins-lar-b-symmetric-kp0.5-ki0.1.txt
+$bin margins cases/lar-c-symmetric.json --wind 2:6:2 --latency 0:0.3:0.1 --set aerostat.added_mass.form=relative \
+  --set control.kp=0 --set control.ki=0.05 --set control.kd=0 --out reports/margins-lar-c-symmetric-relative-ki0.05 \
+  > reports/margins-lar-c-symmetric-relative-ki0.05.txt
+$bin margins cases/lar-b-symmetric.json --wind 6 --latency 0:0.3:0.1 --set control.gains=g_base \
+  --out reports/margins-lar-b-symmetric-U6-g_base-latency > reports/margins-lar-b-symmetric-U6-g_base-latency.txt
+$bin margins cases/lar-b-symmetric.json --wind 6 --latency 0:0.3:0.1 --set control.gains=g_high \
+  --out reports/margins-lar-b-symmetric-U6-g_high-latency > reports/margins-lar-b-symmetric-U6-g_high-latency.txt
+# Gain scans (worst damping, payload error rms, winch power rms; the stable region marked).
+$bin scan cases/lar-b-symmetric.json --set control.gains=g_base --set control.kd=0 --param control.kp=0:1.5:0.25 \
+  --param control.ki=0:0.3:0.1 --wind 6 --response --jobs 2 --out reports/scan-gains-lar-b-U6 > reports/scan-gains-lar-b-U6.txt
+$bin scan cases/lar-b-symmetric.json --set control.gains=g_base --set control.kd=0 --set control.ki=0.1 \
+  --param control.kp=0.25:1.5:0.25 --param control.latency=0:0.3:0.05 --wind 6 --response --jobs 2 \
+  --out reports/scan-gains-latency-lar-b-U6 > reports/scan-gains-latency-lar-b-U6.txt
+$bin scan cases/lar-c-symmetric.json --set aerostat.added_mass.form=relative --set control.gains=g_base \
+  --set control.kd=0 --param control.kp=0:0.1:0.025 --param control.ki=0:0.1:0.025 --wind 6 --response --jobs 2 \
+  --out reports/scan-gains-lar-c-relative-U6 > reports/scan-gains-lar-c-relative-U6.txt
 $bin sweep cases/baseline.json --response --out reports/response-sweep-baseline > reports/response-sweep-baseline.txt
 $bin simulate cases/baseline.json --wind 10 --turbulence --out reports/turbulence-mc-baseline-U10 \
   > reports/turbulence-mc-baseline-U10.txt

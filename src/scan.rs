@@ -3,7 +3,9 @@
 //! bisected to 0.01 m/s); the scan keeps, per point and speed, the smallest damping ratio
 //! over the resolved modes (an unresolved chain harmonic is never counted) and each named
 //! mode's ζ, and picks the design that maximizes the worst ζ over the wind range (the same
-//! speeds for every design: a design with a failed speed is not ranked). Designs whose
+//! speeds for every design: a design with a failed speed is not ranked; a design with an
+//! unstable range — any mode, an unresolved one too, which the worst ζ does not count — is
+//! ranked only when no design is stable over the whole range). Designs whose
 //! worst ζ lie within `settings.report.zeta_resolution` of the largest are tied: then there
 //! is no single best design, and the tie is reported ("tied within Δζ = 0.001: …").
 //! Points run in parallel (rayon) and the results are collected in grid order, so they
@@ -205,9 +207,15 @@ pub fn run_scan_with(
         })
         .collect::<Result<_, _>>()?;
     let resolution = case.settings.report.zeta_resolution;
+    // A design unstable somewhere in the range (any mode, resolved or not: the worst ζ
+    // counts only resolved modes) is ranked only when no design is stable throughout.
+    let any_stable = points
+        .iter()
+        .any(|p| p.worst_zeta.is_some() && p.instability_ranges.is_empty());
     let ranked: Vec<(String, f64)> = points
         .iter()
         .enumerate()
+        .filter(|(_, p)| !any_stable || p.instability_ranges.is_empty())
         .filter_map(|(k, p)| p.worst_zeta.map(|z| (k.to_string(), z)))
         .collect();
     let best_tied: Vec<usize> = rank(&ranked, resolution)

@@ -39,9 +39,11 @@ fn the_best_design_maximizes_the_worst_case_damping() {
         .best
         .expect("a complete design, ahead of the others by more than Δζ");
     assert_eq!(scan.best_tied, [best]);
+    // Some design is stable throughout (−10°, below), so the best is one of those.
+    assert!(scan.points[best].instability_ranges.is_empty());
     let z = scan.points[best].worst_zeta.unwrap();
     for (k, p) in scan.points.iter().enumerate() {
-        assert!(p.worst_zeta.is_none_or(|w| w <= z));
+        assert!(p.worst_zeta.is_none_or(|w| w <= z) || !p.instability_ranges.is_empty());
         if k != best {
             assert!(p.worst_zeta.is_none_or(|w| z - w >= scan.zeta_resolution));
         }

@@ -34,6 +34,9 @@ use crate::settings::TrimSettings;
 /// passive trims' position noise (~1e-10 m).
 pub const PAYOUT_TOLERANCE: f64 = 1e-9;
 
+/// The rest state's residual target without integral action [m] (see [`trim_controlled`]).
+pub const REST_TOLERANCE: f64 = 1e-12;
+
 /// Broyden steps at most.
 pub const MAX_STEPS: usize = 30;
 
@@ -125,7 +128,19 @@ pub fn trim_controlled(
     }
     let mut jacobian: Option<Matrix3<f64>> = None;
     let mut steps = 0;
-    while at.residual.norm() > PAYOUT_TOLERANCE {
+    // Without integral action the pay-outs feed back through k_p e: a residual of 1e-9 m
+    // leaves the closed loop a static force of EA/l × 1e-9 m, above its tolerance on a
+    // stiff rope, so the rest state is pressed on to REST_TOLERANCE, and accepted (for the
+    // closed-loop residual to judge) once below PAYOUT_TOLERANCE when a step no longer helps.
+    let target = if c.gains.ki != 0.0 {
+        PAYOUT_TOLERANCE
+    } else {
+        REST_TOLERANCE
+    };
+    while at.residual.norm() > target {
+        if steps == MAX_STEPS && at.residual.norm() <= PAYOUT_TOLERANCE {
+            break;
+        }
         if steps == MAX_STEPS {
             let message = format!(
                 "the controlled trim: the closed-loop residual is {} m after {MAX_STEPS} pay-out steps (tolerance {} m)",
@@ -152,6 +167,9 @@ pub fn trim_controlled(
                 next.trim,
                 format!("the controlled trim: the passive trim at pay-outs {next_payout:?} m did not converge"),
             ));
+        }
+        if next.residual.norm() >= at.residual.norm() && at.residual.norm() <= PAYOUT_TOLERANCE {
+            break;
         }
         jacobian = if next.residual.norm() < at.residual.norm() {
             let change = next.residual - at.residual;
