@@ -14,6 +14,9 @@
 //!   scale: positions over the system's size, [`variables::system_size`]) is not excited
 //!   linearly and gets no ratio.
 //!
+//! A controller with `delay_model: sampled` is run as the sampled controller instead
+//! ([`sampled`]: true delay line, held winch speed, compared at the sample instants).
+//!
 //! Only the aerostat is perturbed (every other node and body starts at its trim), as in
 //! the thesis. The run records whether it leaves the model's validity (a fin past 90°,
 //! i.e. reversed flow, or a slack element of any line).
@@ -26,6 +29,7 @@
 //! tether) from its trim, has diverged: it stops there and
 //! says when and how ([`SimulateError::Diverged`]).
 
+pub mod sampled;
 pub mod turbulence;
 pub mod variables;
 
@@ -142,6 +146,9 @@ pub enum SimulateError {
     },
     #[error("the nonlinear run diverged at t = {time:.4} s: {reason}")]
     Diverged { time: f64, reason: String },
+    /// The sampled-data loop of a `delay_model: sampled` run could not be built ([`sampled`]).
+    #[error("the sampled controller's run: {reason}")]
+    SampledLoop { reason: String },
     /// A rotation perturbed on an aerostat that has none (a point-mass sphere).
     #[error("--perturb: `{variable}` must be 0: the aerostat is a point mass (no rotation; only x, y, z)")]
     NoRotation { variable: &'static str },
@@ -159,7 +166,7 @@ fn count(x: f64) -> String {
 impl SimulateError {
     /// A limit of the input (bad input), not a failed run.
     pub fn is_limit(&self) -> bool {
-        !matches!(self, Self::Diverged { .. })
+        !matches!(self, Self::Diverged { .. } | Self::SampledLoop { .. })
     }
 }
 

@@ -206,7 +206,7 @@ fn the_closed_loop_splits_on_the_mirror_plane() {
     assert!(a.modes().all(|m| m.control_share.is_some()));
 }
 
-/// A controller needs a network case, and the sampled model is refused for now.
+/// A controller needs a network case, and the sampled model's length command is refused for now.
 #[test]
 fn refusals() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/cases/lar-b-symmetric.json");
@@ -214,10 +214,14 @@ fn refusals() {
     let bad = parse_case(
         &text,
         "lar-b-symmetric.json",
-        &["control.gains=g_base".into(), "control.delay_model=sampled".into()],
+        &[
+            "control.gains=g_base".into(),
+            "control.delay_model=sampled".into(),
+            "control.command=length".into(),
+        ],
     )
-    .expect_err("sampled is refused");
-    assert!(bad.to_string().contains("control.delay_model"), "{bad}");
+    .expect_err("the length command is refused");
+    assert!(bad.to_string().contains("control.command"), "{bad}");
     let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/cases/baseline.json")).expect("case");
     let bad = parse_case(&base, "baseline.json", &["control.gains=g_base".into()]).expect_err("single tether");
     assert!(bad.to_string().contains("control"), "{bad}");

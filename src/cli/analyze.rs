@@ -25,9 +25,20 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     if let (Some(line), Some(end)) = (text::closed_loop_line(&model, &a), rendered.find('\n')) {
         rendered.insert_str(end + 1, &line);
     }
+    // `delay_model: sampled`: the sampled-data loop decides the verdict (crate::sampled).
+    let sampled = match model.control().filter(|c| c.sampled) {
+        Some(_) => crate::sampled::at(&model, &a, &case.settings).transpose()?,
+        None => None,
+    };
+    if let Some(s) = &sampled {
+        rendered.push_str(&crate::sampled::text::render(s));
+    }
     out(&rendered)?;
     if let Some(path) = &args.json {
         let mut report = AnalyzeReport::recorded(&case, &a, provenance.clone()).with_control(&model, &a);
+        if let Some(s) = sampled {
+            report = report.with_sampled(s);
+        }
         if let Some(state) = payload_state(&case, &a) {
             let compliance = payload_compliance_at(&case, &model, &a);
             report = report.with_payload(PayloadReport::new(&state, compliance.as_ref()), &a);

@@ -58,6 +58,9 @@ pub enum CliError {
     /// Margins of a case without a controller (exit 2), or whose analyses failed (exit 1).
     #[error(transparent)]
     Margins(#[from] crate::margins::MarginError),
+    /// A sampled-data loop that could not be analysed (exit 1).
+    #[error(transparent)]
+    Sampled(#[from] crate::sampled::SampledError),
 }
 
 impl CliError {
@@ -80,6 +83,7 @@ impl CliError {
             | Self::Report(_)
             | Self::ChecksFailed { .. }
             | Self::Response(_)
+            | Self::Sampled(_)
             | Self::NotStationary(_)
             | Self::Stdout { .. } => 1,
         }

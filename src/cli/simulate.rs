@@ -129,6 +129,12 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         Model::from_validated(&case)
     };
     let a = analyze(&model, args.wind, &case.settings)?;
+    if model.control().is_some_and(|c| c.sampled) {
+        // `delay_model: sampled`: the sampled controller's run (crate::simulate::sampled).
+        use crate::simulate::sampled::{render, simulate_sampled};
+        let r = simulate_sampled(&model, &a, &case.settings, perturbation, args.duration)?;
+        return out(&render(&provenance.title(&case.name), &r));
+    }
     let s = simulate(&model, &a, perturbation, args.duration, args.interval)?;
     let dir = args.out.clone().unwrap_or_else(|| {
         PathBuf::from("reports").join(format!(

@@ -22,6 +22,10 @@
 //!
 //! The crossing mode is the most unstable mode (largest σ, then name) at the bracket's
 //! unstable end.
+//! - **`delay_model: sampled`**: each point's verdict is the sampled-data loop's
+//!   ([`crate::sampled`], |z| < 1) at the point's trim (the continuous companion's), and the
+//!   delay margin is searched over whole samples d ([`sampled_delay`]): d = round(τ_L/T_s),
+//!   so the margin is the largest stable d·T_s, the next sample being unstable.
 //! - **Frequency domain** ([`loop_transfer`]): the loop transfer L(jω) of the plant at the
 //!   nominal controlled trim ([`plant`]): its eigenloci's κ crossings beside the bisection's
 //!   κ_up (compared within the bisection's bracket), the exact-delay margin beside the
@@ -33,6 +37,7 @@ pub mod loop_text;
 pub mod loop_transfer;
 pub mod plant;
 pub mod resolvent;
+mod sampled_delay;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -72,6 +77,12 @@ pub enum MarginError {
         #[source]
         source: AnalysisError,
     },
+    #[error("at {what}: {source}")]
+    Sampled {
+        what: String,
+        #[source]
+        source: crate::sampled::SampledError,
+    },
 }
 
 /// A mode that fails (unstable or undetermined) at a point.
@@ -97,7 +108,45 @@ pub struct Point {
 }
 
 impl Point {
-    fn of(value: f64, a: &Analysis) -> Self {
+    /// The point of the analysis `a` of `model`: its modes' verdict, or with `delay_model:
+    /// sampled` the sampled-data loop's ([`Point::of_sampled`]).
+    fn of(value: f64, model: &Model, a: &Analysis, settings: &Settings, what: &str) -> Result<Self, MarginError> {
+        if model.control().is_some_and(|c| c.sampled) {
+            let s = crate::sampled::at(model, a, settings)
+                .expect("a controlled model")
+                .map_err(|source| MarginError::Sampled {
+                    what: what.to_string(),
+                    source,
+                })?;
+            return Ok(Self::of_sampled(value, &s));
+        }
+        Ok(Self::of_continuous(value, a))
+    }
+
+    /// The sampled loop's verdict; its failing modes with block `sampled`.
+    fn of_sampled(value: f64, s: &crate::sampled::SampledAnalysis) -> Self {
+        let mut failing: Vec<Failing> = s
+            .modes
+            .iter()
+            .filter(|m| matches!(m.stability, Stability::Unstable | Stability::Undetermined))
+            .map(|m| Failing {
+                name: m.name.clone(),
+                block: "sampled".into(),
+                sigma: m.sigma.unwrap_or(f64::NEG_INFINITY),
+                omega_d: m.omega.unwrap_or(0.0),
+                omega_n: m.s().map_or(0.0, |s| s.norm()),
+                stability: m.stability.as_str().to_string(),
+            })
+            .collect();
+        failing.sort_by(|a, b| b.sigma.total_cmp(&a.sigma).then_with(|| a.name.cmp(&b.name)));
+        Self {
+            value,
+            stable: s.stable,
+            failing,
+        }
+    }
+
+    fn of_continuous(value: f64, a: &Analysis) -> Self {
         let mut failing: Vec<Failing> = a
             .modes()
             .filter(|m| matches!(m.metrics.stability, Stability::Unstable | Stability::Undetermined))
@@ -177,7 +226,7 @@ pub struct Margins {
     pub kd: f64,
     /// τ_L [s].
     pub latency: f64,
-    /// "none" or "pade(n)".
+    /// "none", "pade(n)" or "sampled(d = n)".
     pub delay_model: String,
     /// The bisections' relative tolerance.
     pub tolerance: f64,
@@ -224,7 +273,7 @@ impl Loop<'_> {
             .map_err(|e| analysis_error(AnalysisError::Trim(e)))?;
         let a = analyze_trim(&model, t, self.settings).map_err(analysis_error)?;
         self.count.fetch_add(1, Ordering::Relaxed);
-        Ok(Point::of(value, &a))
+        Point::of(value, &model, &a, self.settings, &what())
     }
 
     fn scaled(&self, scale: [bool; 3], kappa: f64, what: &str) -> Result<Point, MarginError> {
@@ -348,7 +397,7 @@ pub fn margins(model: &Model, wind_speed: f64, settings: &Settings) -> Result<Ma
         what: nominal_what(),
         source,
     })?;
-    let nominal = Point::of(1.0, &a);
+    let nominal = Point::of(1.0, model, &a, settings, &nominal_what())?;
     let l = Loop {
         model,
         wind_speed,
@@ -399,7 +448,14 @@ pub fn margins(model: &Model, wind_speed: f64, settings: &Settings) -> Result<Ma
         ki: c.gains.ki,
         kd: c.gains.kd,
         latency: c.latency,
-        delay_model: c.delay.as_ref().map_or("none".into(), |p| format!("pade({})", p.order)),
+        delay_model: match &c.delay {
+            _ if c.sampled => format!(
+                "sampled(d = {})",
+                crate::sampled::shift_of(c.latency, c.sample_period).unwrap_or(0)
+            ),
+            Some(p) => format!("pade({})", p.order),
+            None => "none".into(),
+        },
         tolerance: bisect::RELATIVE_TOLERANCE,
         gain_cap: GAIN_CAP,
         gain_floor: GAIN_FLOOR,
@@ -433,6 +489,9 @@ fn delay_margin(l: &Loop, nominal: &Point) -> Result<(Option<Margin>, Option<Str
                     .into(),
             ),
         ));
+    }
+    if l.model.control().is_some_and(|c| c.sampled) {
+        return sampled_delay::margin(l);
     }
     let t0 = l.latency;
     if t0 >= DELAY_CAP {

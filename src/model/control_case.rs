@@ -14,9 +14,9 @@
 //!   "winch_lag": 0.0,            // τ_w [s]: τ_w L̇ + L = L_cmd; 0 = ideal winch
 //!   "latency": 0.1,              // τ_L [s], in [0, 10]
 //!   "update_rate_hz": 10.0,      // 1/T_s [Hz], in (0, 1e4]
-//!   "delay_model": "pade",       // none | pade (τ = τ_L + T_s/2) | sampled (not built yet)
-//!   "pade_order": 2,             // 1 | 2
-//!   "command": "speed"           // speed | length (the sampled model only)
+//!   "delay_model": "pade",       // none | pade (τ = τ_L + T_s/2) | sampled (exact, crate::sampled)
+//!   "pade_order": 2,             // 1 | 2 (pade; the sampled loop's companion is order 2)
+//!   "command": "speed"           // speed (the sampled model only; length: not built yet)
 //! }
 //! ```
 //!
@@ -73,7 +73,8 @@ pub enum DelayModel {
     None,
     /// A Padé approximant of τ = τ_L + T_s/2 per channel.
     Pade,
-    /// The exact sampled-data loop (not built yet: refused).
+    /// The exact sampled-data loop ([`crate::sampled`]; the model carries a Padé(2)
+    /// companion at τ_L + T_s for its trim and continuous modes).
     Sampled,
 }
 
@@ -242,17 +243,36 @@ pub fn problems(s: &ControlSpec, network: bool, c: &mut Rules<Problem>) {
             ),
         );
     }
-    if s.delay_model == DelayModel::Sampled {
-        c.fail(
-            &at("delay_model"),
-            "sampled: the sampled-data analysis is not built yet; use pade or none",
-        );
+    if s.delay_model == DelayModel::Sampled && s.latency.is_finite() && s.update_rate_hz.is_finite() {
+        let shift = (s.latency * s.update_rate_hz).round();
+        if shift > crate::sampled::MAX_SHIFT as f64 {
+            c.fail(
+                &at("latency"),
+                format!(
+                    "with delay_model: sampled, round(τ_L/T_s) = {} register samples; at most {}",
+                    fmt_num(shift),
+                    crate::sampled::MAX_SHIFT
+                ),
+            );
+        }
     }
-    if s.command == Command::Length && s.delay_model != DelayModel::Sampled {
-        c.fail(
-            &at("command"),
-            "`length` applies to the sampled model only (delay_model: sampled); remove it",
-        );
+    if s.delay_model == DelayModel::Sampled {
+        for (name, value) in [("derivative_filter", s.derivative_filter), ("winch_lag", s.winch_lag)] {
+            if value != 0.0 {
+                c.fail(
+                    &at(name),
+                    "must be 0 with delay_model: sampled (the sampled loop's derivative is the backward difference, its winch the ideal one)",
+                );
+            }
+        }
+    }
+    if s.command == Command::Length {
+        let why = if s.delay_model == DelayModel::Sampled {
+            "`length` (a held length, an impulsive winch speed) is not built yet: the sampled loop takes `speed`"
+        } else {
+            "`length` applies to the sampled model only (delay_model: sampled); remove it"
+        };
+        c.fail(&at("command"), why);
     }
 }
 
@@ -295,9 +315,17 @@ mod tests {
         assert_eq!(fields(&spec("{}"), true), vec!["control.kp"]);
         assert_eq!(fields(&spec(r#"{"kp": 1, "ki": 1}"#), true), vec!["control.kd"]);
         assert_eq!(fields(&spec(r#"{"gains": "g_base"}"#), false), vec!["control"]);
+        assert!(fields(&spec(r#"{"gains": "g_base", "delay_model": "sampled"}"#), true).is_empty());
         assert_eq!(
-            fields(&spec(r#"{"gains": "g_base", "delay_model": "sampled"}"#), true),
-            vec!["control.delay_model"]
+            fields(
+                &spec(r#"{"gains": "g_base", "delay_model": "sampled", "command": "length"}"#),
+                true
+            ),
+            vec!["control.command"]
+        );
+        assert_eq!(
+            fields(&spec(r#"{"gains": "g_base", "command": "length"}"#), true),
+            vec!["control.command"]
         );
         assert_eq!(
             fields(&spec(r#"{"gains": "g_base", "kp": 2e4, "latency": 11}"#), true),

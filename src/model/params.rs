@@ -432,7 +432,8 @@ impl Model {
     }
 
     /// The model with its controller retuned (the margins' scans, `src/margins`): gains
-    /// `gains`, latency τ_L = `latency` [s] (the Padé delay τ = τ_L + T_s/2 at the same
+    /// `gains`, latency τ_L = `latency` [s] (the Padé delay τ = τ_L + T_s/2 — τ_L + T_s for a
+    /// sampled loop's companion, [`super::control::Controller::pade_delay`] — at the same
     /// order; without a delay model the latency is only recorded). The layout is unchanged,
     /// so None when the new loop would need other states (k_i zero where it was not, or
     /// back), without a controller, or for a delay the Padé realisation refuses.
@@ -443,7 +444,7 @@ impl Model {
         }
         let delay = match &c.delay {
             None => None,
-            Some(p) => Some(super::control::Pade::new(p.order, latency + 0.5 * c.sample_period)?),
+            Some(p) => Some(super::control::Pade::new(p.order, c.pade_delay(latency))?),
         };
         let mut retuned = c.clone();
         retuned.gains = gains;
@@ -452,6 +453,12 @@ impl Model {
         let mut model = self.clone();
         model.control = Some(Box::new(retuned));
         Some(model)
+    }
+
+    /// Sets line `line`'s static bottom pay-out [`Tether::bottom_payout`] [m] (a winch's
+    /// prescribed pay-out in time: the sampled controller's run, `src/simulate/sampled.rs`).
+    pub fn set_bottom_payout(&mut self, line: usize, payout: f64) {
+        self.lines[line].tether.bottom_payout = payout;
     }
 
     /// The winch controller, if the model has one.

@@ -137,8 +137,10 @@ pub struct BlockReport<'a> {
     pub states: &'a [String],
     pub eigenvalues: Vec<[f64; 2]>,
     pub least_damped: Option<&'a str>,
-    /// No mode unstable or undetermined.
+    /// No mode unstable or undetermined; with `delay_model: sampled`, the sampled-data
+    /// loop's verdict (`sampled_loop.stable`), not the continuous companion's modes'.
     pub stable: bool,
+    /// The modes' verdict; with `delay_model: sampled`, `sampled_loop.verdict`.
     pub verdict: crate::modes::Verdict,
 }
 
@@ -235,13 +237,24 @@ pub struct AnalyzeReport<'a> {
     /// In the analysis' block order.
     pub blocks: Vec<NamedBlock<'a>>,
     pub modes: Vec<&'a Mode>,
-    /// No mode unstable or undetermined.
+    /// No mode unstable or undetermined; with `delay_model: sampled`, the sampled-data
+    /// loop's verdict (`sampled_loop.stable`), not the continuous companion's modes'.
     pub stable: bool,
+    /// The modes' verdict; with `delay_model: sampled`, `sampled_loop.verdict`.
     pub verdict: crate::modes::Verdict,
     pub references: &'a [Reference],
     /// A controlled network case ([`AnalyzeReport::with_control`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub closed_loop: Option<ClosedLoopReport>,
+    /// `delay_model: sampled` ([`AnalyzeReport::with_sampled`], [`crate::sampled::SampledAnalysis`]):
+    /// `period` T_s [s], `latency` τ_L [s], `shift` d, `modelled_latency` d·T_s [s],
+    /// `effective_delay` (d + 1)·T_s [s], `nyquist` π/T_s [rad/s], `states` (the discrete
+    /// entries' names), `modes` (per z with Im z ≥ 0, largest |z| first: `name`, `z`
+    /// [re, im], `modulus`, `sigma` = ln|z|/T_s [1/s], `omega` = arg z/T_s [rad/s], `zeta`,
+    /// `stability`, `group` and `group_share`, `companion` and `companion_distance` [1/s]),
+    /// `spectral_radius`, `least_damped`, `verdict`, `stable`. Absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sampled_loop: Option<crate::sampled::SampledAnalysis>,
 }
 
 /// The winch controller of a closed-loop analysis (RESPONSE.md sections 6–7).
@@ -252,7 +265,8 @@ pub struct ClosedLoopReport {
     pub kp: f64,
     pub ki: f64,
     pub kd: f64,
-    /// `none` or `pade`.
+    /// `none`, `pade` or `sampled` (then `pade_order` and `delay` are the continuous
+    /// companion's: order 2, τ = τ_L + T_s).
     pub delay_model: &'static str,
     pub pade_order: Option<usize>,
     /// τ = τ_L + T_s/2 [s] (Padé), else null.
@@ -270,7 +284,11 @@ impl ClosedLoopReport {
             kp: c.gains.kp,
             ki: c.gains.ki,
             kd: c.gains.kd,
-            delay_model: if c.delay.is_some() { "pade" } else { "none" },
+            delay_model: match (&c.delay, c.sampled) {
+                (_, true) => "sampled",
+                (Some(_), false) => "pade",
+                (None, false) => "none",
+            },
             pade_order: c.delay.as_ref().map(|p| p.order),
             delay: c.delay.as_ref().map(|p| p.delay),
             payouts: crate::trim::controlled::payouts(model, x).unwrap_or_default(),
@@ -327,7 +345,16 @@ impl<'a> AnalyzeReport<'a> {
             verdict: a.verdict(),
             references: &a.references,
             closed_loop: None,
+            sampled_loop: None,
         }
+    }
+
+    /// The report with the sampled-data loop's analysis, whose verdict becomes the report's.
+    pub fn with_sampled(mut self, sampled: crate::sampled::SampledAnalysis) -> Self {
+        self.stable = sampled.stable;
+        self.verdict = sampled.verdict;
+        self.sampled_loop = Some(sampled);
+        self
     }
 
     /// The report with the winch controller of `model` (none: unchanged).

@@ -7,7 +7,10 @@
 //!   `ĉ_j = (p − p_wj)/‖p − p_wj‖` (exact, nonlinear);
 //! - delayed error ẽ_j: the Padé realisation of τ = τ_L + T_s/2 ([`pade`]; states
 //!   `control.delay<j>.s<k>`), `ẽ = C s + D e`, `ẽ̇ = C(A s + B e) + D ė`; with
-//!   `delay_model: none`, ẽ = e;
+//!   `delay_model: none`, ẽ = e; with `delay_model: sampled` the model carries the
+//!   Padé(2) loop at the sampled loop's effective delay τ = τ_L + T_s ([`Controller::pade_delay`])
+//!   as its continuous companion (trim, continuous modes), and the verdict is the discrete
+//!   loop's ([`crate::sampled`]);
 //! - integrator `control.int<j>` [m·s]: `ż = ẽ`;
 //! - derivative term: `k_d ẽ̇` (T_f = 0), or `k_d s/(1 + T_f s)` on ẽ with the filter state
 //!   `control.filter<j>` [m]: `q̇ = (ẽ − q)/T_f`, term `(k_d/T_f)(ẽ − q)`;
@@ -79,6 +82,9 @@ pub struct Controller {
     /// τ_L [s] and T_s [s], for reports.
     pub latency: f64,
     pub sample_period: f64,
+    /// `delay_model: sampled`: `delay` is the Padé(2) companion of the sampled-data loop
+    /// ([`crate::sampled`]), which decides the stability.
+    pub sampled: bool,
     /// p_d, inertial [m].
     pub desired: Vector3<f64>,
     /// Layout index of P's x (its velocity follows 3 later).
@@ -163,7 +169,7 @@ impl Controller {
         let delay = match spec.delay_model {
             DelayModel::None => None,
             DelayModel::Pade => Some(Pade::new(spec.pade_order, spec.pade_delay())?),
-            DelayModel::Sampled => return None,
+            DelayModel::Sampled => Some(Pade::new(2, sampled_delay(spec.latency, spec.sample_period()))?),
         };
         let slots = Slots::of(
             delay.as_ref(),
@@ -193,6 +199,7 @@ impl Controller {
             winch_lag: spec.winch_lag,
             latency: spec.latency,
             sample_period: spec.sample_period(),
+            sampled: spec.delay_model == DelayModel::Sampled,
             desired,
             payload,
             winches,
@@ -200,6 +207,16 @@ impl Controller {
             winch_of_line,
             mechanical,
         })
+    }
+
+    /// The Padé delay τ [s] at latency `latency` [s]: τ_L + T_s/2, or for the sampled loop's
+    /// companion τ_L + T_s (its effective delay with the speed command: [`crate::sampled`]).
+    pub fn pade_delay(&self, latency: f64) -> f64 {
+        if self.sampled {
+            sampled_delay(latency, self.sample_period)
+        } else {
+            latency + 0.5 * self.sample_period
+        }
     }
 
     /// The winch of line `line`, if it has one.
@@ -333,6 +350,13 @@ impl Controller {
         let g = &self.gains;
         let delay = match &self.delay {
             None => "delay none".to_string(),
+            Some(p) if self.sampled => format!(
+                "delay sampled T_s = {} s, τ_L = {} s (continuous companion pade({}) τ = τ_L + T_s = {} s)",
+                fmt_num(self.sample_period),
+                fmt_num(self.latency),
+                p.order,
+                fmt_num(p.delay)
+            ),
             Some(p) => format!("delay pade({}) τ = {} s", p.order, fmt_num(p.delay)),
         };
         let mut out = format!(
@@ -349,6 +373,12 @@ impl Controller {
         }
         out
     }
+}
+
+/// The effective delay of the sampled loop with the speed command, τ_L + T_s [s]
+/// ([`crate::sampled`]).
+fn sampled_delay(latency: f64, period: f64) -> f64 {
+    latency + period
 }
 
 /// The network `network` with the controller of `spec` (disabled: unchanged): winch j on
