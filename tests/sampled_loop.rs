@@ -258,3 +258,30 @@ fn cli_reports_the_sampled_loop() {
     assert_eq!(code, 0, "{err}");
     assert!(text.contains("sampled controller"), "{text}");
 }
+
+/// The latency enters as d = round(τ_L/T_s) whole samples: 0.14 s and 0.1 s are the same
+/// loop (d = 1, stable), 0.16 s is d = 2, unstable (the margins' sampled delay margin on
+/// this case is d·T_s = 0.1 s), in the payload's swing near 5 rad/s.
+#[test]
+fn latency_counts_in_whole_samples() {
+    let (one, _) = sampled(&[]);
+    let (rounded, _) = sampled(&["control.latency=0.14"]);
+    assert_eq!((one.shift, rounded.shift), (1, 1));
+    assert!(one.stable && rounded.stable);
+    assert!((one.spectral_radius - rounded.spectral_radius).abs() < 1e-12);
+    let (two, _) = sampled(&["control.latency=0.16"]);
+    assert_eq!(two.shift, 2);
+    assert!(!two.stable, "d = 2: {:?}", two.least_damped);
+    let failing: Vec<&str> = two
+        .modes
+        .iter()
+        .filter(|m| m.stability == aerostab::modes::Stability::Unstable)
+        .map(|m| m.name.as_str())
+        .collect();
+    // The payload's two swings lie 0.1 rad/s apart: which name the nearest companion mode
+    // gives each is not asserted, only that the payload fails.
+    assert!(
+        !failing.is_empty() && failing.iter().all(|n| n.starts_with("payload.")),
+        "{failing:?}"
+    );
+}

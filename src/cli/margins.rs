@@ -115,7 +115,9 @@ fn render(title: &str, m: &Margins) -> String {
         t.push_str(&margin_line("τ_L", " s", d));
     }
     if let Some(n) = &m.delay_margin_note {
-        t.push_str(&format!("  none: {n}\n"));
+        // A note beside a margin explains it (the sampled loop's whole samples).
+        let lead = if m.delay_margin.is_some() { "note" } else { "none" };
+        t.push_str(&format!("  {lead}: {n}\n"));
     }
     t.push('\n');
     match (&m.loop_transfer, &m.loop_transfer_note) {

@@ -238,6 +238,7 @@ pub struct Margins {
     pub per_gain: PerGain,
     /// τ_L [s]; null without a stable nominal loop or a delay model, or when none up to the cap.
     pub delay_margin: Option<Margin>,
+    /// Why `delay_margin` is null; beside a sampled loop's margin, how it is integer-valued.
     pub delay_margin_note: Option<String>,
     /// The frequency-domain report (null with a note when the plant cannot be built).
     pub loop_transfer: Option<loop_transfer::LoopReport>,
