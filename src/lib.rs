@@ -50,7 +50,6 @@ pub mod numeric;
 pub mod ranking;
 pub mod report;
 pub mod response;
-pub mod sampled;
 pub mod scan;
 pub mod settings;
 pub mod simulate;

@@ -16,8 +16,8 @@ mod common;
 
 use aerostab::analysis::{analyze, Analysis};
 use aerostab::margins::plant::Plant;
+use aerostab::margins::sampled::{at, loop_at, SampledAnalysis};
 use aerostab::model::{parse_case, Case, Model};
-use aerostab::sampled::{at, loop_at, SampledAnalysis};
 use aerostab::simulate::{sampled::simulate_sampled, Perturbation};
 use aerostab::trim::system::model_of;
 use common::{run_binary, TempDir};

@@ -25,13 +25,13 @@ pub fn run(args: &AnalyzeArgs) -> Result<(), CliError> {
     if let (Some(line), Some(end)) = (text::closed_loop_line(&model, &a), rendered.find('\n')) {
         rendered.insert_str(end + 1, &line);
     }
-    // `delay_model: sampled`: the sampled-data loop decides the verdict (crate::sampled).
+    // `delay_model: sampled`: the sampled-data loop decides the verdict (crate::margins::sampled).
     let sampled = match model.control().filter(|c| c.sampled) {
-        Some(_) => crate::sampled::at(&model, &a, &case.settings).transpose()?,
+        Some(_) => crate::margins::sampled::at(&model, &a, &case.settings).transpose()?,
         None => None,
     };
     if let Some(s) = &sampled {
-        rendered.push_str(&crate::sampled::text::render(s));
+        rendered.push_str(&crate::margins::sampled::text::render(s));
     }
     out(&rendered)?;
     if let Some(path) = &args.json {

@@ -60,7 +60,7 @@ pub enum CliError {
     Margins(#[from] crate::margins::MarginError),
     /// A sampled-data loop that could not be analysed (exit 1).
     #[error(transparent)]
-    Sampled(#[from] crate::sampled::SampledError),
+    Sampled(#[from] crate::margins::sampled::SampledError),
 }
 
 impl CliError {

@@ -23,7 +23,7 @@
 //! The crossing mode is the most unstable mode (largest σ, then name) at the bracket's
 //! unstable end.
 //! - **`delay_model: sampled`**: each point's verdict is the sampled-data loop's
-//!   ([`crate::sampled`], |z| < 1) at the point's trim (the continuous companion's), and the
+//!   ([`crate::margins::sampled`], |z| < 1) at the point's trim (the continuous companion's), and the
 //!   delay margin is searched over whole samples d ([`sampled_delay`]): d = round(τ_L/T_s),
 //!   so the margin is the largest stable d·T_s, the next sample being unstable.
 //! - **Frequency domain** ([`loop_transfer`]): the loop transfer L(jω) of the plant at the
@@ -37,6 +37,7 @@ pub mod loop_text;
 pub mod loop_transfer;
 pub mod plant;
 pub mod resolvent;
+pub mod sampled;
 mod sampled_delay;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -81,7 +82,7 @@ pub enum MarginError {
     Sampled {
         what: String,
         #[source]
-        source: crate::sampled::SampledError,
+        source: crate::margins::sampled::SampledError,
     },
 }
 
@@ -112,7 +113,7 @@ impl Point {
     /// sampled` the sampled-data loop's ([`Point::of_sampled`]).
     fn of(value: f64, model: &Model, a: &Analysis, settings: &Settings, what: &str) -> Result<Self, MarginError> {
         if model.control().is_some_and(|c| c.sampled) {
-            let s = crate::sampled::at(model, a, settings)
+            let s = crate::margins::sampled::at(model, a, settings)
                 .expect("a controlled model")
                 .map_err(|source| MarginError::Sampled {
                     what: what.to_string(),
@@ -124,7 +125,7 @@ impl Point {
     }
 
     /// The sampled loop's verdict; its failing modes with block `sampled`.
-    fn of_sampled(value: f64, s: &crate::sampled::SampledAnalysis) -> Self {
+    fn of_sampled(value: f64, s: &crate::margins::sampled::SampledAnalysis) -> Self {
         let mut failing: Vec<Failing> = s
             .modes
             .iter()
@@ -452,7 +453,7 @@ pub fn margins(model: &Model, wind_speed: f64, settings: &Settings) -> Result<Ma
         delay_model: match &c.delay {
             _ if c.sampled => format!(
                 "sampled(d = {})",
-                crate::sampled::shift_of(c.latency, c.sample_period).unwrap_or(0)
+                crate::margins::sampled::shift_of(c.latency, c.sample_period).unwrap_or(0)
             ),
             Some(p) => format!("pade({})", p.order),
             None => "none".into(),

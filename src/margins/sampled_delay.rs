@@ -1,8 +1,8 @@
-//! The delay margin of a sampled-data loop (`delay_model: sampled`, [`crate::sampled`]): the
+//! The delay margin of a sampled-data loop (`delay_model: sampled`, [`crate::margins::sampled`]): the
 //! latency enters as d = round(τ_L/T_s) whole samples, so the verdict is a step function of
 //! τ_L and the margin is integer-valued: the largest stable d·T_s, the next sample being
 //! unstable. From the case's d₀: d₀ + 1, d₀ + 2, d₀ + 4, … up to the cap (the smaller of
-//! [`crate::sampled::MAX_SHIFT`] samples and [`super::DELAY_CAP`]), then bisection on the
+//! [`crate::margins::sampled::MAX_SHIFT`] samples and [`super::DELAY_CAP`]), then bisection on the
 //! integers to adjacent samples. The checks are fresh evaluations at the two samples.
 
 use super::{Check, Loop, Margin, MarginError, DELAY_CAP};
@@ -12,11 +12,11 @@ use crate::format::fmt_num;
 pub(super) fn margin(l: &Loop) -> Result<(Option<Margin>, Option<String>), MarginError> {
     let c = l.model.control().expect("a controlled model");
     let period = c.sample_period;
-    let d0 = crate::sampled::shift_of(l.latency, period).map_err(|source| MarginError::Sampled {
+    let d0 = crate::margins::sampled::shift_of(l.latency, period).map_err(|source| MarginError::Sampled {
         what: "the case's latency".into(),
         source,
     })?;
-    let cap = crate::sampled::MAX_SHIFT.min((DELAY_CAP / period).floor() as usize);
+    let cap = crate::margins::sampled::MAX_SHIFT.min((DELAY_CAP / period).floor() as usize);
     let at = |d: usize| l.delayed(d as f64 * period);
     let (mut lo, mut step) = (d0, 1usize);
     let (mut hi, mut hi_point) = loop {

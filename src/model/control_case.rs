@@ -14,7 +14,7 @@
 //!   "winch_lag": 0.0,            // τ_w [s]: τ_w L̇ + L = L_cmd; 0 = ideal winch
 //!   "latency": 0.1,              // τ_L [s], in [0, 10]
 //!   "update_rate_hz": 10.0,      // 1/T_s [Hz], in (0, 1e4]
-//!   "delay_model": "pade",       // none | pade (τ = τ_L + T_s/2) | sampled (exact, crate::sampled)
+//!   "delay_model": "pade",       // none | pade (τ = τ_L + T_s/2) | sampled (exact, crate::margins::sampled)
 //!   "pade_order": 2,             // 1 | 2 (pade; the sampled loop's companion is order 2)
 //!   "command": "speed"           // speed (the sampled model only; length: not built yet)
 //! }
@@ -34,6 +34,9 @@ pub const MAX_GAIN: f64 = 1e4;
 pub const MAX_LATENCY: f64 = 10.0;
 /// The fastest update rate accepted [Hz].
 pub const MAX_RATE_HZ: f64 = 1e4;
+/// The longest latency register of the sampled loop accepted, in samples (a 3 × 200 shift
+/// register; τ_L ≤ 20 s at 10 Hz).
+pub const MAX_SHIFT: usize = 200;
 /// The longest derivative filter or winch lag accepted [s].
 pub const MAX_TIME_CONSTANT: f64 = 1e3;
 
@@ -73,7 +76,7 @@ pub enum DelayModel {
     None,
     /// A Padé approximant of τ = τ_L + T_s/2 per channel.
     Pade,
-    /// The exact sampled-data loop ([`crate::sampled`]; the model carries a Padé(2)
+    /// The exact sampled-data loop ([`crate::margins::sampled`]; the model carries a Padé(2)
     /// companion at τ_L + T_s for its trim and continuous modes).
     Sampled,
 }
@@ -245,13 +248,13 @@ pub fn problems(s: &ControlSpec, network: bool, c: &mut Rules<Problem>) {
     }
     if s.delay_model == DelayModel::Sampled && s.latency.is_finite() && s.update_rate_hz.is_finite() {
         let shift = (s.latency * s.update_rate_hz).round();
-        if shift > crate::sampled::MAX_SHIFT as f64 {
+        if shift > MAX_SHIFT as f64 {
             c.fail(
                 &at("latency"),
                 format!(
                     "with delay_model: sampled, round(τ_L/T_s) = {} register samples; at most {}",
                     fmt_num(shift),
-                    crate::sampled::MAX_SHIFT
+                    MAX_SHIFT
                 ),
             );
         }

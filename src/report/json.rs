@@ -246,7 +246,7 @@ pub struct AnalyzeReport<'a> {
     /// A controlled network case ([`AnalyzeReport::with_control`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub closed_loop: Option<ClosedLoopReport>,
-    /// `delay_model: sampled` ([`AnalyzeReport::with_sampled`], [`crate::sampled::SampledAnalysis`]):
+    /// `delay_model: sampled` ([`AnalyzeReport::with_sampled`], [`crate::margins::sampled::SampledAnalysis`]):
     /// `period` T_s [s], `latency` τ_L [s], `shift` d, `modelled_latency` d·T_s [s],
     /// `effective_delay` (d + 1)·T_s [s], `nyquist` π/T_s [rad/s], `states` (the discrete
     /// entries' names), `modes` (per z with Im z ≥ 0, largest |z| first: `name`, `z`
@@ -254,7 +254,7 @@ pub struct AnalyzeReport<'a> {
     /// `stability`, `group` and `group_share`, `companion` and `companion_distance` [1/s]),
     /// `spectral_radius`, `least_damped`, `verdict`, `stable`. Absent otherwise.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub sampled_loop: Option<crate::sampled::SampledAnalysis>,
+    pub sampled_loop: Option<crate::margins::sampled::SampledAnalysis>,
 }
 
 /// The winch controller of a closed-loop analysis (RESPONSE.md sections 6–7).
@@ -350,7 +350,7 @@ impl<'a> AnalyzeReport<'a> {
     }
 
     /// The report with the sampled-data loop's analysis, whose verdict becomes the report's.
-    pub fn with_sampled(mut self, sampled: crate::sampled::SampledAnalysis) -> Self {
+    pub fn with_sampled(mut self, sampled: crate::margins::sampled::SampledAnalysis) -> Self {
         self.stable = sampled.stable;
         self.verdict = sampled.verdict;
         self.sampled_loop = Some(sampled);

@@ -1,5 +1,5 @@
 //! The nonlinear run of the sampled-data winch loop (`control.delay_model: sampled`,
-//! RESPONSE.md section 7(b)) against its discrete linear model ([`crate::sampled`]).
+//! RESPONSE.md section 7(b)) against its discrete linear model ([`crate::margins::sampled`]).
 //!
 //! - **Nonlinear**: the mechanical model (the controller's companion states left out), its
 //!   three winches' pay-outs ΔL_j(t) prescribed per period as the speed command's ramp
@@ -77,11 +77,11 @@ pub fn simulate_sampled(
     perturbation: Perturbation,
     duration: f64,
 ) -> Result<SampledRun, SimulateError> {
-    let fail = |e: crate::sampled::SampledError| SimulateError::SampledLoop { reason: e.to_string() };
+    let fail = |e: crate::margins::sampled::SampledError| SimulateError::SampledLoop { reason: e.to_string() };
     let c = model.control().ok_or_else(|| SimulateError::SampledLoop {
         reason: "the model has no winch controller".into(),
     })?;
-    let discrete = crate::sampled::loop_at(model, analysis, settings).map_err(fail)?;
+    let discrete = crate::margins::sampled::loop_at(model, analysis, settings).map_err(fail)?;
     let period = c.sample_period;
     let d = discrete.shift();
     let g = c.gains;

@@ -10,7 +10,7 @@
 //!   `delay_model: none`, ẽ = e; with `delay_model: sampled` the model carries the
 //!   Padé(2) loop at the sampled loop's effective delay τ = τ_L + T_s ([`Controller::pade_delay`])
 //!   as its continuous companion (trim, continuous modes), and the verdict is the discrete
-//!   loop's ([`crate::sampled`]);
+//!   loop's ([`crate::margins::sampled`]);
 //! - integrator `control.int<j>` [m·s]: `ż = ẽ`;
 //! - derivative term: `k_d ẽ̇` (T_f = 0), or `k_d s/(1 + T_f s)` on ẽ with the filter state
 //!   `control.filter<j>` [m]: `q̇ = (ẽ − q)/T_f`, term `(k_d/T_f)(ẽ − q)`;
@@ -83,7 +83,7 @@ pub struct Controller {
     pub latency: f64,
     pub sample_period: f64,
     /// `delay_model: sampled`: `delay` is the Padé(2) companion of the sampled-data loop
-    /// ([`crate::sampled`]), which decides the stability.
+    /// ([`crate::margins::sampled`]), which decides the stability.
     pub sampled: bool,
     /// p_d, inertial [m].
     pub desired: Vector3<f64>,
@@ -210,7 +210,7 @@ impl Controller {
     }
 
     /// The Padé delay τ [s] at latency `latency` [s]: τ_L + T_s/2, or for the sampled loop's
-    /// companion τ_L + T_s (its effective delay with the speed command: [`crate::sampled`]).
+    /// companion τ_L + T_s (its effective delay with the speed command: [`crate::margins::sampled`]).
     pub fn pade_delay(&self, latency: f64) -> f64 {
         if self.sampled {
             sampled_delay(latency, self.sample_period)
@@ -376,7 +376,7 @@ impl Controller {
 }
 
 /// The effective delay of the sampled loop with the speed command, τ_L + T_s [s]
-/// ([`crate::sampled`]).
+/// ([`crate::margins::sampled`]).
 fn sampled_delay(latency: f64, period: f64) -> f64 {
     latency + period
 }

@@ -50,8 +50,7 @@ use crate::settings::Settings;
 pub use layout::{DiscreteLayout, Group};
 pub use modes::DiscreteMode;
 
-/// The longest register accepted, in samples (a 3 × 200 shift register; τ_L ≤ 20 s at 10 Hz).
-pub const MAX_SHIFT: usize = 200;
+pub use crate::model::control_case::MAX_SHIFT;
 
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum SampledError {
