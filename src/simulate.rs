@@ -202,13 +202,7 @@ pub fn simulate(
     let u = analysis.wind_speed;
     let trim = &analysis.trim.state;
     let a = &analysis.state_matrix.a;
-    let fastest = analysis
-        .blocks
-        .iter()
-        .flat_map(|b| b.eigenvalues.iter())
-        .map(|l| l.norm())
-        .fold(0.0_f64, f64::max)
-        .max(1e-9);
+    let fastest = fastest_rate(analysis);
     let samples = (duration / output_interval).round();
     if samples.is_nan() || samples > MAX_OUTPUT_SAMPLES as f64 {
         return Err(SimulateError::TooManySamples {
@@ -399,4 +393,16 @@ fn after(warnings: &[ValidityWarning]) -> String {
         let w: Vec<&str> = warnings.iter().map(|w| w.message.as_str()).collect();
         format!(" (before it: {})", w.join("; "))
     }
+}
+
+/// The largest eigenvalue modulus |λ|max [1/s] of an analysis (at least 1e-9): the rate that
+/// sets an explicit integrator's step.
+pub fn fastest_rate(analysis: &Analysis) -> f64 {
+    analysis
+        .blocks
+        .iter()
+        .flat_map(|b| b.eigenvalues.iter())
+        .map(|l| l.norm())
+        .fold(0.0_f64, f64::max)
+        .max(1e-9)
 }

@@ -250,13 +250,23 @@ fn cli_reports_the_sampled_loop() {
         "5",
         "--perturb",
         "x=0.01,y=0.01,z=0.01",
-        "--out",
-        &out,
     ];
     args.extend(sets);
     let (code, text, err) = run_binary(&args, None);
     assert_eq!(code, 0, "{err}");
     assert!(text.contains("sampled controller"), "{text}");
+    // Text only: a report folder is refused before the work, naming the field.
+    args.extend(["--out", &out]);
+    let (code, _, err) = run_binary(&args, None);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("control.delay_model") && err.contains("--out"), "{err}");
+    assert!(!std::path::Path::new(&out).exists());
+    // The commands without a sampled route refuse it rather than use the companion.
+    let mut response = vec!["response", CASE, "--wind", "6"];
+    response.extend(sets);
+    let (code, _, err) = run_binary(&response, None);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("control.delay_model") && err.contains("response"), "{err}");
 }
 
 /// The latency enters as d = round(τ_L/T_s) whole samples: 0.14 s and 0.1 s are the same

@@ -60,6 +60,7 @@ fn cell(v: Option<f64>, d: usize) -> String {
 
 pub fn run(args: &ConvergeArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
+    super::sampled_guard::refuse_sampled(&case, "converge")?;
     super::speeds::single("--wind", args.wind)?;
     let counts = parse_counts(&args.elements).map_err(CliError::BadArgument)?;
     let lumpings = parse_lumpings(&args.drag_lumping).map_err(CliError::BadArgument)?;

@@ -10,6 +10,7 @@ pub mod converge;
 pub mod error;
 pub mod margins;
 pub mod response;
+pub mod sampled_guard;
 pub mod scan;
 pub mod simulate;
 pub mod speeds;

@@ -18,6 +18,7 @@ use crate::response::{respond, Status};
 
 pub fn run(args: &ResponseArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
+    super::sampled_guard::refuse_sampled(&case, "response")?;
     super::speeds::single("--wind", args.wind)?;
     Estimate::sequential(case.budget_elements(), 2.0).check("response", args.case.allow_long)?;
     let model = crate::trim::system::model_of(&case)?;

@@ -135,6 +135,7 @@ fn design_elements(case: &Case, parameters: &[ScanParameter], cells: f64) -> Res
 
 pub fn run(args: &ScanArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
+    super::sampled_guard::refuse_sampled(&case, "scan")?;
     if args.params.is_empty() || args.params.len() > 2 {
         return Err(CliError::BadArgument(
             "scan takes one or two --param PATH=START:STOP:STEP (or PATH=V1,V2,…)".into(),

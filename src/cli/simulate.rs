@@ -117,6 +117,16 @@ pub fn run(args: &SimulateArgs) -> Result<(), CliError> {
         },
         None => Perturbation::THESIS,
     };
+    let sampled = case
+        .control
+        .as_ref()
+        .is_some_and(|c| c.enabled && c.delay_model == crate::model::control_case::DelayModel::Sampled);
+    if sampled && (args.out.is_some() || args.turbulence) {
+        return Err(CliError::BadArgument(format!(
+            "control.delay_model: the sampled controller's run is reported as text only: {} is not available with `sampled`",
+            if args.turbulence { "--turbulence" } else { "--out" }
+        )));
+    }
     // The analysis, then the run at its own work limit; its samples, linear and nonlinear.
     let samples = (args.duration / args.interval + 1.0).min(crate::simulate::MAX_OUTPUT_SAMPLES as f64);
     let swing = swing_length(&case);

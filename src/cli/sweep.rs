@@ -17,6 +17,7 @@ use crate::sweep::run_sweep;
 
 pub fn run(args: &SweepArgs) -> Result<(), CliError> {
     let (case, provenance) = load_case_recorded(&args.case.case, &args.case.overrides)?;
+    super::sampled_guard::refuse_sampled(&case, "sweep")?;
     let speeds = sweep_speeds("--wind", args.wind.as_deref(), &case)?;
     let one = Estimate::sweep(case.budget_elements(), &speeds, threads(args.jobs));
     // A network's streamlined aerostat is swept in both added-mass forms (below), the first

@@ -89,13 +89,7 @@ pub fn simulate_sampled(
     let trim = &analysis.trim.state;
     let n = c.mechanical;
     let winches = c.winches.len();
-    let fastest = analysis
-        .blocks
-        .iter()
-        .flat_map(|b| b.eigenvalues.iter())
-        .map(|l| l.norm())
-        .fold(0.0_f64, f64::max)
-        .max(1e-9);
+    let fastest = super::fastest_rate(analysis);
     let samples = (duration / period).round();
     if samples.is_nan() || samples > MAX_OUTPUT_SAMPLES as f64 {
         return Err(SimulateError::TooManySamples {

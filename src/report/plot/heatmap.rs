@@ -83,7 +83,9 @@ pub struct Map<'a> {
     pub best: Option<(f64, f64)>,
 }
 
-fn edges(v: &[f64]) -> Vec<f64> {
+/// The cell edges of grid values `v` (midpoints; half a step beyond each end; ±0.5 for one
+/// value).
+pub(crate) fn edges(v: &[f64]) -> Vec<f64> {
     let n = v.len();
     if n == 1 {
         return vec![v[0] - 0.5, v[0] + 0.5];

@@ -9,7 +9,7 @@
 
 use plotters::prelude::*;
 
-use super::heatmap::{zeta_colour, Scale};
+use super::heatmap::{edges, zeta_colour, Scale};
 use super::lines::BAND_EDGE;
 use super::{err, ticks, PlotResult, UNSTABLE_FILL};
 
@@ -36,19 +36,6 @@ pub struct RegionMap<'a> {
     pub stable: Vec<Vec<Option<bool>>>,
     pub colours: Colours,
     pub best: Option<(f64, f64)>,
-}
-
-fn edges(v: &[f64]) -> Vec<f64> {
-    let n = v.len();
-    if n == 1 {
-        return vec![v[0] - 0.5, v[0] + 0.5];
-    }
-    let mut e = vec![v[0] - (v[1] - v[0]) / 2.0];
-    for k in 0..n - 1 {
-        e.push((v[k] + v[k + 1]) / 2.0);
-    }
-    e.push(v[n - 1] + (v[n - 1] - v[n - 2]) / 2.0);
-    e
 }
 
 /// The sequential colour of `t` in [0, 1].
