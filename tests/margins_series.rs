@@ -3,8 +3,9 @@
 //! - two speeds: the series JSON `{case, title, points}` holds two points whose margins
 //!   are, field for field, the single runs' JSON at each speed (without its `case` and
 //!   `title`), and the folder has its four files with one CSV row per point;
-//! - a failing point does not stop the run: with k_p 1.5, k_i 0, k_d 0 the controlled trim
-//!   at 6 m/s fails (recorded with its reason, margins null, exit 0) while the 2 m/s point
+//! - a failing point does not stop the run: with k_p 1.5, k_i 0, k_d 0 the trim at 30 m/s
+//!   fails (the passive trim under the blown-down sphere does not converge: recorded with
+//!   its reason, margins null, exit 0) while the 2 m/s point
 //!   is reported with an unstable nominal loop (no κ_up, κ_low nor delay margin: nulls).
 
 mod common;
@@ -112,21 +113,21 @@ fn two_speeds_give_the_two_single_runs_margins() {
 fn a_failing_point_is_recorded_and_the_run_goes_on() {
     let dir = TempDir::new("margins-series-fail");
     let json = dir.path("series.json");
-    let args = vec!["margins", CASE, "--wind", "2,6", "--json", &json];
+    let args = vec!["margins", CASE, "--wind", "2,30", "--json", &json];
     let (code, out, err) = run_binary(
         &with_gains(args, &["control.kp=1.5", "control.ki=0", "control.kd=0"]),
         None,
     );
     assert_eq!(code, 0, "a failed point is an outcome: {out}\n{err}");
-    assert!(out.contains("failed at U = 6 m/s"), "{out}");
+    assert!(out.contains("failed at U = 30 m/s"), "{out}");
     let series = read_json(&json);
     let points = series["points"].as_array().unwrap();
     assert_eq!(points.len(), 2);
     let (unstable, failed) = (&points[0], &points[1]);
-    assert_eq!(failed["wind_speed"].as_f64().unwrap(), 6.0);
+    assert_eq!(failed["wind_speed"].as_f64().unwrap(), 30.0);
     assert!(failed["margins"].is_null());
     let reason = failed["reason"].as_str().unwrap();
-    assert!(reason.contains("no trim at U = 6 m/s"), "{reason}");
+    assert!(reason.contains("no trim at U = 30 m/s"), "{reason}");
     assert_eq!(unstable["wind_speed"].as_f64().unwrap(), 2.0);
     assert!(unstable["reason"].is_null());
     let m = &unstable["margins"];
