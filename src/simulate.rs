@@ -203,14 +203,7 @@ pub fn simulate(
     let trim = &analysis.trim.state;
     let a = &analysis.state_matrix.a;
     let fastest = fastest_rate(analysis);
-    let samples = (duration / output_interval).round();
-    if samples.is_nan() || samples > MAX_OUTPUT_SAMPLES as f64 {
-        return Err(SimulateError::TooManySamples {
-            samples,
-            duration,
-            interval: output_interval,
-        });
-    }
+    let samples = output_samples(duration, output_interval)?;
     let substeps_f = (output_interval * fastest).ceil().max(1.0);
     let steps = samples * substeps_f;
     let work = steps * n as f64 + samples * (n * n) as f64;
@@ -405,4 +398,18 @@ pub fn fastest_rate(analysis: &Analysis) -> f64 {
         .map(|l| l.norm())
         .fold(0.0_f64, f64::max)
         .max(1e-9)
+}
+
+/// The output sample count `duration / interval` (rounded), refused above
+/// [`MAX_OUTPUT_SAMPLES`] or when not a number.
+pub fn output_samples(duration: f64, interval: f64) -> Result<f64, SimulateError> {
+    let samples = (duration / interval).round();
+    if samples.is_nan() || samples > MAX_OUTPUT_SAMPLES as f64 {
+        return Err(SimulateError::TooManySamples {
+            samples,
+            duration,
+            interval,
+        });
+    }
+    Ok(samples)
 }

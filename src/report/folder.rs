@@ -94,21 +94,24 @@ pub fn check_folder(dir: &Path, force: bool) -> Result<(), ReportError> {
     let out = parent.join(&name);
     protect_inputs(dir, &out)?;
     match std::fs::symlink_metadata(&out) {
-        Ok(m) if !force => {
-            let verdict = if m.is_dir() {
-                check_replaceable(&out)
-            } else {
-                Err("it is not a folder".into())
-            };
-            verdict.map_err(|reason| ReportError::NotAReport {
-                path: dir.display().to_string(),
-                reason,
-            })
-        }
+        Ok(m) if !force => replaceable(dir, &out, &m),
         Ok(_) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
         Err(e) => Err(io(&out)(e)),
     }
+}
+
+/// Without `--force`, an existing `out` (what `dir` leads to) must be a replaceable report.
+fn replaceable(dir: &Path, out: &Path, m: &std::fs::Metadata) -> Result<(), ReportError> {
+    let verdict = if m.is_dir() {
+        check_replaceable(out)
+    } else {
+        Err("it is not a folder".into())
+    };
+    verdict.map_err(|reason| ReportError::NotAReport {
+        path: dir.display().to_string(),
+        reason,
+    })
 }
 
 /// Write `files` as the report folder `dir` (see the module docs for the contract).
@@ -122,15 +125,7 @@ pub fn write_folder(dir: &Path, files: &Files, force: bool) -> Result<(), Report
     let exists = match std::fs::symlink_metadata(&out) {
         Ok(m) => {
             if !force {
-                let verdict = if m.is_dir() {
-                    check_replaceable(&out)
-                } else {
-                    Err("it is not a folder".into())
-                };
-                verdict.map_err(|reason| ReportError::NotAReport {
-                    path: dir.display().to_string(),
-                    reason,
-                })?;
+                replaceable(dir, &out, &m)?;
             }
             true
         }

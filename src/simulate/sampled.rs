@@ -20,7 +20,7 @@
 use nalgebra::DVector;
 use serde::Serialize;
 
-use super::{Perturbation, SimulateError, MAX_OUTPUT_SAMPLES, MAX_WORK, VARIABLES};
+use super::{Perturbation, SimulateError, MAX_WORK, VARIABLES};
 use crate::analysis::Analysis;
 use crate::model::loads::Loads;
 use crate::model::state::{EULER, POSITION};
@@ -90,14 +90,7 @@ pub fn simulate_sampled(
     let n = c.mechanical;
     let winches = c.winches.len();
     let fastest = super::fastest_rate(analysis);
-    let samples = (duration / period).round();
-    if samples.is_nan() || samples > MAX_OUTPUT_SAMPLES as f64 {
-        return Err(SimulateError::TooManySamples {
-            samples,
-            duration,
-            interval: period,
-        });
-    }
+    let samples = super::output_samples(duration, period)?;
     let substeps_f = (period * fastest).ceil().max(1.0);
     let size = discrete.layout.len();
     let work = samples * substeps_f * n as f64 + samples * (size * size) as f64;
